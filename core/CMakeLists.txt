@@ -1,0 +1,12 @@
+# gerotor_core: plain C++20 — parameters, validation, profiles, kinematics, chambers, analysis, files.
+add_library(gerotor_core
+  src/analysis.cpp
+  src/profile.cpp
+  src/result.cpp
+  src/rotor_pair.cpp
+  src/text.cpp
+  src/validation.cpp
+)
+target_include_directories(gerotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(gerotor_core PRIVATE ${GEROTOR_WARNINGS})
+target_compile_features(gerotor_core PUBLIC cxx_std_20)

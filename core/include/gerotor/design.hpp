@@ -1,0 +1,64 @@
+// The design of a gerotor pump as plain data, in SI units: rotor geometry, operating point and the
+// numerical resolution of the analysis. Conventions (SPEC §2):
+//   - Z teeth (lobes) on the outer rotor, Z−1 on the inner rotor;
+//   - fixed frame: inner-rotor centre at the origin, outer-rotor centre at (+e, 0), so the line of
+//     centres is the x axis and the pitch point lies at (−(Z−1)e, 0);
+//   - both rotors turn counterclockwise seen from +z (the port-plate side), ω_ext = (Z−1)/Z · ω_int.
+#pragma once
+
+#include <string>
+
+#include "gerotor/units.hpp"
+
+namespace gerotor {
+
+enum class OuterRotorKind {
+  circular_arc,  ///< Z arcs of radius S on the R2 circle, linked by the root circle G
+  conjugate,     ///< exact envelope of the inner profile in the outer rotor's frame
+};
+
+struct RotorGeometry {
+  int tooth_count = 0;               ///< Z, teeth of the outer rotor (inner rotor has Z−1)
+  double lobe_centre_radius_m = 0;   ///< R2, radius of the circle of outer lobe-arc centres
+  double eccentricity_m = 0;         ///< e, distance between the rotor centres
+  double lobe_radius_m = 0;          ///< S, generating circle = outer lobe-arc radius
+  OuterRotorKind outer_kind = OuterRotorKind::circular_arc;
+  double root_radius_m = 0;          ///< G, outer root circle (circular-arc outer rotor only)
+  double width_m = 0;                ///< H, axial thickness of both rotors
+  double bore_diameter_m = 0;        ///< shaft bore of the inner rotor
+  double outer_diameter_m = 0;       ///< outside diameter of the outer rotor
+  double profile_clearance_m = 0;    ///< jp, inter-profile clearance
+  double axial_clearance_m = 0;      ///< jc, axial clearance, rotor face to cover
+
+  /// r1 = (Z−1)e, inner (fixed) pitch circle.
+  [[nodiscard]] double inner_pitch_radius_m() const { return (tooth_count - 1) * eccentricity_m; }
+  /// r2 = Z·e, outer (rolling) pitch circle.
+  [[nodiscard]] double outer_pitch_radius_m() const { return tooth_count * eccentricity_m; }
+};
+
+struct OperatingPoint {
+  double inlet_pressure_Pa = 1.2 * units::bar;
+  double outlet_pressure_Pa = 6.5 * units::bar;
+  double speed_rad_s = 11250 * units::rpm;  ///< ω_int, shaft (inner rotor) speed
+  double viscosity_Pa_s = 1e-3;             ///< μ, dynamic viscosity
+  double density_kg_m3 = 800;               ///< ρ
+};
+
+struct Resolution {
+  double angular_step_rad = 1.0 * units::degree;  ///< shaft-angle step of the revolution table
+  int profile_samples_per_tooth = 96;             ///< polyline samples per inner tooth (drawings, clipping)
+  int envelope_positions = 360;                   ///< conjugate envelope: positions per inner-tooth pitch
+  int envelope_samples_per_tooth = 256;           ///< conjugate envelope: inner-profile samples per tooth
+};
+
+struct Design {
+  std::string name;
+  std::string description;
+  RotorGeometry geometry;
+  OperatingPoint operating;
+  Resolution resolution;
+};
+
+const char* to_string(OuterRotorKind kind);
+
+}  // namespace gerotor

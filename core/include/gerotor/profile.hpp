@@ -1,0 +1,126 @@
+// Rotor profiles in their own frames (SPEC §4).
+//
+// Inner rotor (Eqs. 1–2 with the SPEC's correction): the arc-centre path
+//     C(θ) = R2·e^{iθ} + e·e^{iZθ}
+// is the path of an outer lobe-arc centre seen from the inner rotor; the inner profile is its inner
+// offset by S,  P(θ) = C(θ) − S·n(θ),  n = (R2·e^{iθ} + r2·e^{iZθ}) / m,  m = |C'(θ)| (Eq. 2 corrected),
+// r2 = Z·e. θ runs counterclockwise. The paper's Eq. 1 is this curve mirrored in the x axis; mirroring
+// changes only the sense of rotation, so we keep the unmirrored, counterclockwise form.
+//
+// Outer rotor (outer frame, centre at the origin): lobe k is an arc of radius S about
+// A_k = R2·e^{i·2πk/Z}. A point of lobe k is A_k + S·e^{i(γ_k + t)} with γ_k = 2πk/Z; t = π is the
+// lobe tip (nearest the centre). The retained lobe arc is t ∈ [t_J, 2π − t_J]; between lobes lies the
+// root piece: the root circle G (circular-arc kind) or the envelope of the inner tips (conjugate kind).
+#pragma once
+
+#include <vector>
+
+#include "gerotor/design.hpp"
+#include "gerotor/result.hpp"
+#include "gerotor/vec2.hpp"
+
+namespace gerotor {
+
+class InnerProfile {
+ public:
+  /// Precondition: validate_geometry(geometry) is empty.
+  explicit InnerProfile(const RotorGeometry& geometry);
+
+  [[nodiscard]] Vec2 arc_centre(double theta) const;   ///< C(θ)
+  [[nodiscard]] Vec2 unit_normal(double theta) const;  ///< n(θ), outward normal of C
+  [[nodiscard]] double arc_centre_speed(double theta) const;  ///< m(θ) = |C'(θ)|, Eq. 2 (corrected)
+  [[nodiscard]] Vec2 point(double theta) const;        ///< P(θ) = C − S·n, Eq. 1 (corrected, unmirrored)
+
+  /// F(θ) = ½∫₀^θ P × dP (m²), in closed form (elliptic integral of the second kind for ∫m dθ).
+  /// F(b) − F(a) is the signed area swept about the inner centre by the profile from a to b.
+  [[nodiscard]] double area_primitive(double theta) const;
+  struct PointAndPrimitive {
+    Vec2 point;
+    double primitive;
+  };
+  /// point(θ) and area_primitive(θ) together, sharing the trigonometry (the hot path of the analysis).
+  [[nodiscard]] PointAndPrimitive point_and_primitive(double theta) const;
+  /// Area enclosed by the inner profile (no bore subtracted), F(2π).
+  [[nodiscard]] double enclosed_area_m2() const { return enclosed_area_; }
+  [[nodiscard]] double tip_radius_m() const;   ///< R2 + e − S
+  [[nodiscard]] double root_radius_m() const;  ///< R2 − e − S
+
+  /// Closed polyline (first point not repeated) with `samples_per_tooth` points per inner tooth, spaced
+  /// adaptively (see sampling_parameters).
+  [[nodiscard]] std::vector<Vec2> polyline(int samples_per_tooth) const;
+  /// Parameters θ from begin to end inclusive (`segments` segments), spaced so that every chord has
+  /// about the same sagitta: point density ∝ sqrt(|κ| + 1/R2)·ds (uniform θ would put 30× more points
+  /// on the flanks than at the tips). Works for begin > end too (descending).
+  [[nodiscard]] std::vector<double> sampling_parameters(double theta_begin, double theta_end, int segments) const;
+
+ private:
+  int Z_;
+  double R2_, e_, S_, r2_;
+  double elliptic_modulus_;  // k of ∫m dθ = 2(R2+r2)/(Z−1)·E((Z−1)θ/2, k)
+  double enclosed_area_;
+  // Sampling weight W(θ) = ∫ sqrt(|P'|·(|ψ'| + |P'|/R2)) dθ over one tooth, tabulated uniformly in θ.
+  std::vector<double> weight_table_;
+  [[nodiscard]] double sampling_weight(double theta) const;
+  [[nodiscard]] double parameter_at_weight(double weight) const;
+};
+
+/// The outer rotor's profile in its own frame.
+class OuterProfile {
+ public:
+  /// Builds either kind. The conjugate kind runs the general envelope algorithm on the sampled inner
+  /// profile. Fails (rule "outer_profile") if a contact point would fall off the retained lobe arc.
+  static Result<OuterProfile> build(const RotorGeometry& geometry, const InnerProfile& inner,
+                                    const Resolution& resolution);
+
+  [[nodiscard]] OuterRotorKind kind() const { return kind_; }
+  /// t_J: the retained arc of each lobe is t ∈ [t_J, 2π − t_J] (lobe-local angle, see file comment).
+  [[nodiscard]] double junction_angle_rad() const { return junction_t_; }
+  /// ½∫ q × dq along lobe 0 from lobe angle t_from to t_to (m²). Rotation-invariant: same for any lobe.
+  [[nodiscard]] double lobe_arc_integral(double t_from, double t_to) const;
+  /// ½∫ q × dq along the root piece of gap 0, from lobe 0 (t_J) to lobe 1 (2π − t_J), counterclockwise.
+  [[nodiscard]] double root_piece_integral() const { return root_integral_; }
+  /// The root piece of gap 0 as a polyline (outer frame), from the junction on lobe 0 to that on lobe 1.
+  [[nodiscard]] const std::vector<Vec2>& root_piece() const { return root_piece_; }
+  /// Point of lobe k at lobe angle t (outer frame).
+  [[nodiscard]] Vec2 lobe_point(int lobe, double t) const;
+  /// Area enclosed by the outer profile (the pump's working space plus the inner rotor), m².
+  [[nodiscard]] double enclosed_area_m2() const;
+  /// Largest distance of the profile from the outer centre (root radius), m.
+  [[nodiscard]] double root_radius_m() const { return root_radius_; }
+  /// Closed polyline of the whole profile, counterclockwise, `samples_per_arc` points per lobe arc.
+  [[nodiscard]] std::vector<Vec2> polyline(int samples_per_arc) const;
+  /// Lobe angle t_Q ∈ [π − asin(Ze/R2), π + asin(Ze/R2)] of the contact range bound on the CCW side.
+  [[nodiscard]] double contact_range_start_rad() const { return contact_start_t_; }
+
+ private:
+  OuterProfile() = default;
+  OuterRotorKind kind_ = OuterRotorKind::circular_arc;
+  int Z_ = 0;
+  double R2_ = 0, S_ = 0;
+  double junction_t_ = 0;
+  double contact_start_t_ = 0;
+  double root_integral_ = 0;
+  double root_radius_ = 0;
+  std::vector<Vec2> root_piece_;
+};
+
+/// The outer boundary of the region swept by the inner rotor, seen in the outer rotor's frame, as a
+/// polar function r(β) folded to one outer pitch [0, 2π/Z): the general envelope algorithm (SPEC §4b).
+/// Works for any closed inner profile given as a polyline in the inner frame (e.g. one offset by a
+/// clearance). r(β) = max over positions of the outermost crossing of the ray at β with the profile.
+struct PolarEnvelope {
+  double pitch_rad = 0;        ///< 2π/Z
+  std::vector<double> radius;  ///< r at β_j = j·pitch/bins, j = 0 … bins−1 (0 where no profile crossed)
+  [[nodiscard]] double angle_of(std::size_t bin) const {
+    return pitch_rad * static_cast<double>(bin) / static_cast<double>(radius.size());
+  }
+};
+
+/// `positions` shaft positions over one inner-tooth pitch 2π/(Z−1) (which, folded by the outer
+/// symmetry, covers the whole relative motion); `bins` polar bins per outer pitch. Only profile parts
+/// beyond `cutoff_radius_m` from the outer centre are rasterised (pass the least envelope radius).
+PolarEnvelope envelope_of_inner_profile(const std::vector<Vec2>& inner_polyline, int tooth_count,
+                                        double eccentricity_m, int positions, int bins,
+                                        double cutoff_radius_m);
+
+}  // namespace gerotor

@@ -1,0 +1,84 @@
+// The built rotor pair: both profiles and the kinematics that place them at any shaft angle, with the
+// contact points and the Z chambers between them (SPEC §2, §4, §5).
+//
+// Fixed frame: inner centre O_int at the origin, outer centre O_ext at (+e, 0), pitch point I at
+// (−(Z−1)e, 0); shaft angle φ = inner-rotor angle, counterclockwise; outer angle φ_ext = (Z−1)/Z·φ.
+// Chamber k lies between the contact on outer lobe k and the one on lobe k+1 (counterclockwise), i.e.
+// in the outer rotor's tooth gap k. It is smallest when its gap is centred on the pitch-point side
+// (180°) and largest on the opposite side (0°). Chambers grow in the lower half (y < 0) and shrink in
+// the upper half: inlet below, outlet above.
+#pragma once
+
+#include <vector>
+
+#include "gerotor/design.hpp"
+#include "gerotor/profile.hpp"
+#include "gerotor/result.hpp"
+#include "gerotor/vec2.hpp"
+
+namespace gerotor {
+
+/// State of the mesh at one shaft angle; every vector has Z entries, indexed by outer lobe / gap.
+struct MeshState {
+  double shaft_angle_rad = 0;
+  double outer_angle_rad = 0;
+  std::vector<double> contact_parameter_rad;  ///< θ_k: contact on lobe k is the inner-profile point P(θ_k)
+  std::vector<Vec2> contact_points;           ///< Q_k, fixed frame
+  std::vector<double> chamber_area_m2;        ///< A_k(φ)
+  /// dA_k/dφ from the contact points alone, (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z) (SPEC §5).
+  std::vector<double> chamber_area_rate_m2_per_rad;
+};
+
+class RotorPair {
+ public:
+  /// Validates the design (all rules) and builds both profiles.
+  static Result<RotorPair> build(const Design& design);
+
+  [[nodiscard]] const RotorGeometry& geometry() const { return geometry_; }
+  [[nodiscard]] const Resolution& resolution() const { return resolution_; }
+  [[nodiscard]] const InnerProfile& inner() const { return inner_; }
+  [[nodiscard]] const OuterProfile& outer() const { return outer_; }
+  [[nodiscard]] int tooth_count() const { return geometry_.tooth_count; }
+
+  [[nodiscard]] double outer_angle_rad(double shaft_angle_rad) const;
+  [[nodiscard]] Vec2 inner_centre() const { return {0, 0}; }
+  [[nodiscard]] Vec2 outer_centre() const { return {geometry_.eccentricity_m, 0}; }
+  [[nodiscard]] Vec2 pitch_point() const { return {-geometry_.inner_pitch_radius_m(), 0}; }
+  /// Inner-frame point → fixed frame at shaft angle φ.
+  [[nodiscard]] Vec2 inner_to_fixed(Vec2 point, double shaft_angle_rad) const;
+  /// Outer-frame point → fixed frame at shaft angle φ.
+  [[nodiscard]] Vec2 outer_to_fixed(Vec2 point, double shaft_angle_rad) const;
+  /// θ_k = (2πk − φ)/Z, the inner-profile parameter of the contact on outer lobe k.
+  [[nodiscard]] double contact_parameter_rad(int lobe, double shaft_angle_rad) const;
+
+  [[nodiscard]] MeshState mesh_state(double shaft_angle_rad) const;
+  /// Chamber areas only (the hot path of the revolution table); `areas` gets Z values.
+  void chamber_areas(double shaft_angle_rad, std::vector<double>& areas) const;
+  /// Rate dA_k/dφ of chamber k from its two contact points.
+  [[nodiscard]] double chamber_area_rate(int chamber, double shaft_angle_rad) const;
+  /// Area of chamber k at φ (exact).
+  [[nodiscard]] double chamber_area(int chamber, double shaft_angle_rad) const;
+
+  /// Closed polygons (fixed frame, counterclockwise, first point not repeated) of the Z chambers.
+  [[nodiscard]] std::vector<std::vector<Vec2>> chamber_polygons(double shaft_angle_rad) const;
+  /// Outlines of the rotors' profiles placed at φ (fixed frame, closed, counterclockwise).
+  [[nodiscard]] std::vector<Vec2> inner_outline(double shaft_angle_rad) const;
+  [[nodiscard]] std::vector<Vec2> outer_outline(double shaft_angle_rad) const;
+  /// Sum of all chamber areas, constant over the angle: outer enclosed area − inner enclosed area.
+  [[nodiscard]] double chamber_area_sum_m2() const;
+
+ private:
+  RotorPair(const Design& design, InnerProfile inner, OuterProfile outer);
+  /// Lobe angle t of the contact on lobe k at shaft angle φ.
+  [[nodiscard]] double contact_lobe_angle(int lobe, double shaft_angle_rad) const;
+  [[nodiscard]] double chamber_area_from(double t_start, double t_end, Vec2 outer_centre_inner_frame,
+                                         const InnerProfile::PointAndPrimitive& start,
+                                         const InnerProfile::PointAndPrimitive& end) const;
+
+  RotorGeometry geometry_;
+  Resolution resolution_;
+  InnerProfile inner_;
+  OuterProfile outer_;
+};
+
+}  // namespace gerotor

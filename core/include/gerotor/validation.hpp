@@ -1,0 +1,40 @@
+// Validity of a design (SPEC §3). Every rule has a stable name; a violated rule yields one Diagnostic
+// whose message names the values involved. Nothing is computed from a design that fails.
+#pragma once
+
+#include "gerotor/design.hpp"
+#include "gerotor/result.hpp"
+
+namespace gerotor {
+
+namespace rule {
+inline constexpr const char* finite_numbers = "finite_numbers";
+inline constexpr const char* tooth_count = "tooth_count";
+inline constexpr const char* positive_size = "positive_size";
+inline constexpr const char* arc_centre_path_loop = "arc_centre_path_loop";
+inline constexpr const char* inner_undercut = "inner_undercut";
+inline constexpr const char* outer_arcs_overlap = "outer_arcs_overlap";
+inline constexpr const char* root_circle_range = "root_circle_range";
+inline constexpr const char* bore_inside_inner_root = "bore_inside_inner_root";
+inline constexpr const char* outer_rotor_wall = "outer_rotor_wall";
+inline constexpr const char* clearance_range = "clearance_range";
+inline constexpr const char* operating_point = "operating_point";
+inline constexpr const char* resolution = "resolution";
+}  // namespace rule
+
+/// Largest allowed clearance (jp and jc) as a fraction of R2: "far below the rotor size".
+inline constexpr double max_clearance_fraction_of_R2 = 0.02;
+inline constexpr int max_tooth_count = 40;
+
+/// Least radius of curvature of the arc-centre path C(θ) on its convex part,
+/// ρ(θ) = (R2²+r2²+2R2r2c)^{3/2} / (R2²+Z·r2²+(Z+1)R2r2c), c = cos((Z−1)θ) (SPEC §3), in closed form.
+/// Returns +inf when C has no convex part (cannot happen for R2 > Z·e). Requires Z ≥ 2 and sizes > 0.
+double minimum_convex_curvature_radius_m(const RotorGeometry& geometry);
+
+Diagnostics validate_geometry(const RotorGeometry& geometry);
+Diagnostics validate_operating_point(const OperatingPoint& operating);
+Diagnostics validate_resolution(const Resolution& resolution);
+/// All rules; empty when the design is valid.
+Diagnostics validate(const Design& design);
+
+}  // namespace gerotor

@@ -1,0 +1,190 @@
+// Revolution table, extremes (refined by root finding on the contact-point rate formula), displacement
+// and ideal-porting flow ripple.
+#include "gerotor/analysis.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <numbers>
+
+#include "gerotor/validation.hpp"
+
+namespace gerotor {
+namespace {
+constexpr double pi = std::numbers::pi;
+
+/// ∫_a^b f by composite 10-point Gauss–Legendre over `panels` panels.
+double integrate(const std::function<double(double)>& f, double a, double b, int panels) {
+  static constexpr std::array<double, 5> nodes = {0.1488743389816312, 0.4333953941292472, 0.6794095682990244,
+                                                  0.8650633666889845, 0.9739065285171717};
+  static constexpr std::array<double, 5> weights = {0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
+                                                    0.1494513491505806, 0.0666713443086881};
+  const double h = (b - a) / panels;
+  double sum = 0;
+  for (int p = 0; p < panels; ++p) {
+    const double mid = a + (p + 0.5) * h;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      sum += weights[i] * (f(mid - 0.5 * h * nodes[i]) + f(mid + 0.5 * h * nodes[i]));
+    }
+  }
+  return 0.5 * h * sum;
+}
+
+double wrap_two_pi(double angle) {
+  double wrapped = std::fmod(angle, 2 * pi);
+  if (wrapped < 0) wrapped += 2 * pi;
+  return wrapped;
+}
+
+/// Root of f in [a, b] by bisection (f(a), f(b) of opposite signs); 80 halvings reach double precision.
+double bisect(const std::function<double(double)>& f, double a, double b) {
+  double fa = f(a);
+  for (int i = 0; i < 80 && b - a > 1e-15 * (1 + std::abs(a)); ++i) {
+    const double mid = 0.5 * (a + b);
+    const double fm = f(mid);
+    if ((fm <= 0) == (fa <= 0)) {
+      a = mid;
+      fa = fm;
+    } else {
+      b = mid;
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+/// Argument of the maximum of a unimodal f on [a, b] by golden-section search.
+double golden_max(const std::function<double(double)>& f, double a, double b) {
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = b - ratio * (b - a), x2 = a + ratio * (b - a);
+  double f1 = f(x1), f2 = f(x2);
+  for (int i = 0; i < 100 && b - a > 1e-13; ++i) {
+    if (f1 < f2) {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + ratio * (b - a);
+      f2 = f(x2);
+    } else {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - ratio * (b - a);
+      f1 = f(x1);
+    }
+  }
+  return 0.5 * (a + b);
+}
+
+/// Refines a sampled extreme of chamber k near φ0: the rate dA_k/dφ changes sign there.
+ChamberExtreme refine_extreme(const RotorPair& rotors, int chamber, double phi0, double step, bool is_minimum) {
+  auto rate = [&](double phi) { return rotors.chamber_area_rate(chamber, phi); };
+  double a = phi0 - step, b = phi0 + step;
+  double phi = phi0;
+  const double ra = rate(a), rb = rate(b);
+  const bool bracketed = is_minimum ? (ra <= 0 && rb >= 0) : (ra >= 0 && rb <= 0);
+  if (bracketed) {
+    phi = bisect(rate, a, b);
+  } else {
+    const double sign = is_minimum ? -1.0 : 1.0;
+    phi = golden_max([&](double x) { return sign * rotors.chamber_area(chamber, x); }, a, b);
+  }
+  ChamberExtreme extreme;
+  extreme.chamber = chamber;
+  extreme.shaft_angle_rad = wrap_two_pi(phi);
+  extreme.volume_m3 = rotors.geometry().width_m * rotors.chamber_area(chamber, phi);
+  extreme.gap_centre_angle_rad = wrap_two_pi(rotors.outer_angle_rad(phi) + 2 * pi * (chamber + 0.5) / rotors.tooth_count());
+  return extreme;
+}
+
+}  // namespace
+
+double closed_form_displacement_m3(const RotorGeometry& g) {
+  const double Z = g.tooth_count;
+  const double R2 = g.lobe_centre_radius_m;
+  const double r2 = g.outer_pitch_radius_m();
+  const double S = g.lobe_radius_m;
+  auto integrand = [&](double u) {
+    return std::sqrt(R2 * R2 + r2 * r2 + 2 * R2 * r2 * std::cos(u)) -
+           std::sqrt(R2 * R2 + r2 * r2 - 2 * R2 * r2 * std::cos(u));
+  };
+  const double integral = integrate(integrand, -pi / Z, pi / Z, 16);
+  return g.width_m * (4 * R2 * r2 * std::sin(pi / Z) - S * integral);
+}
+
+double ideal_theoretical_flow_m3_s(const RotorPair& rotors, double speed_rad_s, double shaft_angle_rad) {
+  double shrinking = 0;
+  for (int k = 0; k < rotors.tooth_count(); ++k) {
+    shrinking += std::max(0.0, -rotors.chamber_area_rate(k, shaft_angle_rad));
+  }
+  return speed_rad_s * rotors.geometry().width_m * shrinking;
+}
+
+GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint& operating) {
+  const RotorGeometry& g = rotors.geometry();
+  const int Z = rotors.tooth_count();
+  GeometricAnalysis analysis;
+
+  GeometricFigures& fig = analysis.figures;
+  fig.inner_tip_radius_m = rotors.inner().tip_radius_m();
+  fig.inner_root_radius_m = rotors.inner().root_radius_m();
+  fig.outer_lobe_tip_radius_m = g.lobe_centre_radius_m - g.lobe_radius_m;
+  fig.outer_root_radius_m = rotors.outer().root_radius_m();
+  fig.inner_pitch_radius_m = g.inner_pitch_radius_m();
+  fig.outer_pitch_radius_m = g.outer_pitch_radius_m();
+  fig.min_curvature_radius_m = minimum_convex_curvature_radius_m(g);
+  fig.inner_profile_area_m2 = rotors.inner().enclosed_area_m2();
+  fig.outer_profile_area_m2 = rotors.outer().enclosed_area_m2();
+  fig.chamber_area_sum_m2 = rotors.chamber_area_sum_m2();
+
+  // Revolution table: exact areas at every step; ideal flow from the rate formula.
+  RevolutionTable& table = analysis.revolution;
+  table.chamber_count = Z;
+  const double step = rotors.resolution().angular_step_rad;
+  const auto count = static_cast<std::size_t>(std::llround(2 * pi / step));
+  table.shaft_angle_rad.resize(count);
+  table.chamber_volume_m3.resize(count * static_cast<std::size_t>(Z));
+  table.ideal_flow_m3_s.resize(count);
+  std::vector<double> areas;
+  std::size_t min_index = 0, max_index = 0;
+  for (std::size_t j = 0; j < count; ++j) {
+    const double phi = 2 * pi * static_cast<double>(j) / static_cast<double>(count);
+    table.shaft_angle_rad[j] = phi;
+    rotors.chamber_areas(phi, areas);
+    for (int k = 0; k < Z; ++k) {
+      const std::size_t index = j * static_cast<std::size_t>(Z) + static_cast<std::size_t>(k);
+      table.chamber_volume_m3[index] = g.width_m * areas[static_cast<std::size_t>(k)];
+      if (table.chamber_volume_m3[index] < table.chamber_volume_m3[min_index]) min_index = index;
+      if (table.chamber_volume_m3[index] > table.chamber_volume_m3[max_index]) max_index = index;
+    }
+    table.ideal_flow_m3_s[j] = ideal_theoretical_flow_m3_s(rotors, operating.speed_rad_s, phi);
+  }
+
+  GeometricSummary& sum = analysis.summary;
+  const auto z = static_cast<std::size_t>(Z);
+  sum.minimum = refine_extreme(rotors, static_cast<int>(min_index % z), table.shaft_angle_rad[min_index / z], step, true);
+  sum.maximum = refine_extreme(rotors, static_cast<int>(max_index % z), table.shaft_angle_rad[max_index / z], step, false);
+  sum.displacement_m3_per_rev = (Z - 1) * (sum.maximum.volume_m3 - sum.minimum.volume_m3);
+  sum.displacement_closed_form_m3_per_rev = closed_form_displacement_m3(g);
+  sum.mean_theoretical_flow_m3_s = sum.displacement_m3_per_rev * operating.speed_rad_s / (2 * pi);
+  sum.flow_period_rad = 2 * pi / (Z - 1);
+
+  // Ripple: refine the sampled flow extremes (the minimum sits at a port switch, a kink).
+  const auto [low, high] = std::minmax_element(table.ideal_flow_m3_s.begin(), table.ideal_flow_m3_s.end());
+  auto flow = [&](double phi) { return ideal_theoretical_flow_m3_s(rotors, operating.speed_rad_s, phi); };
+  const double phi_high = table.shaft_angle_rad[static_cast<std::size_t>(high - table.ideal_flow_m3_s.begin())];
+  const double phi_low = table.shaft_angle_rad[static_cast<std::size_t>(low - table.ideal_flow_m3_s.begin())];
+  sum.ideal_flow_max_m3_s = std::max(*high, flow(golden_max(flow, phi_high - step, phi_high + step)));
+  sum.ideal_flow_min_m3_s =
+      std::min(*low, flow(golden_max([&](double x) { return -flow(x); }, phi_low - step, phi_low + step)));
+  sum.flow_irregularity = (sum.ideal_flow_max_m3_s - sum.ideal_flow_min_m3_s) / sum.mean_theoretical_flow_m3_s;
+  return analysis;
+}
+
+Result<GeometricAnalysis> analyze_geometry(const Design& design) {
+  auto rotors = RotorPair::build(design);
+  if (!rotors) return rotors.diagnostics();
+  return analyze_geometry(*rotors, design.operating);
+}
+
+}  // namespace gerotor

@@ -1,0 +1,318 @@
+// Inner trochoidal profile (Eqs. 1–2, corrected), its exact area primitive, and the outer profile of
+// either kind, including the general envelope algorithm for the conjugate outer rotor.
+#include "gerotor/profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "gerotor/text.hpp"
+
+namespace gerotor {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+/// Incomplete elliptic integral of the second kind E(φ, k) for any real φ, using
+/// E(φ + nπ) = E(φ) + 2n·E(k) so that std::ellint_2 only sees |φ| ≤ π/2.
+double elliptic_e(double phi, double k) {
+  const double turns = std::round(phi / pi);
+  const double reduced = phi - turns * pi;
+  const double partial = std::ellint_2(k, std::abs(reduced));
+  return 2.0 * turns * std::comp_ellint_2(k) + std::copysign(partial, reduced);
+}
+
+}  // namespace
+
+InnerProfile::InnerProfile(const RotorGeometry& g)
+    : Z_(g.tooth_count),
+      R2_(g.lobe_centre_radius_m),
+      e_(g.eccentricity_m),
+      S_(g.lobe_radius_m),
+      r2_(g.outer_pitch_radius_m()),
+      elliptic_modulus_(2.0 * std::sqrt(R2_ * r2_) / (R2_ + r2_)),
+      enclosed_area_(0) {
+  enclosed_area_ = area_primitive(2 * pi);
+  // Tabulate the sampling weight over one tooth: |P'| = |m − S·ψ'| (offset curves share the tangent
+  // direction ψ of C), profile curvature κ = ψ'/|P'|; density sqrt(|κ| + 1/R2)·|P'| per unit θ.
+  constexpr int table_size = 2048;
+  const double tooth_pitch = 2 * pi / (Z_ - 1);
+  auto density = [&](double theta) {
+    const double u = (Z_ - 1) * theta;
+    const double m2 = R2_ * R2_ + r2_ * r2_ + 2 * R2_ * r2_ * std::cos(u);
+    const double psi_rate = 1.0 + (Z_ - 1) * r2_ * (r2_ + R2_ * std::cos(u)) / m2;  // d(arg N)/dθ
+    const double speed = std::abs(std::sqrt(m2) - S_ * psi_rate);
+    return std::sqrt(speed * (std::abs(psi_rate) + speed / R2_));
+  };
+  weight_table_.resize(table_size + 1);
+  weight_table_[0] = 0;
+  const double h = tooth_pitch / table_size;
+  for (int i = 0; i < table_size; ++i) {  // Simpson on each cell
+    const double a = i * h;
+    weight_table_[static_cast<std::size_t>(i) + 1] =
+        weight_table_[static_cast<std::size_t>(i)] + h / 6 * (density(a) + 4 * density(a + 0.5 * h) + density(a + h));
+  }
+}
+
+double InnerProfile::sampling_weight(double theta) const {
+  const double tooth_pitch = 2 * pi / (Z_ - 1);
+  const double teeth = std::floor(theta / tooth_pitch);
+  const double x = (theta - teeth * tooth_pitch) / tooth_pitch * static_cast<double>(weight_table_.size() - 1);
+  const auto i = std::min(static_cast<std::size_t>(x), weight_table_.size() - 2);
+  const double f = x - static_cast<double>(i);
+  return teeth * weight_table_.back() + (1 - f) * weight_table_[i] + f * weight_table_[i + 1];
+}
+
+double InnerProfile::parameter_at_weight(double weight) const {
+  const double tooth_pitch = 2 * pi / (Z_ - 1);
+  const double per_tooth = weight_table_.back();
+  const double teeth = std::floor(weight / per_tooth);
+  const double w = weight - teeth * per_tooth;
+  const auto it = std::upper_bound(weight_table_.begin(), weight_table_.end(), w);
+  const auto i = static_cast<std::size_t>(std::clamp<std::ptrdiff_t>(it - weight_table_.begin() - 1, 0,
+                                                                      static_cast<std::ptrdiff_t>(weight_table_.size()) - 2));
+  const double span = weight_table_[i + 1] - weight_table_[i];
+  const double f = span > 0 ? (w - weight_table_[i]) / span : 0.0;
+  const double cells = static_cast<double>(weight_table_.size() - 1);
+  return teeth * tooth_pitch + (static_cast<double>(i) + f) / cells * tooth_pitch;
+}
+
+std::vector<double> InnerProfile::sampling_parameters(double theta_begin, double theta_end, int segments) const {
+  std::vector<double> parameters;
+  parameters.reserve(static_cast<std::size_t>(segments) + 1);
+  const double w0 = sampling_weight(theta_begin), w1 = sampling_weight(theta_end);
+  parameters.push_back(theta_begin);
+  for (int i = 1; i < segments; ++i) parameters.push_back(parameter_at_weight(w0 + (w1 - w0) * i / segments));
+  parameters.push_back(theta_end);
+  return parameters;
+}
+
+Vec2 InnerProfile::arc_centre(double theta) const {
+  return polar(R2_, theta) + polar(e_, Z_ * theta);
+}
+
+Vec2 InnerProfile::unit_normal(double theta) const {
+  const Vec2 n = polar(R2_, theta) + polar(r2_, Z_ * theta);
+  return (1.0 / norm(n)) * n;
+}
+
+double InnerProfile::arc_centre_speed(double theta) const {
+  // Eq. 2 as corrected in SPEC §2: cos((Z−1)θ), not cos(θ)(Z−1).
+  return std::sqrt(R2_ * R2_ + r2_ * r2_ + 2 * R2_ * r2_ * std::cos((Z_ - 1) * theta));
+}
+
+Vec2 InnerProfile::point(double theta) const {
+  // Eq. 1 (unmirrored): P = C − S·n.
+  const double c1 = std::cos(theta), s1 = std::sin(theta);
+  const double cz = std::cos(Z_ * theta), sz = std::sin(Z_ * theta);
+  const Vec2 normal_dir{R2_ * c1 + r2_ * cz, R2_ * s1 + r2_ * sz};
+  const double scale = S_ / norm(normal_dir);
+  return Vec2{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz} - scale * normal_dir;
+}
+
+double InnerProfile::area_primitive(double theta) const { return point_and_primitive(theta).primitive; }
+
+InnerProfile::PointAndPrimitive InnerProfile::point_and_primitive(double theta) const {
+  // P × P' = Re(C̄·N) − S·[d/dθ (C × n) + 2m] + S²·ψ',  with N = R2e^{iθ}+r2e^{iZθ} = m·n and ψ = arg N.
+  // Integrating from 0 to θ term by term gives this closed form (derivation in docs/geometry.md).
+  const double u = (Z_ - 1) * theta;
+  const double c1 = std::cos(theta), s1 = std::sin(theta);
+  const double cz = std::cos(Z_ * theta), sz = std::sin(Z_ * theta);
+  const Vec2 C{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz};
+  const Vec2 N{R2_ * c1 + r2_ * cz, R2_ * s1 + r2_ * sz};
+  const Vec2 n = (1.0 / norm(N)) * N;
+  // C(0) and n(0) both lie on the +x axis, so C × n vanishes at θ = 0; so does ψ = arg N.
+  const double cos_u = std::cos(u), sin_u = std::sin(u);
+  const double term_polar = (R2_ * R2_ + e_ * r2_) * theta + R2_ * (r2_ + e_) * sin_u / (Z_ - 1);
+  const double integral_m = 2.0 * (R2_ + r2_) / (Z_ - 1) * elliptic_e(0.5 * u, elliptic_modulus_);
+  const double psi = theta + std::atan2(r2_ * sin_u, R2_ + r2_ * cos_u);  // R2 > r2: never wraps
+  const double twice_area = term_polar - S_ * cross(C, n) - 2.0 * S_ * integral_m + S_ * S_ * psi;
+  return {C - S_ * n, 0.5 * twice_area};
+}
+
+double InnerProfile::tip_radius_m() const { return R2_ + e_ - S_; }
+double InnerProfile::root_radius_m() const { return R2_ - e_ - S_; }
+
+std::vector<Vec2> InnerProfile::polyline(int samples_per_tooth) const {
+  const int count = samples_per_tooth * (Z_ - 1);
+  const std::vector<double> parameters = sampling_parameters(0, 2 * pi, count);
+  std::vector<Vec2> points;
+  points.reserve(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) points.push_back(point(parameters[static_cast<std::size_t>(i)]));
+  return points;
+}
+
+// ---------------------------------------------------------------------------------------------------
+
+PolarEnvelope envelope_of_inner_profile(const std::vector<Vec2>& inner_polyline, int tooth_count,
+                                        double eccentricity_m, int positions, int bins,
+                                        double cutoff_radius_m) {
+  PolarEnvelope envelope;
+  envelope.pitch_rad = 2 * pi / tooth_count;
+  envelope.radius.assign(static_cast<std::size_t>(bins), 0.0);
+  const std::size_t n = inner_polyline.size();
+  if (n < 3 || positions < 1 || bins < 1) return envelope;
+
+  double longest_segment = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    longest_segment = std::max(longest_segment, norm(inner_polyline[(i + 1) % n] - inner_polyline[i]));
+  }
+  const double active_radius = std::max(0.0, cutoff_radius_m - 2 * longest_segment);
+  const double active_radius_squared = active_radius * active_radius;
+  const double pitch = envelope.pitch_rad;
+
+  std::vector<Vec2> bin_direction(static_cast<std::size_t>(bins));
+  for (int j = 0; j < bins; ++j) bin_direction[static_cast<std::size_t>(j)] = polar(1.0, pitch * j / bins);
+  std::vector<Vec2> fold_rotation(static_cast<std::size_t>(tooth_count) + 1);  // rotations by −m·pitch
+  for (int m = 0; m <= tooth_count; ++m) fold_rotation[static_cast<std::size_t>(m)] = polar(1.0, -m * pitch);
+
+  std::vector<Vec2> folded(n);
+  std::vector<double> angle(n);
+  std::vector<char> active(n);
+  const double fold_period = 2 * pi / (tooth_count - 1);
+  for (int p = 0; p < positions; ++p) {
+    const double shaft = fold_period * p / positions;
+    const double outer_angle = (tooth_count - 1) * shaft / tooth_count;
+    // Inner-frame point → outer frame: q = R(φ_int − φ_ext)·p − R(−φ_ext)·(e, 0).
+    const double relative = shaft - outer_angle;
+    const double cr = std::cos(relative), sr = std::sin(relative);
+    const Vec2 offset = polar(eccentricity_m, -outer_angle);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 q = rotate(inner_polyline[i], cr, sr) - offset;
+      active[i] = norm_squared(q) >= active_radius_squared;
+      if (!active[i]) continue;
+      double beta = std::atan2(q.y, q.x);
+      if (beta < 0) beta += 2 * pi;
+      int fold = static_cast<int>(beta / pitch);
+      fold = std::clamp(fold, 0, tooth_count - 1);
+      angle[i] = beta - fold * pitch;
+      const Vec2 rot = fold_rotation[static_cast<std::size_t>(fold)];
+      folded[i] = rotate(q, rot.x, rot.y);
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t k = (i + 1) % n;
+      if (!active[i] || !active[k]) continue;
+      double b0 = angle[i], b1 = angle[k];
+      Vec2 a = folded[i], b = folded[k];
+      if (std::abs(b1 - b0) > 0.5 * pitch) continue;  // crosses a fold boundary (a lobe centre)
+      if (b0 > b1) {
+        std::swap(b0, b1);
+        std::swap(a, b);
+      }
+      const int first = static_cast<int>(std::ceil(b0 / pitch * bins));
+      const int last = std::min(bins - 1, static_cast<int>(std::floor(b1 / pitch * bins)));
+      const Vec2 d = b - a;
+      for (int j = first; j <= last; ++j) {
+        const Vec2 u = bin_direction[static_cast<std::size_t>(j)];
+        const double denominator = cross(u, d);
+        const double s = denominator != 0 ? std::clamp(-cross(u, a) / denominator, 0.0, 1.0) : 0.0;
+        const double r = dot(a + s * d, u);
+        double& slot = envelope.radius[static_cast<std::size_t>(j)];
+        slot = std::max(slot, r);
+      }
+    }
+  }
+  return envelope;
+}
+
+// ---------------------------------------------------------------------------------------------------
+
+double OuterProfile::lobe_arc_integral(double t_from, double t_to) const {
+  // Lobe 0: q(t) = (R2 + S cos t, S sin t); ½ q × q' = ½ (S·R2·cos t + S²).
+  return 0.5 * (S_ * R2_ * (std::sin(t_to) - std::sin(t_from)) + S_ * S_ * (t_to - t_from));
+}
+
+Vec2 OuterProfile::lobe_point(int lobe, double t) const {
+  const Vec2 local{R2_ + S_ * std::cos(t), S_ * std::sin(t)};
+  return rotate(local, 2 * pi * lobe / Z_);
+}
+
+double OuterProfile::enclosed_area_m2() const {
+  return Z_ * (lobe_arc_integral(2 * pi - junction_t_, junction_t_) + root_integral_);
+}
+
+std::vector<Vec2> OuterProfile::polyline(int samples_per_arc) const {
+  std::vector<Vec2> points;
+  for (int lobe = 0; lobe < Z_; ++lobe) {
+    for (int i = 0; i < samples_per_arc; ++i) {  // arc from 2π − t_J down to t_J (counterclockwise about O)
+      const double t = (2 * pi - junction_t_) + (2 * junction_t_ - 2 * pi) * i / samples_per_arc;
+      points.push_back(lobe_point(lobe, t));
+    }
+    const double gamma = 2 * pi * lobe / Z_;
+    for (std::size_t i = 0; i + 1 < root_piece_.size(); ++i) points.push_back(rotate(root_piece_[i], gamma));
+  }
+  return points;
+}
+
+Result<OuterProfile> OuterProfile::build(const RotorGeometry& g, const InnerProfile& inner,
+                                         const Resolution& resolution) {
+  OuterProfile profile;
+  profile.kind_ = g.outer_kind;
+  profile.Z_ = g.tooth_count;
+  profile.R2_ = g.lobe_centre_radius_m;
+  profile.S_ = g.lobe_radius_m;
+  const double R2 = profile.R2_, S = profile.S_;
+  const double pitch = 2 * pi / g.tooth_count;
+  // Contacts sit where the line from the lobe centre to the pitch point meets the arc; the pitch point
+  // runs on the circle of radius Z·e about the outer centre, so |t − π| ≤ asin(Z·e/R2).
+  profile.contact_start_t_ = pi - std::asin(g.outer_pitch_radius_m() / R2);
+
+  if (g.outer_kind == OuterRotorKind::circular_arc) {
+    const double G = g.root_radius_m;
+    const double cos_t = std::clamp((G * G - R2 * R2 - S * S) / (2 * R2 * S), -1.0, 1.0);
+    profile.junction_t_ = std::acos(cos_t);
+    const Vec2 junction = profile.lobe_point(0, profile.junction_t_);
+    const double beta_j = std::atan2(junction.y, junction.x);
+    profile.root_integral_ = 0.5 * G * G * (pitch - 2 * beta_j);
+    profile.root_radius_ = G;
+    const int segments = std::max(8, resolution.profile_samples_per_tooth / 2);
+    for (int i = 0; i <= segments; ++i) {
+      profile.root_piece_.push_back(polar(G, beta_j + (pitch - 2 * beta_j) * i / segments));
+    }
+    if (profile.junction_t_ > profile.contact_start_t_ + 1e-12) {
+      return Result<OuterProfile>::failure(
+          "outer_profile",
+          strprintf("the root circle G = %g mm cuts the lobe arcs inside the contact range "
+                    "(junction at %.6g deg from the lobe tip, contacts reach %.6g deg)",
+                    G / units::mm, (pi - profile.junction_t_) / units::degree,
+                    (pi - profile.contact_start_t_) / units::degree));
+    }
+    return profile;
+  }
+
+  // Conjugate: the envelope of the inner profile in the outer frame (general algorithm), used for the
+  // root piece between the ends of the contact range; the lobe arcs over the contact range are exact.
+  profile.junction_t_ = profile.contact_start_t_;
+  const int bins = 8 * resolution.envelope_samples_per_tooth;
+  const PolarEnvelope envelope =
+      envelope_of_inner_profile(inner.polyline(resolution.envelope_samples_per_tooth), g.tooth_count,
+                                g.eccentricity_m, resolution.envelope_positions, bins, R2 - S);
+  const Vec2 start = profile.lobe_point(0, profile.junction_t_);
+  const double beta_start = std::atan2(start.y, start.x);
+  const double beta_end = pitch - beta_start;
+  const Vec2 end = polar(norm(start), beta_end);
+  profile.root_piece_.push_back(start);
+  double root_radius = norm(start);
+  for (std::size_t j = 0; j < envelope.radius.size(); ++j) {
+    const double beta = envelope.angle_of(j);
+    if (beta <= beta_start || beta >= beta_end) continue;
+    const double r = envelope.radius[j];
+    if (!(r > 0)) {
+      return Result<OuterProfile>::failure(
+          "outer_profile", strprintf("the conjugate envelope has a hole at %.6g deg; raise the envelope "
+                                     "resolution", beta / units::degree));
+    }
+    profile.root_piece_.push_back(polar(r, beta));
+    root_radius = std::max(root_radius, r);
+  }
+  profile.root_piece_.push_back(end);
+  double integral = 0;
+  for (std::size_t i = 0; i + 1 < profile.root_piece_.size(); ++i) {
+    integral += 0.5 * cross(profile.root_piece_[i], profile.root_piece_[i + 1]);
+  }
+  profile.root_integral_ = integral;
+  profile.root_radius_ = root_radius;
+  return profile;
+}
+
+}  // namespace gerotor

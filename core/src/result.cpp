@@ -1,0 +1,27 @@
+// Formatting of diagnostics for people.
+#include "gerotor/result.hpp"
+
+#include "gerotor/design.hpp"
+
+namespace gerotor {
+
+std::string format_diagnostics(const Diagnostics& diagnostics) {
+  std::string text;
+  for (const auto& diagnostic : diagnostics) {
+    text += diagnostic.rule;
+    text += ": ";
+    text += diagnostic.message;
+    text += '\n';
+  }
+  return text;
+}
+
+const char* to_string(OuterRotorKind kind) {
+  switch (kind) {
+    case OuterRotorKind::circular_arc: return "circular_arc";
+    case OuterRotorKind::conjugate: return "conjugate";
+  }
+  return "unknown";
+}
+
+}  // namespace gerotor

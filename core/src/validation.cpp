@@ -1,0 +1,208 @@
+// Validity rules of SPEC §3, each a named diagnostic with the values involved (lengths in mm).
+#include "gerotor/validation.hpp"
+
+#include "gerotor/text.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace gerotor {
+namespace {
+
+double in_mm(double metres) { return metres / units::mm; }
+
+void add(Diagnostics& out, const char* rule_name, std::string message) {
+  out.push_back(Diagnostic{rule_name, std::move(message)});
+}
+
+}  // namespace
+
+double minimum_convex_curvature_radius_m(const RotorGeometry& g) {
+  const double Z = g.tooth_count;
+  const double R2 = g.lobe_centre_radius_m;
+  const double r2 = g.outer_pitch_radius_m();
+  // ρ(c) = (a + b c)^{3/2} / (d + f c) with c = cos((Z−1)θ) ∈ [−1, 1].
+  const double a = R2 * R2 + r2 * r2;
+  const double b = 2 * R2 * r2;
+  const double d = R2 * R2 + Z * r2 * r2;
+  const double f = (Z + 1) * R2 * r2;
+  auto rho = [&](double c) {
+    const double denominator = d + f * c;
+    if (denominator <= 0) return std::numeric_limits<double>::infinity();  // concave: no cusp there
+    return std::pow(a + b * c, 1.5) / denominator;
+  };
+  double least = std::min(rho(-1.0), rho(1.0));
+  // Interior stationary point: dρ/dc = 0 ⇔ 1.5·b·(d + f c) = f·(a + b c).
+  if (b * f != 0) {
+    const double c_star = (f * a - 1.5 * b * d) / (0.5 * b * f);
+    if (c_star > -1 && c_star < 1) least = std::min(least, rho(c_star));
+  }
+  return least;
+}
+
+Diagnostics validate_geometry(const RotorGeometry& g) {
+  Diagnostics out;
+  const double values[] = {g.lobe_centre_radius_m, g.eccentricity_m, g.lobe_radius_m, g.root_radius_m,
+                           g.width_m, g.bore_diameter_m, g.outer_diameter_m, g.profile_clearance_m,
+                           g.axial_clearance_m};
+  if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) {
+    add(out, rule::finite_numbers, "every geometric value must be a finite number (found NaN or infinity)");
+    return out;
+  }
+  if (g.tooth_count < 3 || g.tooth_count > max_tooth_count) {
+    add(out, rule::tooth_count,
+        strprintf("tooth count Z = %d must be between 3 and %d (the inner rotor has Z-1 teeth)",
+                    g.tooth_count, max_tooth_count));
+    return out;
+  }
+  struct NamedSize {
+    const char* name;
+    double value;
+  };
+  bool sizes_ok = true;
+  const NamedSize sizes[] = {{"lobe centre radius R2", g.lobe_centre_radius_m},
+                             {"eccentricity e", g.eccentricity_m},
+                             {"lobe radius S", g.lobe_radius_m},
+                             {"width H", g.width_m},
+                             {"bore diameter", g.bore_diameter_m},
+                             {"outer diameter", g.outer_diameter_m}};
+  for (const auto& size : sizes) {
+    if (!(size.value > 0)) {
+      add(out, rule::positive_size, strprintf("%s = %g mm must be positive", size.name, in_mm(size.value)));
+      sizes_ok = false;
+    }
+  }
+  if (g.outer_kind == OuterRotorKind::circular_arc && !(g.root_radius_m > 0)) {
+    add(out, rule::positive_size, strprintf("root radius G = %g mm must be positive", in_mm(g.root_radius_m)));
+    sizes_ok = false;
+  }
+  if (!sizes_ok) return out;
+
+  const int Z = g.tooth_count;
+  const double R2 = g.lobe_centre_radius_m;
+  const double e = g.eccentricity_m;
+  const double S = g.lobe_radius_m;
+  const double r2 = g.outer_pitch_radius_m();
+
+  const bool path_ok = R2 > Z * e;
+  if (!path_ok) {
+    add(out, rule::arc_centre_path_loop,
+        strprintf("the arc-centre path loops: need R2 > Z*e, but R2 = %g mm and Z*e = %d*%g = %g mm",
+                    in_mm(R2), Z, in_mm(e), in_mm(r2)));
+  } else {
+    const double rho_min = minimum_convex_curvature_radius_m(g);
+    if (!(S < rho_min)) {
+      add(out, rule::inner_undercut,
+          strprintf("the inner rotor would have a cusp (undercut): need S < rho_min, the least radius of "
+                      "curvature of the arc-centre path, but S = {} mm and rho_min = {:.6g} mm",
+                      in_mm(S), in_mm(rho_min)));
+    }
+  }
+  const double arc_limit = R2 * std::sin(std::numbers::pi / Z);
+  if (!(S < arc_limit)) {
+    add(out, rule::outer_arcs_overlap,
+        strprintf("adjacent outer lobe arcs overlap: need S < R2*sin(pi/Z) = %.6g mm, but S = %g mm",
+                    in_mm(arc_limit), in_mm(S)));
+  }
+  const double inner_root_radius = R2 - e - S;
+  const double deepest_inner_tip_radius = R2 + 2 * e - S;  // farthest reach of the inner tips from the outer centre
+  if (g.outer_kind == OuterRotorKind::circular_arc) {
+    const double g_low = deepest_inner_tip_radius;
+    const double g_high = R2 + S;
+    if (!(g.root_radius_m >= g_low && g.root_radius_m <= g_high)) {
+      add(out, rule::root_circle_range,
+          strprintf("root circle G = %g mm must satisfy R2+2e-S = %.6g mm <= G <= R2+S = %.6g mm "
+                      "(clear the inner tips and still cut the lobe arcs)",
+                      in_mm(g.root_radius_m), in_mm(g_low), in_mm(g_high)));
+    }
+  }
+  if (!(0.5 * g.bore_diameter_m < inner_root_radius)) {
+    add(out, rule::bore_inside_inner_root,
+        strprintf("shaft bore diameter %g mm must be smaller than the inner root diameter 2*(R2-e-S) = %.6g mm",
+                    in_mm(g.bore_diameter_m), in_mm(2 * inner_root_radius)));
+  }
+  const double outer_profile_radius =
+      g.outer_kind == OuterRotorKind::circular_arc ? g.root_radius_m : deepest_inner_tip_radius;
+  if (!(0.5 * g.outer_diameter_m > outer_profile_radius)) {
+    add(out, rule::outer_rotor_wall,
+        strprintf("outer diameter %g mm must exceed the outer rotor's root diameter %.6g mm",
+                    in_mm(g.outer_diameter_m), in_mm(2 * outer_profile_radius)));
+  }
+  const double clearance_limit = max_clearance_fraction_of_R2 * R2;
+  const NamedSize clearances[] = {{"profile clearance jp", g.profile_clearance_m},
+                                  {"axial clearance jc", g.axial_clearance_m}};
+  for (const auto& clearance : clearances) {
+    if (!(clearance.value >= 0 && clearance.value <= clearance_limit)) {
+      add(out, rule::clearance_range,
+          strprintf("%s = %g um must be between 0 and %.6g um (%g %% of R2)", clearance.name,
+                      clearance.value / units::um, clearance_limit / units::um,
+                      100 * max_clearance_fraction_of_R2));
+    }
+  }
+  return out;
+}
+
+Diagnostics validate_operating_point(const OperatingPoint& op) {
+  Diagnostics out;
+  const double values[] = {op.inlet_pressure_Pa, op.outlet_pressure_Pa, op.speed_rad_s, op.viscosity_Pa_s,
+                           op.density_kg_m3};
+  if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) {
+    add(out, rule::finite_numbers, "every operating value must be a finite number (found NaN or infinity)");
+    return out;
+  }
+  if (!(op.inlet_pressure_Pa > 0)) {
+    add(out, rule::operating_point,
+        strprintf("inlet pressure %g bar must be positive (absolute)", op.inlet_pressure_Pa / units::bar));
+  }
+  if (!(op.outlet_pressure_Pa >= op.inlet_pressure_Pa)) {
+    add(out, rule::operating_point,
+        strprintf("outlet pressure %g bar must not be below inlet pressure %g bar (a pump raises pressure)",
+                    op.outlet_pressure_Pa / units::bar, op.inlet_pressure_Pa / units::bar));
+  }
+  if (!(op.speed_rad_s > 0)) {
+    add(out, rule::operating_point, strprintf("speed %g rpm must be positive", op.speed_rad_s / units::rpm));
+  }
+  if (!(op.viscosity_Pa_s > 0)) {
+    add(out, rule::operating_point,
+        strprintf("viscosity %g mPa*s must be positive", op.viscosity_Pa_s / units::mPa_s));
+  }
+  if (!(op.density_kg_m3 > 0)) {
+    add(out, rule::operating_point, strprintf("density %g kg/m3 must be positive", op.density_kg_m3));
+  }
+  return out;
+}
+
+Diagnostics validate_resolution(const Resolution& r) {
+  Diagnostics out;
+  const double step_deg = r.angular_step_rad / units::degree;
+  const double steps = 360.0 / step_deg;
+  if (!std::isfinite(step_deg) || !(step_deg >= 0.01 && step_deg <= 10.0) ||
+      std::abs(steps - std::round(steps)) > 1e-9 * steps) {
+    add(out, rule::resolution,
+        strprintf("angular step %g deg must be between 0.01 and 10 deg and divide 360 deg exactly", step_deg));
+  }
+  if (r.profile_samples_per_tooth < 8 || r.profile_samples_per_tooth > 4096) {
+    add(out, rule::resolution,
+        strprintf("profile samples per tooth %d must be between 8 and 4096", r.profile_samples_per_tooth));
+  }
+  if (r.envelope_positions < 16 || r.envelope_positions > 20000) {
+    add(out, rule::resolution,
+        strprintf("envelope positions %d must be between 16 and 20000", r.envelope_positions));
+  }
+  if (r.envelope_samples_per_tooth < 16 || r.envelope_samples_per_tooth > 20000) {
+    add(out, rule::resolution,
+        strprintf("envelope samples per tooth %d must be between 16 and 20000", r.envelope_samples_per_tooth));
+  }
+  return out;
+}
+
+Diagnostics validate(const Design& design) {
+  Diagnostics out = validate_geometry(design.geometry);
+  for (auto& d : validate_operating_point(design.operating)) out.push_back(std::move(d));
+  for (auto& d : validate_resolution(design.resolution)) out.push_back(std::move(d));
+  return out;
+}
+
+}  // namespace gerotor

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs every Debian package Gerotor Studio needs (the whole stack of shared/STACK.md, so later
+# work adds no setup step), then configures and builds the project. Idempotent and non-interactive;
+# run as root (or with sudo available) on Debian 12.
+set -euo pipefail
+
+packages=(
+  cmake ninja-build g++ pkgconf git
+  libgtest-dev libgmock-dev libbenchmark-dev
+  nlohmann-json3-dev libcli11-dev libeigen3-dev libpolyclipping-dev
+  qt6-base-dev libqt6opengl6-dev qt6-charts-dev
+  libocct-data-exchange-dev libtbb-dev libfontconfig-dev
+  xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick
+)
+
+missing=()
+for package in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" || missing+=("$package")
+done
+
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} Debian package(s): ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all Debian packages present"
+fi
+
+project_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$project_dir"
+cmake --preset release
+cmake --build --preset release
