@@ -1,8 +1,11 @@
 # gerotor_core: plain C++20 — parameters, validation, profiles, kinematics, chambers, analysis, files.
 add_library(gerotor_core
   src/analysis.cpp
+  src/design_io.cpp
   src/profile.cpp
+  src/profile_svg.cpp
   src/result.cpp
+  src/results_io.cpp
   src/rotor_pair.cpp
   src/text.cpp
   src/validation.cpp
@@ -10,3 +13,4 @@ add_library(gerotor_core
 target_include_directories(gerotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_compile_options(gerotor_core PRIVATE ${GEROTOR_WARNINGS})
 target_compile_features(gerotor_core PUBLIC cxx_std_20)
+target_link_libraries(gerotor_core PRIVATE nlohmann_json::nlohmann_json)

@@ -31,9 +31,11 @@ double integrate(const std::function<double(double)>& f, double a, double b, int
   return 0.5 * h * sum;
 }
 
+/// Angle in [0, 2π); values within 1e-9 rad below 2π become 0 so that 0° never prints as 360°.
 double wrap_two_pi(double angle) {
   double wrapped = std::fmod(angle, 2 * pi);
   if (wrapped < 0) wrapped += 2 * pi;
+  if (wrapped > 2 * pi - 1e-9) wrapped = 0;
   return wrapped;
 }
 

@@ -265,9 +265,13 @@ Result<OuterProfile> OuterProfile::build(const RotorGeometry& g, const InnerProf
     const double beta_j = std::atan2(junction.y, junction.x);
     profile.root_integral_ = 0.5 * G * G * (pitch - 2 * beta_j);
     profile.root_radius_ = G;
-    const int segments = std::max(8, resolution.profile_samples_per_tooth / 2);
+    // Same angular density as the lobe arcs of the drawings (samples_per_tooth/4 per radian of
+    // lobe arc), scaled by G/S so that the chord sagitta is alike on both.
+    const double root_span = pitch - 2 * beta_j;
+    const int segments = std::max(
+        8, static_cast<int>(std::ceil(root_span * G / S * resolution.profile_samples_per_tooth / 4.0)));
     for (int i = 0; i <= segments; ++i) {
-      profile.root_piece_.push_back(polar(G, beta_j + (pitch - 2 * beta_j) * i / segments));
+      profile.root_piece_.push_back(polar(G, beta_j + root_span * i / segments));
     }
     if (profile.junction_t_ > profile.contact_start_t_ + 1e-12) {
       return Result<OuterProfile>::failure(

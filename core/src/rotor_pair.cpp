@@ -91,12 +91,10 @@ void RotorPair::chamber_areas(double shaft_angle_rad, std::vector<double>& areas
 }
 
 double RotorPair::chamber_area(int chamber, double shaft_angle_rad) const {
-  const int Z = tooth_count();
   const int next = chamber + 1;
   const Vec2 c = rotate(outer_centre(), -shaft_angle_rad);
   const auto a = inner_.point_and_primitive(contact_parameter_rad(chamber, shaft_angle_rad));
   const auto b = inner_.point_and_primitive(contact_parameter_rad(next, shaft_angle_rad));
-  (void)Z;
   return chamber_area_from(contact_lobe_angle(chamber, shaft_angle_rad), contact_lobe_angle(next, shaft_angle_rad),
                            c, a, b);
 }

@@ -96,7 +96,7 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
     if (!(S < rho_min)) {
       add(out, rule::inner_undercut,
           strprintf("the inner rotor would have a cusp (undercut): need S < rho_min, the least radius of "
-                      "curvature of the arc-centre path, but S = {} mm and rho_min = {:.6g} mm",
+                      "curvature of the arc-centre path, but S = %g mm and rho_min = %.6g mm",
                       in_mm(S), in_mm(rho_min)));
     }
   }

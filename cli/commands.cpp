@@ -1,0 +1,177 @@
+// Subcommands of `gerotor`. Thin: load a design, call the core, write what it returns.
+#include "commands.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+#include "gerotor/analysis.hpp"
+#include "gerotor/design_io.hpp"
+#include "gerotor/profile_svg.hpp"
+#include "gerotor/results_io.hpp"
+#include "gerotor/rotor_pair.hpp"
+
+namespace gerotor::cli {
+namespace {
+
+/// A loaded design with the label used in messages.
+struct LoadedDesign {
+  Design design;
+  std::string label;
+};
+
+/// Loads `path` (or the embedded default when empty). Reports problems to err and returns nullopt,
+/// setting exit_code.
+std::optional<LoadedDesign> load(const std::string& path, std::ostream& err, int& exit_code) {
+  LoadedDesign loaded;
+  loaded.label = path.empty() ? default_design_name() : path;
+  Result<Design> parsed = path.empty() ? parse_design_json(default_design_json()) : read_design_file(path);
+  if (!parsed) {
+    for (const Diagnostic& d : parsed.diagnostics()) err << "error: " << loaded.label << ": " << d.rule << ": " << d.message << '\n';
+    exit_code = exit_invalid;
+    return std::nullopt;
+  }
+  loaded.design = std::move(parsed).value();
+  return loaded;
+}
+
+std::optional<RotorPair> build(const LoadedDesign& loaded, std::ostream& err, int& exit_code) {
+  Result<RotorPair> rotors = RotorPair::build(loaded.design);
+  if (!rotors) {
+    for (const Diagnostic& d : rotors.diagnostics()) {
+      err << "invalid design: " << loaded.label << ": " << d.rule << ": " << d.message << '\n';
+    }
+    exit_code = exit_invalid;
+    return std::nullopt;
+  }
+  return std::move(rotors).value();
+}
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  out << text;
+  if (!out.flush()) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+std::filesystem::path summary_path_for(const std::filesystem::path& table_path) {
+  std::filesystem::path summary = table_path;
+  summary.replace_filename(table_path.stem().string() + "-summary" + table_path.extension().string());
+  return summary;
+}
+
+}  // namespace
+
+int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+  CLI::App app{"Gerotor Studio: design and fast analysis of trochoidal gerotor pumps.\n"
+               "Without a design file, commands use the embedded example (examples/aerospace-fuel-pump.json).\n"
+               "Exit codes: 0 ok, 1 I/O or internal error, 2 invalid design, file or arguments.",
+               "gerotor"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "gerotor 0.1.0");
+
+  std::string design_path;
+  bool json_output = false;
+  std::string csv_path;
+  auto* analyze = app.add_subcommand("analyze", "Analyse a design: validity, geometry, chamber volumes over a "
+                                                "revolution, displacement, theoretical flow and ripple.");
+  analyze->add_option("design", design_path, "design file (JSON); default: the embedded example");
+  analyze->add_flag("--json", json_output, "print the results as JSON (summary and per-angle table) instead of the report");
+  analyze->add_option("--csv", csv_path,
+                      "write the per-angle chamber volume table to FILE and the summary to FILE-summary.csv");
+
+  std::string check_path;
+  auto* check = app.add_subcommand("check", "Validate a design file only: one line per violated rule.");
+  check->add_option("design", check_path, "design file (JSON); default: the embedded example");
+
+  std::string profile_path;
+  std::string svg_path;
+  double angle_deg = 0;
+  auto* profile = app.add_subcommand("profile", "Draw both rotors, the chambers coloured by volume and the "
+                                                "contact points at one shaft angle, as SVG.");
+  profile->add_option("design", profile_path, "design file (JSON); default: the embedded example");
+  profile->add_option("--svg", svg_path, "output SVG file")->required();
+  profile->add_option("--angle", angle_deg, "shaft angle in degrees (default 0)");
+
+  std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
+  if (!reversed.empty()) reversed.pop_back();  // argv[0]
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    out << app.help();
+    return exit_ok;
+  } catch (const CLI::CallForAllHelp&) {
+    out << app.help("", CLI::AppFormatMode::All);
+    return exit_ok;
+  } catch (const CLI::CallForVersion&) {
+    out << "gerotor 0.1.0\n";
+    return exit_ok;
+  } catch (const CLI::ParseError& error) {
+    // A subcommand's --help arrives here as CallForHelp too; everything else is a usage error.
+    if (error.get_exit_code() == 0) {
+      out << (app.get_subcommands().empty() ? app.help() : app.get_subcommands().front()->help());
+      return exit_ok;
+    }
+    err << "error: " << error.what() << "\nRun 'gerotor --help' for usage.\n";
+    return exit_invalid;
+  }
+
+  int exit_code = exit_ok;
+  try {
+    if (analyze->parsed()) {
+      auto loaded = load(design_path, err, exit_code);
+      if (!loaded) return exit_code;
+      auto rotors = build(*loaded, err, exit_code);
+      if (!rotors) return exit_code;
+      const GeometricAnalysis analysis = analyze_geometry(*rotors, loaded->design.operating);
+      if (!csv_path.empty()) {
+        write_text_file(csv_path, revolution_to_csv(analysis));
+        write_text_file(summary_path_for(csv_path), summary_to_csv(loaded->design, analysis));
+      }
+      out << (json_output ? analysis_to_json(loaded->design, analysis) : analysis_report_text(loaded->design, analysis));
+      if (!csv_path.empty() && !json_output) {
+        out << "\nWrote " << csv_path << " and " << summary_path_for(csv_path).string() << "\n";
+      }
+      return exit_ok;
+    }
+    if (check->parsed()) {
+      auto loaded = load(check_path, err, exit_code);
+      if (!loaded) return exit_code;
+      auto rotors = build(*loaded, err, exit_code);
+      if (!rotors) return exit_code;
+      out << "valid: " << loaded->label << " (" << (loaded->design.name.empty() ? "unnamed" : loaded->design.name)
+          << ", Z = " << loaded->design.geometry.tooth_count << ", " << to_string(loaded->design.geometry.outer_kind)
+          << " outer rotor)\n";
+      return exit_ok;
+    }
+    if (profile->parsed()) {
+      if (!std::isfinite(angle_deg)) {
+        err << "error: --angle must be a finite number of degrees\n";
+        return exit_invalid;
+      }
+      auto loaded = load(profile_path, err, exit_code);
+      if (!loaded) return exit_code;
+      auto rotors = build(*loaded, err, exit_code);
+      if (!rotors) return exit_code;
+      const GeometricAnalysis analysis = analyze_geometry(*rotors, loaded->design.operating);
+      ProfileSvgOptions options;
+      options.shaft_angle_rad = angle_deg * units::degree;
+      options.volume_scale_min_m3 = analysis.summary.minimum.volume_m3;
+      options.volume_scale_max_m3 = analysis.summary.maximum.volume_m3;
+      write_text_file(svg_path, render_profile_svg(loaded->design, *rotors, options));
+      out << "Wrote " << svg_path << " (shaft angle " << angle_deg << " deg)\n";
+      return exit_ok;
+    }
+  } catch (const std::exception& error) {
+    err << "error: " << error.what() << '\n';
+    return exit_io_error;
+  }
+  return exit_ok;
+}
+
+}  // namespace gerotor::cli

@@ -1,0 +1,22 @@
+// The `gerotor` command line: subcommands analyze, check and profile over gerotor_core.
+// Exit codes: 0 success; 1 I/O or internal error; 2 invalid design, design file or arguments.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace gerotor::cli {
+
+inline constexpr int exit_ok = 0;
+inline constexpr int exit_io_error = 1;
+inline constexpr int exit_invalid = 2;
+
+/// The embedded example design (JSON text) and a label for it.
+const char* default_design_json();
+const char* default_design_name();
+
+/// Runs the command line with the given arguments (argv[0] included), writing to out and err.
+int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err);
+
+}  // namespace gerotor::cli

@@ -1,0 +1,298 @@
+// JSON reading and writing of design files with exact round trip.
+#include "gerotor/design_io.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "gerotor/text.hpp"
+
+namespace gerotor {
+namespace {
+
+using nlohmann::json;
+
+class Reader {
+ public:
+  explicit Reader(Diagnostics& out) : out_(out) {}
+
+  /// Reports keys of `object` not in `allowed`.
+  void check_keys(const json& object, const std::string& path, std::initializer_list<const char*> allowed) {
+    for (const auto& [key, value] : object.items()) {
+      bool known = false;
+      for (const char* name : allowed) known = known || key == name;
+      if (!known) {
+        out_.push_back({rule::unknown_key, strprintf("unknown key '%s%s' (misspelt? allowed here: %s)", path.c_str(),
+                                                      key.c_str(), join(allowed).c_str())});
+      }
+    }
+  }
+
+  const json* member(const json& object, const std::string& path, const char* key, bool required) {
+    const auto it = object.find(key);
+    if (it == object.end()) {
+      if (required) out_.push_back({rule::missing_key, strprintf("missing key '%s%s'", path.c_str(), key)});
+      return nullptr;
+    }
+    return &*it;
+  }
+
+  /// Reads a number in file units into an SI double (unchanged if absent and optional).
+  void number(const json& object, const std::string& path, const char* key, double factor, double& target,
+              bool required = true) {
+    const json* value = member(object, path, key, required);
+    if (value == nullptr) return;
+    if (!value->is_number()) {
+      out_.push_back({rule::wrong_type, strprintf("'%s%s' must be a number, found %s", path.c_str(), key,
+                                                   value->type_name())});
+      return;
+    }
+    target = value->get<double>() * factor;
+  }
+
+  void integer(const json& object, const std::string& path, const char* key, int& target, bool required = true) {
+    const json* value = member(object, path, key, required);
+    if (value == nullptr) return;
+    const double number = value->is_number() ? value->get<double>() : std::numeric_limits<double>::quiet_NaN();
+    if (!value->is_number() || number != std::floor(number) || std::abs(number) > 1e9) {
+      out_.push_back({rule::wrong_type, strprintf("'%s%s' must be an integer, found %s", path.c_str(), key,
+                                                   value->dump().c_str())});
+      return;
+    }
+    target = static_cast<int>(number);
+  }
+
+  void text(const json& object, const std::string& path, const char* key, std::string& target, bool required) {
+    const json* value = member(object, path, key, required);
+    if (value == nullptr) return;
+    if (!value->is_string()) {
+      out_.push_back({rule::wrong_type, strprintf("'%s%s' must be a string, found %s", path.c_str(), key,
+                                                   value->type_name())});
+      return;
+    }
+    target = value->get<std::string>();
+  }
+
+  const json* object(const json& parent, const std::string& path, const char* key, bool required) {
+    const json* value = member(parent, path, key, required);
+    if (value != nullptr && !value->is_object()) {
+      out_.push_back({rule::wrong_type, strprintf("'%s%s' must be an object, found %s", path.c_str(), key,
+                                                   value->type_name())});
+      return nullptr;
+    }
+    return value;
+  }
+
+ private:
+  static std::string join(std::initializer_list<const char*> names) {
+    std::string text;
+    for (const char* name : names) text += (text.empty() ? "" : ", ") + std::string(name);
+    return text;
+  }
+  Diagnostics& out_;
+};
+
+std::string shortest_text(double value) {
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
+}  // namespace
+
+double to_file_units(double value_in_si, double factor) {
+  const double guess = value_in_si / factor;
+  if (!std::isfinite(guess) || value_in_si == 0) return guess;  // ±0 stays itself
+  double best = guess;
+  std::size_t best_length = std::numeric_limits<std::size_t>::max();
+  bool found = false;
+  double candidate = guess;
+  for (int i = 0; i < 4; ++i) candidate = std::nextafter(candidate, -std::numeric_limits<double>::infinity());
+  for (int i = 0; i < 9; ++i) {
+    if (candidate * factor == value_in_si) {
+      const std::size_t length = shortest_text(candidate).size();
+      if (!found || length < best_length || (length == best_length && candidate == guess)) {
+        best = candidate;
+        best_length = length;
+        found = true;
+      }
+    }
+    candidate = std::nextafter(candidate, std::numeric_limits<double>::infinity());
+  }
+  return best;
+}
+
+Result<Design> parse_design_json(std::string_view text) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& error) {
+    return Result<Design>::failure(rule::file_syntax, strprintf("not valid JSON: %s", error.what()));
+  }
+  Diagnostics problems;
+  if (!root.is_object()) {
+    return Result<Design>::failure(rule::file_format, "a design file must be a JSON object");
+  }
+  Reader reader(problems);
+  std::string format;
+  reader.text(root, "", "format", format, true);
+  int version = 0;
+  reader.integer(root, "", "version", version);
+  if (!problems.empty()) return problems;
+  if (format != design_file_format) {
+    return Result<Design>::failure(rule::file_format, strprintf("'format' is \"%s\", expected \"%s\"",
+                                                                format.c_str(), design_file_format));
+  }
+  if (version > design_file_version || version < 1) {
+    return Result<Design>::failure(
+        rule::file_version, strprintf("file version %d is not supported (this build reads versions 1 to %d)%s",
+                                      version, design_file_version,
+                                      version > design_file_version ? "; it was written by a newer Gerotor Studio" : ""));
+  }
+  reader.check_keys(root, "", {"format", "version", "name", "description", "geometry", "operating_point", "resolution"});
+
+  Design design;
+  reader.text(root, "", "name", design.name, false);
+  reader.text(root, "", "description", design.description, false);
+
+  if (const json* g = reader.object(root, "", "geometry", true)) {
+    const std::string path = "geometry.";
+    reader.check_keys(*g, path, {"tooth_count", "lobe_centre_radius_mm", "eccentricity_mm", "lobe_radius_mm",
+                                 "outer_rotor", "root_radius_mm", "width_mm", "bore_diameter_mm",
+                                 "outer_diameter_mm", "profile_clearance_um", "axial_clearance_um"});
+    RotorGeometry& geometry = design.geometry;
+    reader.integer(*g, path, "tooth_count", geometry.tooth_count);
+    reader.number(*g, path, "lobe_centre_radius_mm", units::mm, geometry.lobe_centre_radius_m);
+    reader.number(*g, path, "eccentricity_mm", units::mm, geometry.eccentricity_m);
+    reader.number(*g, path, "lobe_radius_mm", units::mm, geometry.lobe_radius_m);
+    std::string kind = "circular_arc";
+    reader.text(*g, path, "outer_rotor", kind, true);
+    if (kind == "circular_arc") {
+      geometry.outer_kind = OuterRotorKind::circular_arc;
+    } else if (kind == "conjugate") {
+      geometry.outer_kind = OuterRotorKind::conjugate;
+    } else {
+      problems.push_back({rule::wrong_type, strprintf("'geometry.outer_rotor' is \"%s\"; it must be "
+                                                      "\"circular_arc\" or \"conjugate\"", kind.c_str())});
+    }
+    reader.number(*g, path, "root_radius_mm", units::mm, geometry.root_radius_m,
+                  geometry.outer_kind == OuterRotorKind::circular_arc);
+    reader.number(*g, path, "width_mm", units::mm, geometry.width_m);
+    reader.number(*g, path, "bore_diameter_mm", units::mm, geometry.bore_diameter_m);
+    reader.number(*g, path, "outer_diameter_mm", units::mm, geometry.outer_diameter_m);
+    reader.number(*g, path, "profile_clearance_um", units::um, geometry.profile_clearance_m);
+    reader.number(*g, path, "axial_clearance_um", units::um, geometry.axial_clearance_m);
+  }
+  if (const json* op = reader.object(root, "", "operating_point", true)) {
+    const std::string path = "operating_point.";
+    reader.check_keys(*op, path, {"inlet_pressure_bar", "outlet_pressure_bar", "speed_rpm", "viscosity_mPa_s",
+                                  "density_kg_m3"});
+    OperatingPoint& o = design.operating;
+    reader.number(*op, path, "inlet_pressure_bar", units::bar, o.inlet_pressure_Pa);
+    reader.number(*op, path, "outlet_pressure_bar", units::bar, o.outlet_pressure_Pa);
+    reader.number(*op, path, "speed_rpm", units::rpm, o.speed_rad_s);
+    reader.number(*op, path, "viscosity_mPa_s", units::mPa_s, o.viscosity_Pa_s);
+    reader.number(*op, path, "density_kg_m3", 1.0, o.density_kg_m3);
+  }
+  if (const json* r = reader.object(root, "", "resolution", false)) {
+    const std::string path = "resolution.";
+    reader.check_keys(*r, path, {"angular_step_deg", "profile_samples_per_tooth", "envelope_positions",
+                                 "envelope_samples_per_tooth"});
+    Resolution& res = design.resolution;
+    reader.number(*r, path, "angular_step_deg", units::degree, res.angular_step_rad, false);
+    reader.integer(*r, path, "profile_samples_per_tooth", res.profile_samples_per_tooth, false);
+    reader.integer(*r, path, "envelope_positions", res.envelope_positions, false);
+    reader.integer(*r, path, "envelope_samples_per_tooth", res.envelope_samples_per_tooth, false);
+  }
+  if (!problems.empty()) return problems;
+  return design;
+}
+
+std::string design_to_json(const Design& design) {
+  const RotorGeometry& g = design.geometry;
+  const OperatingPoint& o = design.operating;
+  const Resolution& r = design.resolution;
+  json geometry = json::object();
+  geometry["tooth_count"] = g.tooth_count;
+  geometry["lobe_centre_radius_mm"] = to_file_units(g.lobe_centre_radius_m, units::mm);
+  geometry["eccentricity_mm"] = to_file_units(g.eccentricity_m, units::mm);
+  geometry["lobe_radius_mm"] = to_file_units(g.lobe_radius_m, units::mm);
+  geometry["outer_rotor"] = to_string(g.outer_kind);
+  if (g.outer_kind == OuterRotorKind::circular_arc || g.root_radius_m != 0) {
+    geometry["root_radius_mm"] = to_file_units(g.root_radius_m, units::mm);
+  }
+  geometry["width_mm"] = to_file_units(g.width_m, units::mm);
+  geometry["bore_diameter_mm"] = to_file_units(g.bore_diameter_m, units::mm);
+  geometry["outer_diameter_mm"] = to_file_units(g.outer_diameter_m, units::mm);
+  geometry["profile_clearance_um"] = to_file_units(g.profile_clearance_m, units::um);
+  geometry["axial_clearance_um"] = to_file_units(g.axial_clearance_m, units::um);
+
+  json operating = json::object();
+  operating["inlet_pressure_bar"] = to_file_units(o.inlet_pressure_Pa, units::bar);
+  operating["outlet_pressure_bar"] = to_file_units(o.outlet_pressure_Pa, units::bar);
+  operating["speed_rpm"] = to_file_units(o.speed_rad_s, units::rpm);
+  operating["viscosity_mPa_s"] = to_file_units(o.viscosity_Pa_s, units::mPa_s);
+  operating["density_kg_m3"] = o.density_kg_m3;
+
+  json resolution = json::object();
+  resolution["angular_step_deg"] = to_file_units(r.angular_step_rad, units::degree);
+  resolution["profile_samples_per_tooth"] = r.profile_samples_per_tooth;
+  resolution["envelope_positions"] = r.envelope_positions;
+  resolution["envelope_samples_per_tooth"] = r.envelope_samples_per_tooth;
+
+  // nlohmann's default object is sorted by key; build an ordered one for a readable file.
+  nlohmann::ordered_json root;
+  root["format"] = design_file_format;
+  root["version"] = design_file_version;
+  root["name"] = design.name;
+  if (!design.description.empty()) root["description"] = design.description;
+  auto ordered = [](const json& object, std::initializer_list<const char*> order) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    for (const char* key : order) {
+      if (object.contains(key)) out[key] = object.at(key);
+    }
+    return out;
+  };
+  root["geometry"] = ordered(geometry, {"tooth_count", "lobe_centre_radius_mm", "eccentricity_mm", "lobe_radius_mm",
+                                        "outer_rotor", "root_radius_mm", "width_mm", "bore_diameter_mm",
+                                        "outer_diameter_mm", "profile_clearance_um", "axial_clearance_um"});
+  root["operating_point"] = ordered(operating, {"inlet_pressure_bar", "outlet_pressure_bar", "speed_rpm",
+                                                "viscosity_mPa_s", "density_kg_m3"});
+  root["resolution"] = ordered(resolution, {"angular_step_deg", "profile_samples_per_tooth", "envelope_positions",
+                                            "envelope_samples_per_tooth"});
+  return root.dump(2) + "\n";
+}
+
+Result<Design> read_design_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open design file '" + path.string() + "'");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw std::runtime_error("cannot read design file '" + path.string() + "'");
+  return parse_design_json(buffer.str());
+}
+
+void write_design_file(const std::filesystem::path& path, const Design& design) {
+  const std::string text = design_to_json(design);
+  std::filesystem::path temporary = path;
+  temporary += ".saving";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write '" + temporary.string() + "'");
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write '" + temporary.string() + "'");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::filesystem::remove(temporary);
+    throw std::runtime_error("cannot replace '" + path.string() + "': " + error.message());
+  }
+}
+
+}  // namespace gerotor

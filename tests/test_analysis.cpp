@@ -1,0 +1,157 @@
+// Revolution analysis: the ideal-porting flow averages D·n, its extremes agree with dense sampling,
+// the sampled-extreme estimate converges at second order, and the golden summaries stay put.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "gerotor/analysis.hpp"
+#include "gerotor/results_io.hpp"
+#include "test_designs.hpp"
+
+namespace gerotor {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+TEST(Flow, MeanIdealFlowEqualsDisplacementTimesSpeed) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto analysis = analyze_geometry(d).value();
+    double mean = 0;
+    for (double q : analysis.revolution.ideal_flow_m3_s) mean += q;
+    mean /= static_cast<double>(analysis.revolution.ideal_flow_m3_s.size());
+    // Trapezoidal mean of a periodic function with kinks at the port switches: O(Δφ²) error.
+    EXPECT_NEAR(mean / analysis.summary.mean_theoretical_flow_m3_s, 1.0, 2e-4) << testing::label(d);
+  }
+}
+
+TEST(Flow, MeanOverOnePeriodConvergesToDisplacementTimesSpeed) {
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const double expected = analyze_geometry(rotors, d.operating).summary.mean_theoretical_flow_m3_s;
+  const double period = 2 * pi / (d.geometry.tooth_count - 1);
+  double previous_error = 0;
+  for (int n : {64, 256, 1024, 4096}) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i) sum += ideal_theoretical_flow_m3_s(rotors, d.operating.speed_rad_s, period * (i + 0.5) / n);
+    const double error = std::abs(sum / n / expected - 1);
+    if (previous_error > 1e-12) {
+      EXPECT_LT(error, previous_error / 8) << n;  // second order: 16× per 4×
+    }
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 1e-6);
+}
+
+TEST(Flow, RippleExtremesAgreeWithDenseSampling) {
+  for (const auto& name : testing::example_file_names()) {
+    const Design d = testing::example_design(name);
+    const auto rotors = RotorPair::build(d).value();
+    const auto summary = analyze_geometry(rotors, d.operating).summary;
+    double q_max = 0, q_min = 1e300;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+      const double q = ideal_theoretical_flow_m3_s(rotors, d.operating.speed_rad_s, summary.flow_period_rad * i / n);
+      q_max = std::max(q_max, q);
+      q_min = std::min(q_min, q);
+    }
+    EXPECT_NEAR(summary.ideal_flow_max_m3_s / q_max, 1.0, 1e-7) << name;
+    EXPECT_NEAR(summary.ideal_flow_min_m3_s / q_min, 1.0, 1e-5) << name;
+    EXPECT_GE(summary.ideal_flow_max_m3_s, q_max * (1 - 1e-12));
+    EXPECT_LE(summary.ideal_flow_min_m3_s, q_min * (1 + 1e-12));
+    EXPECT_NEAR(summary.flow_irregularity, (summary.ideal_flow_max_m3_s - summary.ideal_flow_min_m3_s) / summary.mean_theoretical_flow_m3_s, 1e-15);
+  }
+}
+
+TEST(Flow, FlowPatternRepeatsEveryInnerToothPitch) {
+  const Design d = testing::example_design("automotive-lube-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const double period = 2 * pi / (d.geometry.tooth_count - 1);
+  for (double phi : {0.1, 0.5, 1.3}) {
+    EXPECT_NEAR(ideal_theoretical_flow_m3_s(rotors, d.operating.speed_rad_s, phi),
+                ideal_theoretical_flow_m3_s(rotors, d.operating.speed_rad_s, phi + period), 1e-15);
+  }
+}
+
+TEST(Convergence, SampledExtremesConvergeAtSecondOrderWhileRefinedOnesAreExact) {
+  // A largest volume read off samples at step Δφ misses the true one by O(Δφ²): sample chamber 0 on a
+  // grid whose nearest point lies 0.3·Δφ from the refined maximum (the table's own grid hits the
+  // extremes by symmetry: they fall on multiples of 22.5° for Z = 9). The analysis refines the
+  // extremes by root finding on the rate formula and is exact at every step.
+  Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto maximum = analyze_geometry(rotors, d.operating).summary.maximum;
+  const double refined = maximum.volume_m3 / d.geometry.width_m;
+  std::vector<double> errors;
+  for (double step_deg : {8.0, 4.0, 2.0, 1.0, 0.5}) {
+    const double step = step_deg * units::degree;
+    double sampled = 0;
+    for (int i = -3; i <= 3; ++i) {
+      sampled = std::max(sampled, rotors.chamber_area(maximum.chamber, maximum.shaft_angle_rad + (i + 0.3) * step));
+    }
+    errors.push_back((refined - sampled) / refined);
+    EXPECT_GE(errors.back(), -1e-14) << "a sample above the refined maximum";
+  }
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    const double order = std::log2(errors[i - 1] / errors[i]);
+    EXPECT_NEAR(order, 2.0, 0.1) << "refinement " << i << ": " << errors[i - 1] << " -> " << errors[i];
+  }
+  for (double step_deg : {8.0, 2.0, 0.5}) {
+    d.resolution.angular_step_rad = step_deg * units::degree;
+    EXPECT_NEAR(analyze_geometry(d).value().summary.displacement_m3_per_rev / closed_form_displacement_m3(d.geometry), 1.0, 1e-10);
+  }
+}
+
+TEST(Convergence, ConjugateDeadVolumeConvergesWithEnvelopeResolution) {
+  Design d = testing::example_design("conjugate-coolant-pump.json");
+  std::vector<double> dead;
+  for (int level = 0; level < 3; ++level) {
+    d.resolution.envelope_positions = 90 << (2 * level);
+    d.resolution.envelope_samples_per_tooth = 64 << (2 * level);
+    dead.push_back(analyze_geometry(d).value().summary.minimum.volume_m3);
+  }
+  const double change_coarse = std::abs(dead[1] - dead[0]);
+  const double change_fine = std::abs(dead[2] - dead[1]);
+  EXPECT_LT(change_fine, change_coarse / 4) << dead[0] << " " << dead[1] << " " << dead[2];
+  // At the default resolution the dead volume is within 2e-5 of the chamber's volume swing of the
+  // finest value (about 1 % of the conjugate's tiny dead volume; the displacement stays exact).
+  d.resolution = Resolution{};
+  const auto analysis = analyze_geometry(d).value();
+  const double swing = analysis.summary.maximum.volume_m3 - analysis.summary.minimum.volume_m3;
+  EXPECT_NEAR(analysis.summary.minimum.volume_m3, dead[2], 2e-5 * swing) << dead[0] << " " << dead[1] << " " << dead[2];
+}
+
+TEST(RevolutionTable, HasOneRowPerStepAndZColumns) {
+  Design d = testing::example_design("automotive-lube-pump.json");
+  d.resolution.angular_step_rad = 2.5 * units::degree;
+  const auto analysis = analyze_geometry(d).value();
+  EXPECT_EQ(analysis.revolution.angle_count(), 144U);
+  EXPECT_EQ(analysis.revolution.chamber_volume_m3.size(), 144U * 7U);
+  EXPECT_DOUBLE_EQ(analysis.revolution.shaft_angle_rad[1], 2.5 * units::degree);
+}
+
+TEST(Golden, ExampleSummariesMatchTheStoredResults) {
+  // tests/golden/<example>.summary.json holds the summary written when the models were checked; any
+  // change in a figure beyond 1e-9 relative is a change in behaviour and must be explained.
+  for (const auto& name : testing::example_file_names()) {
+    const Design d = testing::example_design(name);
+    const auto analysis = analyze_geometry(d).value();
+    const auto current = nlohmann::json::parse(analysis_to_json(d, analysis))["summary"];
+    std::ifstream in(std::string(GEROTOR_GOLDEN_DIR) + "/" + name.substr(0, name.size() - 5) + ".summary.json");
+    ASSERT_TRUE(in.good()) << "missing golden file for " << name;
+    const auto golden = nlohmann::json::parse(in);
+    ASSERT_EQ(golden.size(), current.size()) << name;
+    for (const auto& [key, value] : golden.items()) {
+      ASSERT_TRUE(current.contains(key)) << key;
+      const double expected = value.get<double>(), actual = current[key].get<double>();
+      EXPECT_NEAR(actual, expected, 1e-9 * std::max(1.0, std::abs(expected))) << name << " " << key;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gerotor

@@ -1,0 +1,174 @@
+// Chamber identities of SPEC §5: constant sum, rate formula against differentiated areas (exact and
+// polygon), integrated rate against area differences, polygon convergence, closed-form displacement,
+// independence of G, and the positions of the extreme volumes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "gerotor/analysis.hpp"
+#include "gerotor/rotor_pair.hpp"
+#include "test_designs.hpp"
+
+namespace gerotor {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+double polygon_area(const std::vector<Vec2>& points) {
+  double area = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) area += 0.5 * cross(points[i], points[(i + 1) % points.size()]);
+  return area;
+}
+
+double area_scale(const Design& d) { return d.geometry.lobe_centre_radius_m * d.geometry.lobe_centre_radius_m; }
+
+TEST(Chambers, SumOfAreasIsConstantAndEqualsOuterMinusInner) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto rotors = RotorPair::build(d).value();
+    const double expected = rotors.outer().enclosed_area_m2() - rotors.inner().enclosed_area_m2();
+    std::vector<double> areas;
+    for (int step = 0; step < 360; ++step) {
+      rotors.chamber_areas(2 * pi * step / 360, areas);
+      double sum = 0;
+      for (double a : areas) {
+        EXPECT_GE(a, 0.0) << testing::label(d);
+        sum += a;
+      }
+      ASSERT_NEAR(sum, expected, 1e-12 * expected) << testing::label(d) << " step " << step;
+    }
+  }
+}
+
+TEST(Chambers, RateFormulaMatchesDifferentiatedExactAreas) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto rotors = RotorPair::build(d).value();
+    for (double phi : {0.0, 0.41, 1.7, 3.3, 5.9}) {
+      const MeshState state = rotors.mesh_state(phi);
+      const double h = 1e-5;
+      for (int k = 0; k < rotors.tooth_count(); ++k) {
+        const double derivative = (rotors.chamber_area(k, phi + h) - rotors.chamber_area(k, phi - h)) / (2 * h);
+        EXPECT_NEAR(state.chamber_area_rate_m2_per_rad[static_cast<std::size_t>(k)], derivative, 1e-9 * area_scale(d))
+            << testing::label(d) << " chamber " << k << " at " << phi;
+      }
+    }
+  }
+}
+
+TEST(Chambers, RateFormulaMatchesDifferentiatedPolygons) {
+  // Polygons (an independent construction) differentiated with a wide step: agreement within the
+  // polygon's discretisation error.
+  Design d = testing::example_design("aerospace-fuel-pump.json");
+  d.resolution.profile_samples_per_tooth = 1024;
+  const auto rotors = RotorPair::build(d).value();
+  const double phi = 0.9, h = 2e-3;
+  const auto before = rotors.chamber_polygons(phi - h), after = rotors.chamber_polygons(phi + h);
+  const MeshState state = rotors.mesh_state(phi);
+  for (int k = 0; k < rotors.tooth_count(); ++k) {
+    const double derivative = (polygon_area(after[static_cast<std::size_t>(k)]) - polygon_area(before[static_cast<std::size_t>(k)])) / (2 * h);
+    EXPECT_NEAR(state.chamber_area_rate_m2_per_rad[static_cast<std::size_t>(k)], derivative, 2e-4 * area_scale(d)) << "chamber " << k;
+  }
+}
+
+TEST(Chambers, IntegratedRateMatchesAreaDifference) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto rotors = RotorPair::build(d).value();
+    const double a = 0.2, b = 2.9;
+    const int n = 2000;  // Simpson
+    for (int k = 0; k < rotors.tooth_count(); k += 2) {
+      double integral = 0;
+      for (int i = 0; i <= n; ++i) {
+        const double w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+        integral += w * rotors.chamber_area_rate(k, a + (b - a) * i / n);
+      }
+      integral *= (b - a) / (3.0 * n);
+      EXPECT_NEAR(integral, rotors.chamber_area(k, b) - rotors.chamber_area(k, a), 1e-10 * area_scale(d)) << testing::label(d);
+    }
+  }
+}
+
+TEST(Chambers, PolygonAreasConvergeToExactAreasAtSecondOrder) {
+  Design d = testing::example_design("aerospace-fuel-pump.json");
+  const double phi = 0.3;
+  std::vector<double> errors;
+  for (int samples : {24, 48, 96, 192, 384}) {
+    d.resolution.profile_samples_per_tooth = samples;
+    const auto rotors = RotorPair::build(d).value();
+    const auto polygons = rotors.chamber_polygons(phi);
+    double worst = 0;
+    for (int k = 0; k < rotors.tooth_count(); ++k) {
+      worst = std::max(worst, std::abs(polygon_area(polygons[static_cast<std::size_t>(k)]) - rotors.chamber_area(k, phi)));
+    }
+    errors.push_back(worst);
+  }
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    const double order = std::log2(errors[i - 1] / errors[i]);
+    EXPECT_GT(order, 1.7) << "refinement " << i;
+    EXPECT_LT(order, 2.3) << "refinement " << i;
+  }
+}
+
+TEST(Chambers, PolygonsAreCounterclockwiseAndCloseOnTheContacts) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto rotors = RotorPair::build(d).value();
+    const auto polygons = rotors.chamber_polygons(1.1);
+    const MeshState state = rotors.mesh_state(1.1);
+    ASSERT_EQ(polygons.size(), static_cast<std::size_t>(d.geometry.tooth_count));
+    for (std::size_t k = 0; k < polygons.size(); ++k) {
+      EXPECT_GT(polygon_area(polygons[k]), 0.0) << testing::label(d);
+      EXPECT_LT(norm(polygons[k].front() - state.contact_points[k]), 1e-12);
+    }
+  }
+}
+
+TEST(Displacement, MatchesClosedFormForEveryDesign) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto analysis = analyze_geometry(d).value();
+    const double closed = analysis.summary.displacement_closed_form_m3_per_rev;
+    EXPECT_NEAR(analysis.summary.displacement_m3_per_rev / closed, 1.0, 1e-9) << testing::label(d);
+  }
+}
+
+TEST(Displacement, IsIndependentOfTheRootCircleAndOfTheOuterKind) {
+  Design d = testing::example_design("aerospace-fuel-pump.json");
+  const double reference = analyze_geometry(d).value().summary.displacement_m3_per_rev;
+  const double low = d.geometry.lobe_centre_radius_m + 2 * d.geometry.eccentricity_m - d.geometry.lobe_radius_m;
+  const double high = d.geometry.lobe_centre_radius_m + d.geometry.lobe_radius_m;
+  for (double fraction : {0.0, 0.3, 0.7, 1.0}) {
+    d.geometry.root_radius_m = low + fraction * (high - low);
+    const auto analysis = analyze_geometry(d).value();
+    EXPECT_NEAR(analysis.summary.displacement_m3_per_rev / reference, 1.0, 1e-11) << "G fraction " << fraction;
+  }
+  d.geometry.outer_kind = OuterRotorKind::conjugate;
+  EXPECT_NEAR(analyze_geometry(d).value().summary.displacement_m3_per_rev / reference, 1.0, 1e-11);
+}
+
+TEST(Displacement, DeadVolumeShrinksWithTheRootCircleAndIsLeastForTheConjugate) {
+  Design d = testing::example_design("aerospace-fuel-pump.json");
+  const double low = d.geometry.lobe_centre_radius_m + 2 * d.geometry.eccentricity_m - d.geometry.lobe_radius_m;
+  double previous = 0;
+  for (double fraction : {1.0, 0.6, 0.3, 0.0}) {
+    d.geometry.root_radius_m = low + fraction * 0.5 * d.geometry.lobe_radius_m;
+    const double dead = analyze_geometry(d).value().summary.minimum.volume_m3;
+    if (previous > 0) {
+      EXPECT_LT(dead, previous);
+    }
+    previous = dead;
+  }
+  d.geometry.outer_kind = OuterRotorKind::conjugate;
+  const double conjugate_dead = analyze_geometry(d).value().summary.minimum.volume_m3;
+  EXPECT_GE(conjugate_dead, 0.0);
+  EXPECT_LT(conjugate_dead, previous);
+}
+
+TEST(Extremes, SmallestChamberOnThePitchSideLargestOpposite) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto analysis = analyze_geometry(d).value();
+    EXPECT_NEAR(analysis.summary.minimum.gap_centre_angle_rad, pi, 1e-9) << testing::label(d);
+    const double max_position = analysis.summary.maximum.gap_centre_angle_rad;
+    EXPECT_NEAR(std::min(max_position, 2 * pi - max_position), 0.0, 1e-9) << testing::label(d);
+  }
+}
+
+}  // namespace
+}  // namespace gerotor

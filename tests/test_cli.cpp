@@ -1,0 +1,141 @@
+// The command line as a user meets it: outputs, files written, exit codes (0 ok, 1 I/O, 2 invalid).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "test_designs.hpp"
+
+namespace gerotor {
+namespace {
+
+struct CliRun {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+CliRun run(std::vector<std::string> arguments) {
+  arguments.insert(arguments.begin(), "gerotor");
+  std::ostringstream out, err;
+  const int code = cli::run(arguments, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string example(const std::string& name) { return std::string(GEROTOR_EXAMPLES_DIR) + "/" + name; }
+std::string data(const std::string& name) { return std::string(GEROTOR_EXAMPLES_DIR) + "/../tests/data/" + name; }
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto directory = std::filesystem::temp_directory_path() / "gerotor-cli-test";
+  std::filesystem::create_directories(directory);
+  return directory / name;
+}
+
+TEST(Cli, AnalyzeWithoutArgumentsReportsTheEmbeddedExample) {
+  const CliRun r = run({"analyze"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Aerospace fuel pump"), std::string::npos);
+  EXPECT_NE(r.out.find("VALID"), std::string::npos);
+  EXPECT_NE(r.out.find("cm3/rev"), std::string::npos);
+  EXPECT_NE(r.out.find("L/min"), std::string::npos);
+  EXPECT_TRUE(r.err.empty());
+}
+
+TEST(Cli, JsonOutputParsesAndCarriesTheTableAndSummary) {
+  const CliRun r = run({"analyze", example("automotive-lube-pump.json"), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto json = nlohmann::json::parse(r.out);
+  EXPECT_EQ(json["format"], "gerotor-studio-analysis");
+  EXPECT_EQ(json["revolution"]["shaft_angle_deg"].size(), 360U);
+  EXPECT_EQ(json["revolution"]["chamber_volume_mm3"][0].size(), 7U);
+  const double d = json["summary"]["displacement_cm3_per_rev"];
+  const double q = json["summary"]["theoretical_flow_L_min"];
+  EXPECT_NEAR(q, d * 1e-3 * 3000, 1e-9 * q);  // L/min = cm3/rev · rpm / 1000
+}
+
+TEST(Cli, CsvWritesTableAndSummaryFiles) {
+  const auto path = scratch("table.csv");
+  const CliRun r = run({"analyze", example("conjugate-coolant-pump.json"), "--csv", path.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream table(path);
+  std::string header, line;
+  std::getline(table, header);
+  EXPECT_EQ(header.rfind("shaft_angle_deg,chamber_1_volume_mm3", 0), 0U);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 6 + 2);
+  int rows = 0;
+  while (std::getline(table, line)) ++rows;
+  EXPECT_EQ(rows, 360);
+  std::ifstream summary(scratch("table-summary.csv"));
+  std::getline(summary, header);
+  EXPECT_EQ(header, "quantity,value,unit");
+}
+
+TEST(Cli, CheckValidAndInvalidDesigns) {
+  CliRun r = run({"check", example("automotive-lube-pump.json")});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("valid"), std::string::npos);
+  r = run({"check", data("invalid-overlapping-arcs.json")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty()) << "nothing printed as if it were a result";
+  EXPECT_NE(r.err.find("outer_arcs_overlap"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bore_inside_inner_root"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("inner_undercut"), std::string::npos) << r.err;  // S = 5.5 mm > rho_min too
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 3) << "one line per violated rule:\n" << r.err;
+  EXPECT_EQ(r.err.find("{}"), std::string::npos) << "unformatted placeholder in a message";
+}
+
+TEST(Cli, AnalyzeOfAnInvalidDesignPrintsNoResult) {
+  const CliRun r = run({"analyze", data("invalid-overlapping-arcs.json"), "--json"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(Cli, MissingFileIsExitOneAndBadArgumentsExitTwo) {
+  CliRun r = run({"analyze", "/nonexistent/x.json"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("cannot open"), std::string::npos);
+  r = run({"analyze", "--no-such-flag"});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run({});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run({"profile", example("aerospace-fuel-pump.json")});  // --svg is required
+  EXPECT_EQ(r.exit_code, 2);
+  r = run({"profile", "--svg", scratch("x.svg").string(), "--angle", "abc"});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(Cli, HelpEverywhereExitsZero) {
+  for (const auto& args : std::vector<std::vector<std::string>>{{"--help"}, {"analyze", "--help"}, {"check", "--help"}, {"profile", "--help"}}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << args.front();
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+}
+
+TEST(Cli, ProfileWritesAnSvgWithEveryChamberAndContact) {
+  const auto path = scratch("profile.svg");
+  const CliRun r = run({"profile", example("aerospace-fuel-pump.json"), "--svg", path.string(), "--angle", "12.5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string svg = buffer.str();
+  EXPECT_EQ(svg.rfind("<svg", 0), 0U);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  std::size_t contacts = 0;
+  for (std::size_t at = svg.find("fill=\"#d62828\""); at != std::string::npos; at = svg.find("fill=\"#d62828\"", at + 1)) ++contacts;
+  EXPECT_EQ(contacts, 9U);
+  std::size_t chambers = 0;
+  for (std::size_t at = svg.find("fill-opacity=\"0.85\""); at != std::string::npos; at = svg.find("fill-opacity=\"0.85\"", at + 1)) ++chambers;
+  EXPECT_EQ(chambers, 9U);
+  EXPECT_FALSE(std::regex_search(svg, std::regex("(^|[^a-z])(nan|inf)([^a-z]|$)"))) << "a NaN or infinity in the drawing";
+  EXPECT_NE(svg.find("shaft angle 12.50 deg"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gerotor

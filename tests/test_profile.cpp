@@ -1,0 +1,222 @@
+// Inner profile (Eqs. 1–2 corrected), its exact area primitive, meshing/tangency and the conjugate
+// envelope, each against an independent computation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "gerotor/profile.hpp"
+#include "gerotor/rotor_pair.hpp"
+#include "test_designs.hpp"
+
+namespace gerotor {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+double polygon_area(const std::vector<Vec2>& points) {
+  double area = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) area += 0.5 * cross(points[i], points[(i + 1) % points.size()]);
+  return area;
+}
+
+/// ½∫ P×dP from a to b by chords with Richardson extrapolation (independent of the closed form).
+double swept_area_by_chords(const InnerProfile& inner, double a, double b, int n) {
+  auto chords = [&](int segments) {
+    double sum = 0;
+    Vec2 previous = inner.point(a);
+    for (int i = 1; i <= segments; ++i) {
+      const Vec2 next = inner.point(a + (b - a) * i / segments);
+      sum += 0.5 * cross(previous, next);
+      previous = next;
+    }
+    return sum;
+  };
+  const double coarse = chords(n), fine = chords(2 * n);
+  return fine + (fine - coarse) / 3;
+}
+
+TEST(InnerProfile, IsTheOffsetByS_OfTheArcCentrePath) {
+  for (const auto& d : testing::all_test_designs()) {
+    const InnerProfile inner(d.geometry);
+    for (int i = 0; i < 97; ++i) {
+      const double t = 2 * pi * i / 97 + 0.01;
+      const Vec2 offset = inner.point(t) - inner.arc_centre(t);
+      EXPECT_NEAR(norm(offset), d.geometry.lobe_radius_m, 1e-15);
+      // P − C is normal to C' (finite difference of C).
+      const Vec2 tangent = inner.arc_centre(t + 1e-6) - inner.arc_centre(t - 1e-6);
+      EXPECT_NEAR(dot(offset, tangent) / (norm(offset) * norm(tangent)), 0.0, 1e-8) << testing::label(d);
+    }
+  }
+}
+
+TEST(InnerProfile, CorrectedEq2IsTheSpeedOfTheArcCentrePath) {
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const InnerProfile inner(d.geometry);
+  for (int i = 0; i < 50; ++i) {
+    const double t = 0.137 * i, h = 1e-6;
+    const double speed = norm(inner.arc_centre(t + h) - inner.arc_centre(t - h)) / (2 * h);
+    EXPECT_NEAR(inner.arc_centre_speed(t), speed, 1e-9 * speed);
+  }
+}
+
+TEST(InnerProfile, TipAndRootRadiiAndToothCount) {
+  for (const auto& d : testing::family_designs()) {
+    const InnerProfile inner(d.geometry);
+    double r_max = 0, r_min = 1e9;
+    int maxima = 0;
+    const int n = 20000;
+    std::vector<double> radius(n);
+    for (int i = 0; i < n; ++i) radius[static_cast<std::size_t>(i)] = norm(inner.point(2 * pi * i / n));
+    for (int i = 0; i < n; ++i) {
+      const double r = radius[static_cast<std::size_t>(i)];
+      r_max = std::max(r_max, r);
+      r_min = std::min(r_min, r);
+      if (r > radius[static_cast<std::size_t>((i + n - 1) % n)] && r >= radius[static_cast<std::size_t>((i + 1) % n)]) ++maxima;
+    }
+    EXPECT_NEAR(r_max, inner.tip_radius_m(), 1e-9);
+    EXPECT_NEAR(r_min, inner.root_radius_m(), 1e-6);
+    EXPECT_EQ(maxima, d.geometry.tooth_count - 1) << testing::label(d);
+  }
+}
+
+TEST(InnerProfile, AreaPrimitiveMatchesChordQuadrature) {
+  for (const auto& d : testing::all_test_designs()) {
+    const InnerProfile inner(d.geometry);
+    const double scale = d.geometry.lobe_centre_radius_m * d.geometry.lobe_centre_radius_m;
+    for (const auto& [a, b] : {std::pair{0.0, 2 * pi}, std::pair{-0.7, 0.4}, std::pair{1.3, 5.9}, std::pair{-3.0, 9.5}}) {
+      const double exact = inner.area_primitive(b) - inner.area_primitive(a);
+      EXPECT_NEAR(exact, swept_area_by_chords(inner, a, b, 40000), 1e-11 * scale) << testing::label(d) << " [" << a << ", " << b << "]";
+    }
+  }
+}
+
+TEST(InnerProfile, AdaptivePolylineConvergesAtSecondOrder) {
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const InnerProfile inner(d.geometry);
+  double previous_error = 0;
+  for (int samples : {32, 64, 128, 256, 512}) {
+    const double error = std::abs(polygon_area(inner.polyline(samples)) - inner.enclosed_area_m2());
+    if (previous_error > 0) {
+      const double order = std::log2(previous_error / error);
+      EXPECT_GT(order, 1.8) << "samples " << samples;
+      EXPECT_LT(order, 2.2) << "samples " << samples;
+    }
+    previous_error = error;
+  }
+  // At the default resolution the polyline's area is within 2e-5 of the exact area.
+  EXPECT_LT(std::abs(polygon_area(inner.polyline(96)) / inner.enclosed_area_m2() - 1), 2e-5);
+}
+
+TEST(Meshing, EveryLobeIsTangentToTheInnerProfileAtEveryAngle) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto rotors = RotorPair::build(d).value();
+    const RotorGeometry& g = d.geometry;
+    const auto inner_outline_local = rotors.inner().polyline(400);
+    for (int step = 0; step < 36; ++step) {
+      const double phi = 2 * pi * step / 36 + 0.003;
+      const MeshState state = rotors.mesh_state(phi);
+      for (int k = 0; k < g.tooth_count; ++k) {
+        const Vec2 lobe_centre = rotors.outer_to_fixed(polar(g.lobe_centre_radius_m, 2 * pi * k / g.tooth_count), phi);
+        const Vec2 q = state.contact_points[static_cast<std::size_t>(k)];
+        // On the lobe arc ...
+        EXPECT_NEAR(norm(q - lobe_centre), g.lobe_radius_m, 1e-13);
+        // ... on the line from the pitch point through the lobe centre (law of gearing) ...
+        const Vec2 to_pitch = rotors.pitch_point() - lobe_centre;
+        EXPECT_NEAR(cross(q - lobe_centre, to_pitch) / (norm(q - lobe_centre) * norm(to_pitch)), 0.0, 1e-12);
+        EXPECT_GT(dot(q - lobe_centre, to_pitch), 0.0);
+        // ... and the inner profile does not enter the lobe disk anywhere (no interpenetration).
+        double nearest = 1e9;
+        for (const Vec2 p : inner_outline_local) nearest = std::min(nearest, norm(rotors.inner_to_fixed(p, phi) - lobe_centre));
+        EXPECT_GT(nearest, g.lobe_radius_m - 1e-9) << testing::label(d) << " lobe " << k << " at " << phi;
+        EXPECT_LT(nearest, g.lobe_radius_m + 1e-4 * g.lobe_radius_m) << testing::label(d);  // and touches it
+      }
+    }
+  }
+}
+
+TEST(Meshing, ContactPointsAreOnTheRetainedLobeArc) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto rotors = RotorPair::build(d).value();
+    const double t_j = rotors.outer().junction_angle_rad();
+    EXPECT_LE(t_j, rotors.outer().contact_range_start_rad() + 1e-12) << testing::label(d);
+    EXPECT_NEAR(rotors.outer().contact_range_start_rad(),
+                pi - std::asin(d.geometry.outer_pitch_radius_m() / d.geometry.lobe_centre_radius_m), 1e-15);
+  }
+}
+
+TEST(ConjugateEnvelope, FollowsTheLobeArcsOverTheContactRangeAndReachesTheDeepestTip) {
+  for (const auto& d : testing::all_test_designs()) {
+    if (d.geometry.outer_kind != OuterRotorKind::conjugate) continue;
+    const RotorGeometry& g = d.geometry;
+    const InnerProfile inner(g);
+    // 1024 samples per tooth: the inner polyline's chords sag by ~3e-9 m where it wraps a lobe tip
+    // (concave there, so chords lie outside the curve; 1e-8 m for the large Z = 4 teeth); the envelope
+    // cannot be closer than that.
+    const PolarEnvelope envelope =
+        envelope_of_inner_profile(inner.polyline(1024), g.tooth_count, g.eccentricity_m, 360, 2048,
+                                  g.lobe_centre_radius_m - g.lobe_radius_m);
+    const double R2 = g.lobe_centre_radius_m, S = g.lobe_radius_m;
+    const double contact_t = pi - std::asin(g.outer_pitch_radius_m() / R2);
+    const double beta_contact = std::atan2(S * std::sin(contact_t), R2 + S * std::cos(contact_t));
+    for (std::size_t j = 0; j < envelope.radius.size(); ++j) {
+      double beta = envelope.angle_of(j);
+      if (beta > 0.5 * envelope.pitch_rad) beta -= envelope.pitch_rad;  // about lobe 0
+      if (std::abs(beta) < 0.9 * beta_contact && j != 0) {
+        // Near side of the lobe circle along the ray at β.
+        const double arc_radius = R2 * std::cos(beta) - std::sqrt(S * S - R2 * R2 * std::sin(beta) * std::sin(beta));
+        ASSERT_NEAR(envelope.radius[j], arc_radius, 2e-8) << testing::label(d) << " beta " << beta;
+      }
+    }
+    // The deepest point of the root (gap centre) is reached by the inner tip: R2 + 2e − S.
+    const double gap_centre = envelope.radius[envelope.radius.size() / 2];
+    EXPECT_NEAR(gap_centre, R2 + 2 * g.eccentricity_m - S, 2e-8) << testing::label(d);
+  }
+}
+
+TEST(ConjugateEnvelope, InnerRotorNeverCrossesTheConjugateOuterRotor) {
+  const Design d = testing::example_design("conjugate-coolant-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto outer = rotors.outer().polyline(400);
+  // Outer profile as a polar function in its own frame, sampled on its polyline.
+  auto outer_radius_at = [&](double beta) {
+    const Vec2 u = polar(1, beta);
+    double best = 0;
+    for (std::size_t i = 0; i < outer.size(); ++i) {
+      const Vec2 a = outer[i], b = outer[(i + 1) % outer.size()];
+      const double denominator = cross(u, b - a);
+      if (denominator == 0) continue;
+      const double s = -cross(u, a) / denominator;
+      if (s < 0 || s > 1) continue;
+      const double r = dot(a + s * (b - a), u);
+      if (r > 0) best = std::max(best, r);
+    }
+    return best;
+  };
+  const auto inner = rotors.inner().polyline(200);
+  const double tolerance = 2e-7;  // polyline chord errors of both profiles
+  int checked = 0;
+  for (int step = 0; step < 24; ++step) {
+    const double phi = 2 * pi * step / 24 + 0.01;
+    const double phi_ext = rotors.outer_angle_rad(phi);
+    for (std::size_t i = 0; i < inner.size(); i += 7) {
+      const Vec2 fixed = rotors.inner_to_fixed(inner[i], phi);
+      const Vec2 local = rotate(fixed - rotors.outer_centre(), -phi_ext);
+      EXPECT_LE(norm(local), outer_radius_at(std::atan2(local.y, local.x)) + tolerance);
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(OuterProfile, EnclosedAreaMatchesItsPolyline) {
+  for (auto d : testing::all_test_designs()) {
+    d.resolution.profile_samples_per_tooth = 1024;  // the root piece's own sampling
+    const auto rotors = RotorPair::build(d).value();
+    const double exact = rotors.outer().enclosed_area_m2();
+    EXPECT_NEAR(polygon_area(rotors.outer().polyline(2000)) / exact, 1.0, 1e-6) << testing::label(d);
+  }
+}
+
+}  // namespace
+}  // namespace gerotor

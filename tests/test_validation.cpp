@@ -1,0 +1,149 @@
+// Every validity rule of SPEC §3: the base designs pass; each violation is reported under its rule
+// name with the values involved; designs exactly on a boundary behave as documented.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "gerotor/rotor_pair.hpp"
+#include "gerotor/validation.hpp"
+#include "test_designs.hpp"
+
+namespace gerotor {
+namespace {
+
+using testing::example_design;
+using testing::family_designs;
+
+bool has_rule(const Diagnostics& diagnostics, const std::string& rule_name) {
+  for (const auto& d : diagnostics) {
+    if (d.rule == rule_name) return true;
+  }
+  return false;
+}
+
+Design base() { return example_design("aerospace-fuel-pump.json"); }
+
+TEST(Validation, ExamplesAndFamilyAreValid) {
+  for (const auto& name : testing::example_file_names()) {
+    EXPECT_TRUE(validate(example_design(name)).empty()) << name << ": " << format_diagnostics(validate(example_design(name)));
+  }
+  for (const auto& d : family_designs()) {
+    EXPECT_TRUE(validate(d).empty()) << testing::label(d) << ": " << format_diagnostics(validate(d));
+  }
+}
+
+TEST(Validation, MinimumCurvatureRadiusMatchesDenseSampling) {
+  for (const auto& d : family_designs()) {
+    const RotorGeometry& g = d.geometry;
+    const double Z = g.tooth_count, R2 = g.lobe_centre_radius_m, r2 = g.outer_pitch_radius_m();
+    double least = std::numeric_limits<double>::infinity();
+    for (int i = 0; i <= 200000; ++i) {
+      const double c = -1 + 2.0 * i / 200000;
+      const double denominator = R2 * R2 + Z * r2 * r2 + (Z + 1) * R2 * r2 * c;
+      if (denominator > 0) least = std::min(least, std::pow(R2 * R2 + r2 * r2 + 2 * R2 * r2 * c, 1.5) / denominator);
+    }
+    EXPECT_NEAR(minimum_convex_curvature_radius_m(g), least, 1e-9 * least) << testing::label(d);
+  }
+}
+
+TEST(Validation, CurvatureFormulaMatchesNumericalCurvatureOfThePath) {
+  // ρ from SPEC §3 against the curvature of C(θ) by finite differences, at many θ.
+  const Design d = base();
+  const RotorGeometry& g = d.geometry;
+  const double Z = g.tooth_count, R2 = g.lobe_centre_radius_m, e = g.eccentricity_m, r2 = g.outer_pitch_radius_m();
+  auto C = [&](double t) { return Vec2{R2 * std::cos(t) + e * std::cos(Z * t), R2 * std::sin(t) + e * std::sin(Z * t)}; };
+  for (int i = 0; i < 50; ++i) {
+    const double t = 0.1 + 0.12 * i, h = 1e-4;
+    const Vec2 d1 = (1 / (2 * h)) * (C(t + h) - C(t - h));
+    const Vec2 d2 = (1 / (h * h)) * (C(t + h) - 2.0 * C(t) + C(t - h));
+    const double kappa = cross(d1, d2) / std::pow(norm(d1), 3);
+    const double c = std::cos((Z - 1) * t);
+    const double rho = std::pow(R2 * R2 + r2 * r2 + 2 * R2 * r2 * c, 1.5) / (R2 * R2 + Z * r2 * r2 + (Z + 1) * R2 * r2 * c);
+    EXPECT_NEAR(1 / kappa, rho, 1e-5 * std::abs(rho));
+  }
+}
+
+struct RuleCase {
+  const char* rule;
+  void (*mutate)(Design&);
+  const char* expected_in_message;
+};
+
+class EveryRule : public ::testing::TestWithParam<RuleCase> {};
+
+TEST_P(EveryRule, ViolationIsNamedWithItsValues) {
+  Design d = base();
+  GetParam().mutate(d);
+  const Diagnostics problems = validate(d);
+  ASSERT_TRUE(has_rule(problems, GetParam().rule)) << format_diagnostics(problems);
+  const std::string text = format_diagnostics(problems);
+  EXPECT_NE(text.find(GetParam().expected_in_message), std::string::npos) << text;
+  EXPECT_FALSE(RotorPair::build(d).ok());
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Rules, EveryRule,
+    ::testing::Values(
+        RuleCase{rule::finite_numbers, [](Design& d) { d.geometry.eccentricity_m = std::nan(""); }, "finite"},
+        RuleCase{rule::finite_numbers, [](Design& d) { d.operating.speed_rad_s = INFINITY; }, "finite"},
+        RuleCase{rule::tooth_count, [](Design& d) { d.geometry.tooth_count = 2; }, "Z = 2"},
+        RuleCase{rule::tooth_count, [](Design& d) { d.geometry.tooth_count = 41; }, "Z = 41"},
+        RuleCase{rule::positive_size, [](Design& d) { d.geometry.width_m = 0; }, "width H = 0 mm"},
+        RuleCase{rule::positive_size, [](Design& d) { d.geometry.lobe_radius_m = -1e-3; }, "lobe radius S = -1 mm"},
+        RuleCase{rule::positive_size, [](Design& d) { d.geometry.root_radius_m = 0; }, "root radius G"},
+        RuleCase{rule::arc_centre_path_loop, [](Design& d) { d.geometry.eccentricity_m = 1.7e-3; }, "Z*e = 9*1.7 = 15.3 mm"},
+        RuleCase{rule::inner_undercut, [](Design& d) { d.geometry.eccentricity_m = 1.55e-3; }, "rho_min"},
+        RuleCase{rule::outer_arcs_overlap, [](Design& d) { d.geometry.lobe_radius_m = 5.2e-3; }, "S = 5.2 mm"},
+        RuleCase{rule::root_circle_range, [](Design& d) { d.geometry.root_radius_m = 13.3e-3; }, "G = 13.3 mm"},
+        RuleCase{rule::root_circle_range, [](Design& d) { d.geometry.root_radius_m = 19.1e-3; }, "G = 19.1 mm"},
+        RuleCase{rule::bore_inside_inner_root, [](Design& d) { d.geometry.bore_diameter_m = 19.6e-3; }, "19.6 mm"},
+        RuleCase{rule::outer_rotor_wall, [](Design& d) { d.geometry.outer_diameter_m = 29e-3; }, "29 mm"},
+        RuleCase{rule::clearance_range, [](Design& d) { d.geometry.profile_clearance_m = -1e-6; }, "jp = -1 um"},
+        RuleCase{rule::clearance_range, [](Design& d) { d.geometry.axial_clearance_m = 400e-6; }, "jc = 400 um"},
+        RuleCase{rule::operating_point, [](Design& d) { d.operating.outlet_pressure_Pa = 1e5; }, "below inlet"},
+        RuleCase{rule::operating_point, [](Design& d) { d.operating.speed_rad_s = 0; }, "speed 0 rpm"},
+        RuleCase{rule::operating_point, [](Design& d) { d.operating.viscosity_Pa_s = -1; }, "viscosity"},
+        RuleCase{rule::operating_point, [](Design& d) { d.operating.density_kg_m3 = 0; }, "density"},
+        RuleCase{rule::resolution, [](Design& d) { d.resolution.angular_step_rad = 0.7 * units::degree; }, "0.7 deg"},
+        RuleCase{rule::resolution, [](Design& d) { d.resolution.profile_samples_per_tooth = 2; }, "samples per tooth 2"},
+        RuleCase{rule::resolution, [](Design& d) { d.resolution.envelope_positions = 1; }, "envelope positions 1"}),
+    [](const ::testing::TestParamInfo<RuleCase>& info) {
+      return std::string(info.param.rule) + "_" + std::to_string(info.index);
+    });
+
+TEST(Validation, SeveralViolationsAreAllReported) {
+  Design d = base();
+  d.geometry.lobe_radius_m = 5.5e-3;    // arcs overlap
+  d.geometry.bore_diameter_m = 30e-3;   // bore too large
+  d.operating.speed_rad_s = -1;         // negative speed
+  const Diagnostics problems = validate(d);
+  EXPECT_TRUE(has_rule(problems, rule::outer_arcs_overlap));
+  EXPECT_TRUE(has_rule(problems, rule::bore_inside_inner_root));
+  EXPECT_TRUE(has_rule(problems, rule::operating_point));
+}
+
+TEST(Validation, RootCircleBoundsAreInclusive) {
+  // G exactly at R2 + 2e − S clears the deepest inner tip with zero gap: valid, and it analyses.
+  Design d = base();
+  const RotorGeometry& g = d.geometry;
+  d.geometry.root_radius_m = g.lobe_centre_radius_m + 2 * g.eccentricity_m - g.lobe_radius_m;
+  EXPECT_TRUE(validate(d).empty()) << format_diagnostics(validate(d));
+  EXPECT_TRUE(RotorPair::build(d).ok());
+  d.geometry.root_radius_m = g.lobe_centre_radius_m + g.lobe_radius_m;
+  EXPECT_TRUE(validate(d).empty()) << format_diagnostics(validate(d));
+  EXPECT_TRUE(RotorPair::build(d).ok());
+}
+
+TEST(Validation, StrictInequalitiesRejectTheBoundaryItself) {
+  Design d = base();
+  d.geometry.lobe_radius_m = d.geometry.lobe_centre_radius_m * std::sin(std::numbers::pi / 9);
+  EXPECT_TRUE(has_rule(validate(d), rule::outer_arcs_overlap));
+  d = base();
+  d.geometry.eccentricity_m = d.geometry.lobe_centre_radius_m / 9;  // R2 = Z·e exactly
+  EXPECT_TRUE(has_rule(validate(d), rule::arc_centre_path_loop));
+}
+
+}  // namespace
+}  // namespace gerotor
