@@ -145,10 +145,14 @@ TEST(Golden, ExampleSummariesMatchTheStoredResults) {
     ASSERT_TRUE(in.good()) << "missing golden file for " << name;
     const auto golden = nlohmann::json::parse(in);
     ASSERT_EQ(golden.size(), current.size()) << name;
+    const double volume_scale = golden["chamber_volume_max_mm3"].get<double>();
     for (const auto& [key, value] : golden.items()) {
       ASSERT_TRUE(current.contains(key)) << key;
       const double expected = value.get<double>(), actual = current[key].get<double>();
-      EXPECT_NEAR(actual, expected, 1e-9 * std::max(1.0, std::abs(expected))) << name << " " << key;
+      // Volumes are differences of areas: judge them against the largest chamber volume.
+      const bool is_volume = key.size() > 4 && key.compare(key.size() - 4, 4, "_mm3") == 0;
+      const double scale = std::max({1.0, std::abs(expected), is_volume ? volume_scale : 0.0});
+      EXPECT_NEAR(actual, expected, 1e-9 * scale) << name << " " << key;
     }
   }
 }

@@ -115,6 +115,8 @@ std::string example_with(const std::string& from, const std::string& to) {
   return text.replace(at, from.size(), to);
 }
 
+void PrintTo(const BadFile& bad_file, std::ostream* out) { *out << bad_file.what; }
+
 class BadFiles : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(BadFiles, AreRejectedWithANamedRule) {
@@ -140,8 +142,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"bad kind", example_with("\"circular_arc\"", "\"elliptic\""), rule::wrong_type, "elliptic"},
         BadFile{"missing root radius", example_with("\"root_radius_mm\": 14.5,", ""), rule::missing_key, "root_radius_mm"},
         BadFile{"geometry not object", example_with("\"geometry\": {", "\"geometry\": 3, \"x\": {"), rule::wrong_type, "geometry"}),
-    [](const ::testing::TestParamInfo<BadFile>& info) {
-      std::string name = info.param.what;
+    [](const ::testing::TestParamInfo<BadFile>& case_info) {
+      std::string name = case_info.param.what;
       for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
       return name;
     });

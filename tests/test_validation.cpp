@@ -71,6 +71,8 @@ struct RuleCase {
   const char* expected_in_message;
 };
 
+void PrintTo(const RuleCase& rule_case, std::ostream* out) { *out << rule_case.rule; }
+
 class EveryRule : public ::testing::TestWithParam<RuleCase> {};
 
 TEST_P(EveryRule, ViolationIsNamedWithItsValues) {
@@ -109,8 +111,8 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{rule::resolution, [](Design& d) { d.resolution.angular_step_rad = 0.7 * units::degree; }, "0.7 deg"},
         RuleCase{rule::resolution, [](Design& d) { d.resolution.profile_samples_per_tooth = 2; }, "samples per tooth 2"},
         RuleCase{rule::resolution, [](Design& d) { d.resolution.envelope_positions = 1; }, "envelope positions 1"}),
-    [](const ::testing::TestParamInfo<RuleCase>& info) {
-      return std::string(info.param.rule) + "_" + std::to_string(info.index);
+    [](const ::testing::TestParamInfo<RuleCase>& case_info) {
+      return std::string(case_info.param.rule) + "_" + std::to_string(case_info.index);
     });
 
 TEST(Validation, SeveralViolationsAreAllReported) {

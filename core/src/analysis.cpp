@@ -147,19 +147,24 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   table.shaft_angle_rad.resize(count);
   table.chamber_volume_m3.resize(count * static_cast<std::size_t>(Z));
   table.ideal_flow_m3_s.resize(count);
-  std::vector<double> areas;
+  std::vector<double> areas, rates;
   std::size_t min_index = 0, max_index = 0;
   for (std::size_t j = 0; j < count; ++j) {
     const double phi = 2 * pi * static_cast<double>(j) / static_cast<double>(count);
     table.shaft_angle_rad[j] = phi;
-    rotors.chamber_areas(phi, areas);
+    rotors.chamber_areas_and_rates(phi, areas, rates);
     for (int k = 0; k < Z; ++k) {
       const std::size_t index = j * static_cast<std::size_t>(Z) + static_cast<std::size_t>(k);
       table.chamber_volume_m3[index] = g.width_m * areas[static_cast<std::size_t>(k)];
-      if (table.chamber_volume_m3[index] < table.chamber_volume_m3[min_index]) min_index = index;
-      if (table.chamber_volume_m3[index] > table.chamber_volume_m3[max_index]) max_index = index;
+      // Extremes recur by symmetry (every chamber, every 360°/(Z−1)); ties within rounding keep the
+      // first, so the reported shaft angle is the smallest one in [0, 2π) and the chamber the lowest.
+      const double tie = 1e-12 * table.chamber_volume_m3[max_index];
+      if (table.chamber_volume_m3[index] < table.chamber_volume_m3[min_index] - tie) min_index = index;
+      if (table.chamber_volume_m3[index] > table.chamber_volume_m3[max_index] + tie) max_index = index;
     }
-    table.ideal_flow_m3_s[j] = ideal_theoretical_flow_m3_s(rotors, operating.speed_rad_s, phi);
+    double shrinking = 0;
+    for (double rate : rates) shrinking += std::max(0.0, -rate);
+    table.ideal_flow_m3_s[j] = operating.speed_rad_s * g.width_m * shrinking;
   }
 
   GeometricSummary& sum = analysis.summary;

@@ -13,15 +13,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-/// Incomplete elliptic integral of the second kind E(φ, k) for any real φ, using
-/// E(φ + nπ) = E(φ) + 2n·E(k) so that std::ellint_2 only sees |φ| ≤ π/2.
-double elliptic_e(double phi, double k) {
-  const double turns = std::round(phi / pi);
-  const double reduced = phi - turns * pi;
-  const double partial = std::ellint_2(k, std::abs(reduced));
-  return 2.0 * turns * std::comp_ellint_2(k) + std::copysign(partial, reduced);
-}
-
 }  // namespace
 
 InnerProfile::InnerProfile(const RotorGeometry& g)
@@ -30,12 +21,33 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
       e_(g.eccentricity_m),
       S_(g.lobe_radius_m),
       r2_(g.outer_pitch_radius_m()),
-      elliptic_modulus_(2.0 * std::sqrt(R2_ * r2_) / (R2_ + r2_)),
       enclosed_area_(0) {
+  // Table of ∫m over one period of m, by 5-point Gauss–Legendre per cell (exact to rounding).
+  constexpr int cells = 128;
+  const double period = 2 * pi / (Z_ - 1);
+  const double h = period / cells;
+  static constexpr double gauss_nodes[] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                           0.9061798459386640};
+  static constexpr double gauss_weights[] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                             0.4786286704993665, 0.2369268850561891};
+  path_length_table_.assign(cells + 1, 0.0);
+  speed_table_.resize(cells + 1);
+  speed_rate_table_.resize(cells + 1);
+  for (int i = 0; i <= cells; ++i) {
+    const double theta = i * h;
+    const double u = (Z_ - 1) * theta;
+    const double m = arc_centre_speed(theta);
+    speed_table_[static_cast<std::size_t>(i)] = m;
+    speed_rate_table_[static_cast<std::size_t>(i)] = -(Z_ - 1) * R2_ * r2_ * std::sin(u) / m;  // dm/dθ
+    if (i == cells) break;
+    double cell_integral = 0;
+    for (int q = 0; q < 5; ++q) cell_integral += gauss_weights[q] * arc_centre_speed(theta + 0.5 * h * (1 + gauss_nodes[q]));
+    path_length_table_[static_cast<std::size_t>(i) + 1] = path_length_table_[static_cast<std::size_t>(i)] + 0.5 * h * cell_integral;
+  }
   enclosed_area_ = area_primitive(2 * pi);
   // Tabulate the sampling weight over one tooth: |P'| = |m − S·ψ'| (offset curves share the tangent
   // direction ψ of C), profile curvature κ = ψ'/|P'|; density sqrt(|κ| + 1/R2)·|P'| per unit θ.
-  constexpr int table_size = 2048;
+  constexpr int table_size = 512;
   const double tooth_pitch = 2 * pi / (Z_ - 1);
   auto density = [&](double theta) {
     const double u = (Z_ - 1) * theta;
@@ -46,11 +58,11 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
   };
   weight_table_.resize(table_size + 1);
   weight_table_[0] = 0;
-  const double h = tooth_pitch / table_size;
+  const double cell = tooth_pitch / table_size;
   for (int i = 0; i < table_size; ++i) {  // Simpson on each cell
-    const double a = i * h;
+    const double a = i * cell;
     weight_table_[static_cast<std::size_t>(i) + 1] =
-        weight_table_[static_cast<std::size_t>(i)] + h / 6 * (density(a) + 4 * density(a + 0.5 * h) + density(a + h));
+        weight_table_[static_cast<std::size_t>(i)] + cell / 6 * (density(a) + 4 * density(a + 0.5 * cell) + density(a + cell));
   }
 }
 
@@ -110,24 +122,43 @@ Vec2 InnerProfile::point(double theta) const {
   return Vec2{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz} - scale * normal_dir;
 }
 
-double InnerProfile::area_primitive(double theta) const { return point_and_primitive(theta).primitive; }
+double InnerProfile::area_primitive(double theta) const { return contact_sample(theta).primitive; }
 
-InnerProfile::PointAndPrimitive InnerProfile::point_and_primitive(double theta) const {
+double InnerProfile::arc_centre_path_length(double theta) const {
+  const double period = 2 * pi / (Z_ - 1);
+  const auto cells = static_cast<double>(path_length_table_.size() - 1);
+  const double periods = std::floor(theta / period);
+  const double x = (theta - periods * period) / period * cells;
+  const auto i = std::min(static_cast<std::size_t>(x), path_length_table_.size() - 2);
+  const double s = x - static_cast<double>(i), h = period / cells;
+  // Quintic Hermite basis on [0, 1] for value, first and second derivative at both ends.
+  const double s2 = s * s, s3 = s2 * s, s4 = s3 * s, s5 = s4 * s;
+  const double h0 = 1 - 10 * s3 + 15 * s4 - 6 * s5, h1 = s - 6 * s3 + 8 * s4 - 3 * s5;
+  const double h2 = 0.5 * s2 - 1.5 * s3 + 1.5 * s4 - 0.5 * s5, h3 = 10 * s3 - 15 * s4 + 6 * s5;
+  const double h4 = -4 * s3 + 7 * s4 - 3 * s5, h5 = 0.5 * s3 - s4 + 0.5 * s5;
+  const double local = h0 * path_length_table_[i] + h * h1 * speed_table_[i] + h * h * h2 * speed_rate_table_[i] +
+                       h3 * path_length_table_[i + 1] + h * h4 * speed_table_[i + 1] +
+                       h * h * h5 * speed_rate_table_[i + 1];
+  return periods * path_length_table_.back() + local;
+}
+
+InnerProfile::ContactSample InnerProfile::contact_sample(double theta) const {
   // P × P' = Re(C̄·N) − S·[d/dθ (C × n) + 2m] + S²·ψ',  with N = R2e^{iθ}+r2e^{iZθ} = m·n and ψ = arg N.
   // Integrating from 0 to θ term by term gives this closed form (derivation in docs/geometry.md).
   const double u = (Z_ - 1) * theta;
   const double c1 = std::cos(theta), s1 = std::sin(theta);
-  const double cz = std::cos(Z_ * theta), sz = std::sin(Z_ * theta);
+  const double cos_u = std::cos(u), sin_u = std::sin(u);
+  const double cz = c1 * cos_u - s1 * sin_u, sz = s1 * cos_u + c1 * sin_u;  // e^{iZθ} = e^{iθ}·e^{iu}
   const Vec2 C{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz};
   const Vec2 N{R2_ * c1 + r2_ * cz, R2_ * s1 + r2_ * sz};
-  const Vec2 n = (1.0 / norm(N)) * N;
+  const double m = norm(N);
+  const Vec2 n = (1.0 / m) * N;
   // C(0) and n(0) both lie on the +x axis, so C × n vanishes at θ = 0; so does ψ = arg N.
-  const double cos_u = std::cos(u), sin_u = std::sin(u);
   const double term_polar = (R2_ * R2_ + e_ * r2_) * theta + R2_ * (r2_ + e_) * sin_u / (Z_ - 1);
-  const double integral_m = 2.0 * (R2_ + r2_) / (Z_ - 1) * elliptic_e(0.5 * u, elliptic_modulus_);
-  const double psi = theta + std::atan2(r2_ * sin_u, R2_ + r2_ * cos_u);  // R2 > r2: never wraps
-  const double twice_area = term_polar - S_ * cross(C, n) - 2.0 * S_ * integral_m + S_ * S_ * psi;
-  return {C - S_ * n, 0.5 * twice_area};
+  const double turn = std::atan2(r2_ * sin_u, R2_ + r2_ * cos_u);  // ψ − θ; R2 > r2: never wraps
+  const double psi = theta + turn;
+  const double twice_area = term_polar - S_ * cross(C, n) - 2.0 * S_ * arc_centre_path_length(theta) + S_ * S_ * psi;
+  return {C - S_ * n, 0.5 * twice_area, pi + turn, -r2_ * sin_u / m};
 }
 
 double InnerProfile::tip_radius_m() const { return R2_ + e_ - S_; }
@@ -246,6 +277,20 @@ std::vector<Vec2> OuterProfile::polyline(int samples_per_arc) const {
 
 Result<OuterProfile> OuterProfile::build(const RotorGeometry& g, const InnerProfile& inner,
                                          const Resolution& resolution) {
+  auto result = build_profile(g, inner, resolution);
+  if (result) {
+    // L(t_start → t_J) + root + L(2π − t_J → t_end) with L from lobe_arc_integral, the t-independent
+    // part gathered: root + S·R2·sin t_J + S²·(t_J − π).
+    OuterProfile profile = std::move(result).value();
+    profile.chamber_outer_constant_ = profile.root_integral_ + profile.S_ * profile.R2_ * std::sin(profile.junction_t_) +
+                                      profile.S_ * profile.S_ * (profile.junction_t_ - pi);
+    return profile;
+  }
+  return result;
+}
+
+Result<OuterProfile> OuterProfile::build_profile(const RotorGeometry& g, const InnerProfile& inner,
+                                                 const Resolution& resolution) {
   OuterProfile profile;
   profile.kind_ = g.outer_kind;
   profile.Z_ = g.tooth_count;

@@ -47,56 +47,50 @@ double RotorPair::contact_parameter_rad(int lobe, double shaft_angle_rad) const 
   return (2 * pi * lobe - shaft_angle_rad) / tooth_count();
 }
 
-double RotorPair::contact_lobe_angle(int lobe, double shaft_angle_rad) const {
-  // Pitch point in the outer frame, then in lobe k's frame (lobe centre on the +x axis at R2).
-  const double phi_ext = outer_angle_rad(shaft_angle_rad);
-  const double gamma = 2 * pi * lobe / tooth_count();
-  const double r2 = geometry_.outer_pitch_radius_m();
-  // I_ext = R(−φ_ext)·(−Z e, 0); rotated by −γ: −Z e·(cos(φ_ext+γ), −sin(φ_ext+γ)).
-  const double angle = phi_ext + gamma;
-  const Vec2 d{-r2 * std::cos(angle) - geometry_.lobe_centre_radius_m, r2 * std::sin(angle)};
-  return pi + std::atan2(-d.y, -d.x);
-}
-
-double RotorPair::chamber_area_from(double t_start, double t_end, Vec2 c, const InnerProfile::PointAndPrimitive& a,
-                                    const InnerProfile::PointAndPrimitive& b) const {
-  const double t_j = outer_.junction_angle_rad();
-  const double outer_local = outer_.lobe_arc_integral(t_start, t_j) + outer_.root_piece_integral() +
-                             outer_.lobe_arc_integral(2 * pi - t_j, t_end);
+double RotorPair::chamber_area_from(Vec2 c, const InnerProfile::ContactSample& a,
+                                    const InnerProfile::ContactSample& b) const {
+  const double outer_local = outer_.chamber_outer_integral(a.lobe_angle, a.sin_lobe_angle, b.lobe_angle, b.sin_lobe_angle);
   const double outer_part = outer_local + 0.5 * cross(c, b.point - a.point);
   return outer_part - (b.primitive - a.primitive);
 }
 
-void RotorPair::chamber_areas(double shaft_angle_rad, std::vector<double>& areas) const {
+void RotorPair::chamber_areas_and_rates(double shaft_angle_rad, std::vector<double>& areas,
+                                        std::vector<double>& rates) const {
   const int Z = tooth_count();
   areas.resize(static_cast<std::size_t>(Z));
-  const Vec2 c = rotate(outer_centre(), -shaft_angle_rad);  // outer centre in the inner frame
-  const InnerProfile::PointAndPrimitive first = inner_.point_and_primitive(contact_parameter_rad(0, shaft_angle_rad));
-  const double first_t = contact_lobe_angle(0, shaft_angle_rad);
-  InnerProfile::PointAndPrimitive start = first;
-  double t_start = first_t;
+  rates.resize(static_cast<std::size_t>(Z));
+  const double cos_phi = std::cos(shaft_angle_rad), sin_phi = std::sin(shaft_angle_rad);
+  const Vec2 c = rotate(outer_centre(), cos_phi, -sin_phi);    // outer centre in the inner frame
+  const Vec2 pitch = rotate(pitch_point(), cos_phi, -sin_phi);  // pitch point in the inner frame
+  const InnerProfile::ContactSample first = inner_.contact_sample(contact_parameter_rad(0, shaft_angle_rad));
+  InnerProfile::ContactSample start = first;
+  double start_distance_squared = norm_squared(first.point - pitch);
   for (int k = 0; k < Z; ++k) {
-    InnerProfile::PointAndPrimitive end = first;
-    double t_end = first_t;
+    InnerProfile::ContactSample end = first;
     if (k + 1 < Z) {
-      end = inner_.point_and_primitive(contact_parameter_rad(k + 1, shaft_angle_rad));
-      t_end = contact_lobe_angle(k + 1, shaft_angle_rad);
+      end = inner_.contact_sample(contact_parameter_rad(k + 1, shaft_angle_rad));
     } else {
       end.primitive += inner_.enclosed_area_m2();  // θ_Z = θ_0 + 2π
     }
-    areas[static_cast<std::size_t>(k)] = chamber_area_from(t_start, t_end, c, start, end);
+    const double end_distance_squared = norm_squared(end.point - pitch);
+    areas[static_cast<std::size_t>(k)] = chamber_area_from(c, start, end);
+    // SPEC §5: dA_k/dφ = (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z).
+    rates[static_cast<std::size_t>(k)] = (end_distance_squared - start_distance_squared) / (2.0 * Z);
     start = end;
-    t_start = t_end;
+    start_distance_squared = end_distance_squared;
   }
 }
 
+void RotorPair::chamber_areas(double shaft_angle_rad, std::vector<double>& areas) const {
+  std::vector<double> rates;
+  chamber_areas_and_rates(shaft_angle_rad, areas, rates);
+}
+
 double RotorPair::chamber_area(int chamber, double shaft_angle_rad) const {
-  const int next = chamber + 1;
   const Vec2 c = rotate(outer_centre(), -shaft_angle_rad);
-  const auto a = inner_.point_and_primitive(contact_parameter_rad(chamber, shaft_angle_rad));
-  const auto b = inner_.point_and_primitive(contact_parameter_rad(next, shaft_angle_rad));
-  return chamber_area_from(contact_lobe_angle(chamber, shaft_angle_rad), contact_lobe_angle(next, shaft_angle_rad),
-                           c, a, b);
+  const auto a = inner_.contact_sample(contact_parameter_rad(chamber, shaft_angle_rad));
+  const auto b = inner_.contact_sample(contact_parameter_rad(chamber + 1, shaft_angle_rad));
+  return chamber_area_from(c, a, b);
 }
 
 double RotorPair::chamber_area_rate(int chamber, double shaft_angle_rad) const {
@@ -112,19 +106,11 @@ MeshState RotorPair::mesh_state(double shaft_angle_rad) const {
   MeshState state;
   state.shaft_angle_rad = shaft_angle_rad;
   state.outer_angle_rad = outer_angle_rad(shaft_angle_rad);
-  chamber_areas(shaft_angle_rad, state.chamber_area_m2);
-  const Vec2 pitch = pitch_point();
-  std::vector<double> distance_squared(static_cast<std::size_t>(Z));
+  chamber_areas_and_rates(shaft_angle_rad, state.chamber_area_m2, state.chamber_area_rate_m2_per_rad);
   for (int k = 0; k < Z; ++k) {
     const double theta = contact_parameter_rad(k, shaft_angle_rad);
     state.contact_parameter_rad.push_back(theta);
-    const Vec2 q = inner_to_fixed(inner_.point(theta), shaft_angle_rad);
-    state.contact_points.push_back(q);
-    distance_squared[static_cast<std::size_t>(k)] = norm_squared(q - pitch);
-  }
-  for (int k = 0; k < Z; ++k) {
-    const double next = distance_squared[static_cast<std::size_t>((k + 1) % Z)];
-    state.chamber_area_rate_m2_per_rad.push_back((next - distance_squared[static_cast<std::size_t>(k)]) / (2.0 * Z));
+    state.contact_points.push_back(inner_to_fixed(inner_.point(theta), shaft_angle_rad));
   }
   return state;
 }
@@ -137,8 +123,8 @@ std::vector<std::vector<Vec2>> RotorPair::chamber_polygons(double shaft_angle_ra
   polygons.reserve(static_cast<std::size_t>(Z));
   for (int k = 0; k < Z; ++k) {
     std::vector<Vec2> polygon;
-    const double t_start = contact_lobe_angle(k, shaft_angle_rad);
-    const double t_end = contact_lobe_angle(k + 1, shaft_angle_rad);
+    const double t_start = inner_.contact_sample(contact_parameter_rad(k, shaft_angle_rad)).lobe_angle;
+    const double t_end = inner_.contact_sample(contact_parameter_rad(k + 1, shaft_angle_rad)).lobe_angle;
     // Outer boundary, counterclockwise: lobe k from the contact to its junction, the root piece of
     // gap k, lobe k+1 from its junction to the contact.
     const int n_start = arc_segments(t_start - t_j, samples);

@@ -38,7 +38,8 @@ struct RevolutionTable {
 
 struct ChamberExtreme {
   double volume_m3 = 0;
-  double shaft_angle_rad = 0;   ///< a shaft angle at which `chamber` takes this volume (in [0, 2π))
+  double shaft_angle_rad = 0;   ///< the smallest shaft angle in [0, 2π) at which a chamber takes this volume
+  ///< (the extremes recur every 2π/(Z−1)·… by symmetry); `chamber` is the one that does
   int chamber = 0;
   double gap_centre_angle_rad = 0;  ///< where the chamber's gap centre then is, about O_ext (0 = +x)
 };

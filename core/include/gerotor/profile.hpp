@@ -31,15 +31,24 @@ class InnerProfile {
   [[nodiscard]] double arc_centre_speed(double theta) const;  ///< m(θ) = |C'(θ)|, Eq. 2 (corrected)
   [[nodiscard]] Vec2 point(double theta) const;        ///< P(θ) = C − S·n, Eq. 1 (corrected, unmirrored)
 
-  /// F(θ) = ½∫₀^θ P × dP (m²), in closed form (elliptic integral of the second kind for ∫m dθ).
+  /// F(θ) = ½∫₀^θ P × dP (m²), in closed form but for ∫m dθ (an elliptic integral of the second
+  /// kind, 2(R2+r2)/(Z−1)·E((Z−1)θ/2, k)), which comes from a quintic Hermite table built with the
+  /// exact m and m' (error below 1e-16 of R2²; tests check it against std::ellint_2).
   /// F(b) − F(a) is the signed area swept about the inner centre by the profile from a to b.
   [[nodiscard]] double area_primitive(double theta) const;
-  struct PointAndPrimitive {
-    Vec2 point;
-    double primitive;
+  /// ∫₀^θ m dθ' (m), from the table.
+  [[nodiscard]] double arc_centre_path_length(double theta) const;
+
+  /// What the chamber computation needs at a contact parameter θ, sharing the trigonometry.
+  struct ContactSample {
+    Vec2 point;             ///< P(θ)
+    double primitive;       ///< F(θ)
+    /// Lobe-local angle of P(θ) on the outer lobe whose arc centre is C(θ): t = π + ψ(θ) − θ, with
+    /// ψ = arg N, so t − π = atan2(r2·sin u, R2 + r2·cos u), u = (Z−1)θ.
+    double lobe_angle;
+    double sin_lobe_angle;  ///< sin t = −r2·sin u / m
   };
-  /// point(θ) and area_primitive(θ) together, sharing the trigonometry (the hot path of the analysis).
-  [[nodiscard]] PointAndPrimitive point_and_primitive(double theta) const;
+  [[nodiscard]] ContactSample contact_sample(double theta) const;
   /// Area enclosed by the inner profile (no bore subtracted), F(2π).
   [[nodiscard]] double enclosed_area_m2() const { return enclosed_area_; }
   [[nodiscard]] double tip_radius_m() const;   ///< R2 + e − S
@@ -56,8 +65,11 @@ class InnerProfile {
  private:
   int Z_;
   double R2_, e_, S_, r2_;
-  double elliptic_modulus_;  // k of ∫m dθ = 2(R2+r2)/(Z−1)·E((Z−1)θ/2, k)
   double enclosed_area_;
+  // ∫m dθ over one period 2π/(Z−1) of m: value, m and m' at equally spaced nodes (quintic Hermite).
+  std::vector<double> path_length_table_;
+  std::vector<double> speed_table_;
+  std::vector<double> speed_rate_table_;
   // Sampling weight W(θ) = ∫ sqrt(|P'|·(|ψ'| + |P'|/R2)) dθ over one tooth, tabulated uniformly in θ.
   std::vector<double> weight_table_;
   [[nodiscard]] double sampling_weight(double theta) const;
@@ -77,6 +89,11 @@ class OuterProfile {
   [[nodiscard]] double junction_angle_rad() const { return junction_t_; }
   /// ½∫ q × dq along lobe 0 from lobe angle t_from to t_to (m²). Rotation-invariant: same for any lobe.
   [[nodiscard]] double lobe_arc_integral(double t_from, double t_to) const;
+  /// ½∫ q × dq along the outer boundary of a chamber, from its contact on the first lobe (lobe angle
+  /// t_start) over that lobe's arc, the root piece and the next lobe's arc to the contact at t_end.
+  [[nodiscard]] double chamber_outer_integral(double t_start, double sin_t_start, double t_end, double sin_t_end) const {
+    return chamber_outer_constant_ + 0.5 * S_ * R2_ * (sin_t_end - sin_t_start) + 0.5 * S_ * S_ * (t_end - t_start);
+  }
   /// ½∫ q × dq along the root piece of gap 0, from lobe 0 (t_J) to lobe 1 (2π − t_J), counterclockwise.
   [[nodiscard]] double root_piece_integral() const { return root_integral_; }
   /// The root piece of gap 0 as a polyline (outer frame), from the junction on lobe 0 to that on lobe 1.
@@ -94,12 +111,15 @@ class OuterProfile {
 
  private:
   OuterProfile() = default;
+  static Result<OuterProfile> build_profile(const RotorGeometry& geometry, const InnerProfile& inner,
+                                            const Resolution& resolution);
   OuterRotorKind kind_ = OuterRotorKind::circular_arc;
   int Z_ = 0;
   double R2_ = 0, S_ = 0;
   double junction_t_ = 0;
   double contact_start_t_ = 0;
   double root_integral_ = 0;
+  double chamber_outer_constant_ = 0;  // root piece + both lobe arcs' junction terms
   double root_radius_ = 0;
   std::vector<Vec2> root_piece_;
 };

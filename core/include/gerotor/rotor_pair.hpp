@@ -52,7 +52,9 @@ class RotorPair {
   [[nodiscard]] double contact_parameter_rad(int lobe, double shaft_angle_rad) const;
 
   [[nodiscard]] MeshState mesh_state(double shaft_angle_rad) const;
-  /// Chamber areas only (the hot path of the revolution table); `areas` gets Z values.
+  /// Chamber areas (exact) and their rates dA_k/dφ (rate formula) at φ, Z values each, written into
+  /// caller-owned buffers so that the revolution loop allocates nothing.
+  void chamber_areas_and_rates(double shaft_angle_rad, std::vector<double>& areas, std::vector<double>& rates) const;
   void chamber_areas(double shaft_angle_rad, std::vector<double>& areas) const;
   /// Rate dA_k/dφ of chamber k from its two contact points.
   [[nodiscard]] double chamber_area_rate(int chamber, double shaft_angle_rad) const;
@@ -69,11 +71,8 @@ class RotorPair {
 
  private:
   RotorPair(const Design& design, InnerProfile inner, OuterProfile outer);
-  /// Lobe angle t of the contact on lobe k at shaft angle φ.
-  [[nodiscard]] double contact_lobe_angle(int lobe, double shaft_angle_rad) const;
-  [[nodiscard]] double chamber_area_from(double t_start, double t_end, Vec2 outer_centre_inner_frame,
-                                         const InnerProfile::PointAndPrimitive& start,
-                                         const InnerProfile::PointAndPrimitive& end) const;
+  [[nodiscard]] double chamber_area_from(Vec2 outer_centre_inner_frame, const InnerProfile::ContactSample& start,
+                                         const InnerProfile::ContactSample& end) const;
 
   RotorGeometry geometry_;
   Resolution resolution_;

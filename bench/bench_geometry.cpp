@@ -1,0 +1,75 @@
+// Benchmarks of the geometric core. The budget: a full geometric analysis of the example
+// design (profiles, 360 angles, all chambers, extremes, ripple) ≤ 1 ms median on one core.
+// Run: build/release/bench/gerotor_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "gerotor/analysis.hpp"
+#include "gerotor/design_io.hpp"
+#include "gerotor/profile_svg.hpp"
+
+namespace {
+
+gerotor::Design load(const char* name) {
+  return gerotor::read_design_file(std::string(GEROTOR_EXAMPLES_DIR) + "/" + name).value();
+}
+
+/// Validation, both profiles, 360 angles × Z exact chamber areas, refined extremes and flow ripple.
+void full_analysis(benchmark::State& state, const char* file) {
+  const gerotor::Design design = load(file);
+  for (auto _ : state) {
+    auto analysis = gerotor::analyze_geometry(design);
+    benchmark::DoNotOptimize(analysis);
+  }
+}
+BENCHMARK_CAPTURE(full_analysis, aerospace_fuel_pump_Z9_arcs, "aerospace-fuel-pump.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(full_analysis, automotive_lube_pump_Z7_arcs, "automotive-lube-pump.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(full_analysis, coolant_pump_Z6_conjugate, "conjugate-coolant-pump.json")->Unit(benchmark::kMicrosecond);
+
+void build_rotor_pair(benchmark::State& state, const char* file) {
+  const gerotor::Design design = load(file);
+  for (auto _ : state) {
+    auto rotors = gerotor::RotorPair::build(design);
+    benchmark::DoNotOptimize(rotors);
+  }
+}
+BENCHMARK_CAPTURE(build_rotor_pair, aerospace_fuel_pump_Z9_arcs, "aerospace-fuel-pump.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(build_rotor_pair, coolant_pump_Z6_conjugate, "conjugate-coolant-pump.json")->Unit(benchmark::kMicrosecond);
+
+void chamber_areas_one_angle(benchmark::State& state) {
+  const auto rotors = gerotor::RotorPair::build(load("aerospace-fuel-pump.json")).value();
+  std::vector<double> areas;
+  double phi = 0;
+  for (auto _ : state) {
+    rotors.chamber_areas(phi, areas);
+    phi += 0.01;
+    benchmark::DoNotOptimize(areas.data());
+  }
+}
+BENCHMARK(chamber_areas_one_angle);
+
+void chamber_polygons_one_angle(benchmark::State& state) {
+  const auto rotors = gerotor::RotorPair::build(load("aerospace-fuel-pump.json")).value();
+  for (auto _ : state) {
+    auto polygons = rotors.chamber_polygons(0.3);
+    benchmark::DoNotOptimize(polygons);
+  }
+}
+BENCHMARK(chamber_polygons_one_angle)->Unit(benchmark::kMicrosecond);
+
+void profile_svg(benchmark::State& state) {
+  const gerotor::Design design = load("aerospace-fuel-pump.json");
+  const auto rotors = gerotor::RotorPair::build(design).value();
+  gerotor::ProfileSvgOptions options;
+  options.volume_scale_max_m3 = 2.3e-7;
+  for (auto _ : state) {
+    auto svg = gerotor::render_profile_svg(design, rotors, options);
+    benchmark::DoNotOptimize(svg);
+  }
+}
+BENCHMARK(profile_svg)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
