@@ -10,7 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libeigen3-dev libpolyclipping-dev
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   libocct-data-exchange-dev libtbb-dev libfontconfig-dev
-  xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick
+  xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick librsvg2-bin
 )
 
 missing=()
@@ -33,3 +33,8 @@ project_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$project_dir"
 cmake --preset release
 cmake --build --preset release
+
+echo
+echo "setup: built. The main job, on the embedded example design:"
+echo
+./build/release/cli/gerotor analyze
