@@ -91,6 +91,45 @@ TEST(InnerProfile, AreaPrimitiveMatchesChordQuadrature) {
   }
 }
 
+/// E(φ, k) for any real φ, from E(φ + nπ) = E(φ) + 2n·E(k).
+double elliptic_e(double phi, double k) {
+  const double turns = std::round(phi / pi);
+  const double reduced = phi - turns * pi;
+  return 2.0 * turns * std::comp_ellint_2(k) + std::copysign(std::ellint_2(k, std::abs(reduced)), reduced);
+}
+
+TEST(InnerProfile, ArcCentrePathLengthMatchesQuadratureAndTheEllipticIntegral) {
+  // ∫₀^θ m = 2(R2+r2)/(Z−1)·E((Z−1)θ/2, k), k = 2√(R2 r2)/(R2+r2): the closed form the table replaces.
+  // Reference 1: long-double composite Gauss–Legendre (exact to ~1e-18 m). Reference 2: std::ellint_2,
+  // itself good to ~3e-13 relative here. The table is good to ~4e-13 relative (worst where m has its
+  // sharp minimum, k² → 1), i.e. ~1e-17 m² in a chamber area.
+  static constexpr long double nodes[] = {-0.9061798459386640L, -0.5384693101056831L, 0.0L, 0.5384693101056831L,
+                                          0.9061798459386640L};
+  static constexpr long double weights[] = {0.2369268850561891L, 0.4786286704993665L, 0.5688888888888889L,
+                                            0.4786286704993665L, 0.2369268850561891L};
+  for (const auto& d : testing::all_test_designs()) {
+    const InnerProfile inner(d.geometry);
+    const long double Z = d.geometry.tooth_count, R2 = d.geometry.lobe_centre_radius_m, r2 = d.geometry.outer_pitch_radius_m();
+    const double k = static_cast<double>(2 * std::sqrt(R2 * r2) / (R2 + r2));
+    for (double theta : {-7.3, -0.4, 0.0, 0.001, 0.37, 1.0, 2.9, 6.2831853, 11.7}) {
+      const int panels = 4000;
+      long double sum = 0;
+      const long double h = static_cast<long double>(theta) / panels;
+      for (int p = 0; p < panels; ++p) {
+        for (int q = 0; q < 5; ++q) {
+          const long double t = h * (p + 0.5L * (1 + nodes[q]));
+          sum += weights[q] * std::sqrt(R2 * R2 + r2 * r2 + 2 * R2 * r2 * std::cos((Z - 1) * t));
+        }
+      }
+      const double quadrature = static_cast<double>(0.5L * h * sum);
+      const double table = inner.arc_centre_path_length(theta);
+      EXPECT_NEAR(table, quadrature, 1e-12 * std::abs(quadrature) + 1e-18) << testing::label(d) << " " << theta;
+      const double closed = static_cast<double>(2 * (R2 + r2) / (Z - 1)) * elliptic_e(0.5 * static_cast<double>(Z - 1) * theta, k);
+      EXPECT_NEAR(table, closed, 1e-12 * std::abs(closed) + 1e-18) << testing::label(d) << " " << theta;
+    }
+  }
+}
+
 TEST(InnerProfile, AdaptivePolylineConvergesAtSecondOrder) {
   const Design d = testing::example_design("aerospace-fuel-pump.json");
   const InnerProfile inner(d.geometry);

@@ -23,7 +23,7 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
       r2_(g.outer_pitch_radius_m()),
       enclosed_area_(0) {
   // Table of ∫m over one period of m, by 5-point Gauss–Legendre per cell (exact to rounding).
-  constexpr int cells = 128;
+  constexpr int cells = 256;  // error ∝ h⁶·m⁽⁶⁾; m has a sharp minimum when k² → 1
   const double period = 2 * pi / (Z_ - 1);
   const double h = period / cells;
   static constexpr double gauss_nodes[] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,

@@ -33,7 +33,7 @@ class InnerProfile {
 
   /// F(θ) = ½∫₀^θ P × dP (m²), in closed form but for ∫m dθ (an elliptic integral of the second
   /// kind, 2(R2+r2)/(Z−1)·E((Z−1)θ/2, k)), which comes from a quintic Hermite table built with the
-  /// exact m and m' (error below 1e-16 of R2²; tests check it against std::ellint_2).
+  /// exact m and m' (relative error below 1e-12; tests check it against quadrature and ellint_2).
   /// F(b) − F(a) is the signed area swept about the inner centre by the profile from a to b.
   [[nodiscard]] double area_primitive(double theta) const;
   /// ∫₀^θ m dθ' (m), from the table.
