@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "gerotor/analysis.hpp"
+#include "gerotor/polygon.hpp"
 #include "gerotor/rotor_pair.hpp"
 #include "test_designs.hpp"
 
@@ -15,11 +16,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-double polygon_area(const std::vector<Vec2>& points) {
-  double area = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) area += 0.5 * cross(points[i], points[(i + 1) % points.size()]);
-  return area;
-}
 
 double area_scale(const Design& d) { return d.geometry.lobe_centre_radius_m * d.geometry.lobe_centre_radius_m; }
 
@@ -57,16 +53,22 @@ TEST(Chambers, RateFormulaMatchesDifferentiatedExactAreas) {
 
 TEST(Chambers, RateFormulaMatchesDifferentiatedPolygons) {
   // Polygons (an independent construction) differentiated with a wide step: agreement within the
-  // polygon's discretisation error.
-  Design d = testing::example_design("aerospace-fuel-pump.json");
-  d.resolution.profile_samples_per_tooth = 1024;
-  const auto rotors = RotorPair::build(d).value();
-  const double phi = 0.9, h = 2e-3;
-  const auto before = rotors.chamber_polygons(phi - h), after = rotors.chamber_polygons(phi + h);
-  const MeshState state = rotors.mesh_state(phi);
-  for (int k = 0; k < rotors.tooth_count(); ++k) {
-    const double derivative = (polygon_area(after[static_cast<std::size_t>(k)]) - polygon_area(before[static_cast<std::size_t>(k)])) / (2 * h);
-    EXPECT_NEAR(state.chamber_area_rate_m2_per_rad[static_cast<std::size_t>(k)], derivative, 2e-4 * area_scale(d)) << "chamber " << k;
+  // polygon's discretisation error; both outer kinds, the extremes of Z.
+  std::vector<Design> designs = {testing::example_design("aerospace-fuel-pump.json"),
+                                 testing::example_design("conjugate-coolant-pump.json"),
+                                 testing::family_design(4, OuterRotorKind::circular_arc),
+                                 testing::family_design(12, OuterRotorKind::conjugate)};
+  for (Design& d : designs) {
+    d.resolution.profile_samples_per_tooth = 1024;
+    const auto rotors = RotorPair::build(d).value();
+    const double phi = 0.9, h = 2e-3;
+    const auto before = rotors.chamber_polygons(phi - h), after = rotors.chamber_polygons(phi + h);
+    const MeshState state = rotors.mesh_state(phi);
+    for (int k = 0; k < rotors.tooth_count(); ++k) {
+      const auto index = static_cast<std::size_t>(k);
+      const double derivative = (signed_area(after[index]) - signed_area(before[index])) / (2 * h);
+      EXPECT_NEAR(state.chamber_area_rate_m2_per_rad[index], derivative, 2e-4 * area_scale(d)) << testing::label(d) << " chamber " << k;
+    }
   }
 }
 
@@ -97,7 +99,7 @@ TEST(Chambers, PolygonAreasConvergeToExactAreasAtSecondOrder) {
     const auto polygons = rotors.chamber_polygons(phi);
     double worst = 0;
     for (int k = 0; k < rotors.tooth_count(); ++k) {
-      worst = std::max(worst, std::abs(polygon_area(polygons[static_cast<std::size_t>(k)]) - rotors.chamber_area(k, phi)));
+      worst = std::max(worst, std::abs(signed_area(polygons[static_cast<std::size_t>(k)]) - rotors.chamber_area(k, phi)));
     }
     errors.push_back(worst);
   }
@@ -115,7 +117,7 @@ TEST(Chambers, PolygonsAreCounterclockwiseAndCloseOnTheContacts) {
     const MeshState state = rotors.mesh_state(1.1);
     ASSERT_EQ(polygons.size(), static_cast<std::size_t>(d.geometry.tooth_count));
     for (std::size_t k = 0; k < polygons.size(); ++k) {
-      EXPECT_GT(polygon_area(polygons[k]), 0.0) << testing::label(d);
+      EXPECT_GT(signed_area(polygons[k]), 0.0) << testing::label(d);
       EXPECT_LT(norm(polygons[k].front() - state.contact_points[k]), 1e-12);
     }
   }

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "gerotor/profile.hpp"
+#include "gerotor/polygon.hpp"
 #include "gerotor/rotor_pair.hpp"
 #include "test_designs.hpp"
 
@@ -14,11 +15,6 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-double polygon_area(const std::vector<Vec2>& points) {
-  double area = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) area += 0.5 * cross(points[i], points[(i + 1) % points.size()]);
-  return area;
-}
 
 /// ½∫ P×dP from a to b by chords with Richardson extrapolation (independent of the closed form).
 double swept_area_by_chords(const InnerProfile& inner, double a, double b, int n) {
@@ -135,7 +131,7 @@ TEST(InnerProfile, AdaptivePolylineConvergesAtSecondOrder) {
   const InnerProfile inner(d.geometry);
   double previous_error = 0;
   for (int samples : {32, 64, 128, 256, 512}) {
-    const double error = std::abs(polygon_area(inner.polyline(samples)) - inner.enclosed_area_m2());
+    const double error = std::abs(signed_area(inner.polyline(samples)) - inner.enclosed_area_m2());
     if (previous_error > 0) {
       const double order = std::log2(previous_error / error);
       EXPECT_GT(order, 1.8) << "samples " << samples;
@@ -144,7 +140,7 @@ TEST(InnerProfile, AdaptivePolylineConvergesAtSecondOrder) {
     previous_error = error;
   }
   // At the default resolution the polyline's area is within 2e-5 of the exact area.
-  EXPECT_LT(std::abs(polygon_area(inner.polyline(96)) / inner.enclosed_area_m2() - 1), 2e-5);
+  EXPECT_LT(std::abs(signed_area(inner.polyline(96)) / inner.enclosed_area_m2() - 1), 2e-5);
 }
 
 TEST(Meshing, EveryLobeIsTangentToTheInnerProfileAtEveryAngle) {
@@ -253,7 +249,7 @@ TEST(OuterProfile, EnclosedAreaMatchesItsPolyline) {
     d.resolution.profile_samples_per_tooth = 1024;  // the root piece's own sampling
     const auto rotors = RotorPair::build(d).value();
     const double exact = rotors.outer().enclosed_area_m2();
-    EXPECT_NEAR(polygon_area(rotors.outer().polyline(2000)) / exact, 1.0, 1e-6) << testing::label(d);
+    EXPECT_NEAR(signed_area(rotors.outer().polyline(2000)) / exact, 1.0, 1e-6) << testing::label(d);
   }
 }
 

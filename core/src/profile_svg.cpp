@@ -5,15 +5,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numbers>
 
+#include "gerotor/polygon.hpp"
 #include "gerotor/text.hpp"
 #include "gerotor/units.hpp"
 
 namespace gerotor {
 namespace {
 
-constexpr double pi = std::numbers::pi;
 
 std::string escape(const std::string& text) {
   std::string out;
@@ -61,17 +60,6 @@ std::string circle_path(Vec2 centre, double radius) {
                    cy, r, r, cx + r, cy);
 }
 
-Vec2 centroid(const std::vector<Vec2>& polygon) {
-  double area = 0;
-  Vec2 sum{};
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
-    const Vec2 a = polygon[i], b = polygon[(i + 1) % polygon.size()];
-    const double w = cross(a, b);
-    area += w;
-    sum = sum + w * (a + b);
-  }
-  return area != 0 ? (1.0 / (3.0 * area)) * sum : polygon.front();
-}
 
 }  // namespace
 
@@ -170,7 +158,6 @@ std::string render_profile_svg(const Design& design, const RotorPair& rotors, co
                    "red: contact points; I: pitch point; + rotor centres; rotation counterclockwise</text>\n",
                    left + 0.5 * margin, top + height - 0.8 * font, 0.85 * font);
   svg += "</svg>\n";
-  (void)pi;
   return svg;
 }
 
