@@ -47,8 +47,8 @@ struct OperatingPoint {
 struct Resolution {
   double angular_step_rad = 1.0 * units::degree;  ///< shaft-angle step of the revolution table
   int profile_samples_per_tooth = 96;             ///< polyline samples per inner tooth (drawings, clipping)
-  int envelope_positions = 360;                   ///< conjugate envelope: positions per inner-tooth pitch
-  int envelope_samples_per_tooth = 256;           ///< conjugate envelope: inner-profile samples per tooth
+  int envelope_positions = 120;                   ///< conjugate envelope: positions per inner-tooth pitch
+  int envelope_samples_per_tooth = 512;           ///< conjugate envelope: inner-profile samples per tooth
 };
 
 struct Design {
