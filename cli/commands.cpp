@@ -15,6 +15,7 @@
 #include "gerotor/profile_svg.hpp"
 #include "gerotor/results_io.hpp"
 #include "gerotor/rotor_pair.hpp"
+#include "gerotor/text.hpp"
 
 namespace gerotor::cli {
 namespace {
@@ -59,10 +60,24 @@ void write_text_file(const std::filesystem::path& path, const std::string& text)
   if (!out.flush()) throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
+/// volumes.csv → volumes-summary.csv; a name without an extension gets ".csv".
 std::filesystem::path summary_path_for(const std::filesystem::path& table_path) {
   std::filesystem::path summary = table_path;
-  summary.replace_filename(table_path.stem().string() + "-summary" + table_path.extension().string());
+  const std::string extension = table_path.has_extension() ? table_path.extension().string() : ".csv";
+  summary.replace_filename(table_path.stem().string() + "-summary" + extension);
   return summary;
+}
+
+/// Writes the text to the command's standard output; a failed write (a full disk, a closed pipe) is an
+/// I/O error, not a success.
+int emit(std::ostream& out, std::ostream& err, const std::string& text) {
+  out << text;
+  out.flush();
+  if (!out) {
+    err << "error: cannot write the results to standard output\n";
+    return exit_io_error;
+  }
+  return exit_ok;
 }
 
 }  // namespace
@@ -80,24 +95,32 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   std::string csv_path;
   auto* analyze = app.add_subcommand("analyze", "Analyse a design: validity, geometry, chamber volumes over a "
                                                 "revolution, displacement, theoretical flow and ripple.");
-  analyze->add_option("design", design_path, "design file (JSON); default: the embedded example");
+  auto* analyze_design = analyze->add_option("design", design_path, "design file (JSON); default: the embedded example");
   analyze->add_flag("--json", json_output, "print the results as JSON (summary and per-angle table) instead of the report");
   analyze->add_option("--csv", csv_path,
                       "write the per-angle chamber volume table to FILE and the summary to FILE-summary.csv");
 
   std::string check_path;
   auto* check = app.add_subcommand("check", "Validate a design file only: one line per violated rule.");
-  check->add_option("design", check_path, "design file (JSON); default: the embedded example");
+  auto* check_design = check->add_option("design", check_path, "design file (JSON); default: the embedded example");
 
   std::string profile_path;
   std::string svg_path;
   double angle_deg = 0;
   auto* profile = app.add_subcommand("profile", "Draw both rotors, the chambers coloured by volume and the "
                                                 "contact points at one shaft angle, as SVG.");
-  profile->add_option("design", profile_path, "design file (JSON); default: the embedded example");
+  auto* profile_design = profile->add_option("design", profile_path, "design file (JSON); default: the embedded example");
   profile->add_option("--svg", svg_path, "output SVG file")->required();
   profile->add_option("--angle", angle_deg, "shaft angle in degrees (default 0)");
 
+  // A first word that is neither an option nor a command gets its own message (CLI11 would only say
+  // that a subcommand is required).
+  if (arguments.size() > 1 && !arguments[1].empty() && arguments[1][0] != '-' &&
+      arguments[1] != "analyze" && arguments[1] != "check" && arguments[1] != "profile") {
+    err << "error: unknown command '" << arguments[1] << "' (commands: analyze, check, profile)\n"
+        << "Run 'gerotor --help' for usage.\n";
+    return exit_invalid;
+  }
   std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
   if (!reversed.empty()) reversed.pop_back();  // argv[0]
   try {
@@ -121,6 +144,13 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
     return exit_invalid;
   }
 
+  for (const auto* option : {analyze_design, check_design, profile_design}) {
+    if (option->count() > 0 && option->as<std::string>().empty()) {
+      err << "error: the design file name is empty\n";
+      return exit_invalid;
+    }
+  }
+
   int exit_code = exit_ok;
   try {
     if (analyze->parsed()) {
@@ -133,27 +163,29 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         write_text_file(csv_path, revolution_to_csv(analysis));
         write_text_file(summary_path_for(csv_path), summary_to_csv(loaded->design, analysis));
       }
-      out << (json_output ? analysis_to_json(loaded->design, analysis) : analysis_report_text(loaded->design, analysis));
+      std::string text = json_output ? analysis_to_json(loaded->design, analysis) : analysis_report_text(loaded->design, analysis);
       if (!csv_path.empty() && !json_output) {
-        out << "\nWrote " << csv_path << " and " << summary_path_for(csv_path).string() << "\n";
+        text += "\nWrote " + csv_path + " and " + summary_path_for(csv_path).string() + "\n";
       }
-      return exit_ok;
+      return emit(out, err, text);
     }
     if (check->parsed()) {
       auto loaded = load(check_path, err, exit_code);
       if (!loaded) return exit_code;
       auto rotors = build(*loaded, err, exit_code);
       if (!rotors) return exit_code;
-      out << "valid: " << loaded->label << " (" << (loaded->design.name.empty() ? "unnamed" : loaded->design.name)
-          << ", Z = " << loaded->design.geometry.tooth_count << ", " << to_string(loaded->design.geometry.outer_kind)
-          << " outer rotor)\n";
-      return exit_ok;
+      return emit(out, err,
+                  "valid: " + loaded->label + " (" + (loaded->design.name.empty() ? "unnamed" : loaded->design.name) +
+                      ", Z = " + std::to_string(loaded->design.geometry.tooth_count) + ", " +
+                      to_string(loaded->design.geometry.outer_kind) + " outer rotor)\n");
     }
     if (profile->parsed()) {
       if (!std::isfinite(angle_deg)) {
         err << "error: --angle must be a finite number of degrees\n";
         return exit_invalid;
       }
+      angle_deg = std::fmod(angle_deg, 360.0);  // the mesh repeats every turn; keeps the angle precise
+      if (angle_deg < 0) angle_deg += 360.0;
       auto loaded = load(profile_path, err, exit_code);
       if (!loaded) return exit_code;
       auto rotors = build(*loaded, err, exit_code);
@@ -164,8 +196,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       options.volume_scale_min_m3 = analysis.summary.minimum.volume_m3;
       options.volume_scale_max_m3 = analysis.summary.maximum.volume_m3;
       write_text_file(svg_path, render_profile_svg(loaded->design, *rotors, options));
-      out << "Wrote " << svg_path << " (shaft angle " << angle_deg << " deg)\n";
-      return exit_ok;
+      return emit(out, err, "Wrote " + svg_path + " (shaft angle " + strprintf("%g", angle_deg) + " deg)\n");
     }
   } catch (const std::exception& error) {
     err << "error: " << error.what() << '\n';

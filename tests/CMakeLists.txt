@@ -16,9 +16,15 @@ target_compile_definitions(gerotor_tests PRIVATE
   GEROTOR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(gerotor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
-# The CLI binary itself, as a user runs it: exit codes and outputs.
+# The CLI binary itself, as a user runs it: the exact exit code and what it prints.
 add_test(NAME cli_analyze_default COMMAND gerotor analyze)
-add_test(NAME cli_check_examples COMMAND gerotor check ${PROJECT_SOURCE_DIR}/examples/automotive-lube-pump.json)
-add_test(NAME cli_invalid_design_exit_2 COMMAND gerotor check ${CMAKE_CURRENT_SOURCE_DIR}/data/invalid-overlapping-arcs.json)
-set_tests_properties(cli_invalid_design_exit_2 PROPERTIES WILL_FAIL TRUE)
-set_tests_properties(cli_analyze_default cli_check_examples cli_invalid_design_exit_2 PROPERTIES LABELS cli)
+set_tests_properties(cli_analyze_default PROPERTIES PASS_REGULAR_EXPRESSION "displacement +[0-9.]+ cm3/rev")
+add_test(NAME cli_check_example COMMAND gerotor check ${PROJECT_SOURCE_DIR}/examples/automotive-lube-pump.json)
+set_tests_properties(cli_check_example PROPERTIES PASS_REGULAR_EXPRESSION "^valid: ")
+add_test(NAME cli_invalid_design_exit_2
+         COMMAND sh -c "\"$0\" check \"$1\" 2>/dev/null; test $? -eq 2"
+                 $<TARGET_FILE:gerotor> ${CMAKE_CURRENT_SOURCE_DIR}/data/invalid-overlapping-arcs.json)
+add_test(NAME cli_missing_file_exit_1
+         COMMAND sh -c "\"$0\" check /nonexistent/design.json 2>/dev/null; test $? -eq 1" $<TARGET_FILE:gerotor>)
+set_tests_properties(cli_analyze_default cli_check_example cli_invalid_design_exit_2 cli_missing_file_exit_1
+                     PROPERTIES LABELS cli)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -123,6 +124,48 @@ TEST(Convergence, ConjugateDeadVolumeConvergesWithEnvelopeResolution) {
   const auto analysis = analyze_geometry(d).value();
   const double swing = analysis.summary.maximum.volume_m3 - analysis.summary.minimum.volume_m3;
   EXPECT_NEAR(analysis.summary.minimum.volume_m3, dead[2], 2e-5 * swing) << dead[0] << " " << dead[1] << " " << dead[2];
+}
+
+TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
+  // Seeded random parameter sets across and beyond the valid region (a quick version of the property
+  // tests of the hardening issue): no NaN/inf anywhere in a valid result, no negative chamber, the
+  // displacement equal to the closed form; an invalid one always names a rule.
+  std::mt19937_64 random(42);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int valid = 0, invalid = 0;
+  for (int i = 0; i < 400; ++i) {
+    Design d;
+    RotorGeometry& g = d.geometry;
+    g.tooth_count = 3 + static_cast<int>(unit(random) * 12);
+    g.lobe_centre_radius_m = (2 + 60 * unit(random)) * units::mm;
+    g.eccentricity_m = g.lobe_centre_radius_m / g.tooth_count * (0.05 + 1.0 * unit(random));
+    g.lobe_radius_m = g.lobe_centre_radius_m * (0.02 + 0.5 * unit(random));
+    g.outer_kind = unit(random) < 0.2 ? OuterRotorKind::conjugate : OuterRotorKind::circular_arc;
+    g.root_radius_m = g.lobe_centre_radius_m + g.eccentricity_m * (4 * unit(random) - 1);
+    g.width_m = g.lobe_centre_radius_m * unit(random);
+    g.bore_diameter_m = g.lobe_centre_radius_m * unit(random);
+    g.outer_diameter_m = g.lobe_centre_radius_m * (1.5 + 2 * unit(random));
+    g.profile_clearance_m = 50e-6 * unit(random);
+    g.axial_clearance_m = 50e-6 * unit(random);
+    d.resolution.envelope_positions = 60;
+    d.resolution.envelope_samples_per_tooth = 128;
+    const auto result = analyze_geometry(d);
+    if (!result) {
+      ++invalid;
+      ASSERT_FALSE(result.diagnostics().empty());
+      for (const auto& diagnostic : result.diagnostics()) ASSERT_FALSE(diagnostic.rule.empty());
+      continue;
+    }
+    ++valid;
+    const auto json = nlohmann::json::parse(analysis_to_json(d, *result));
+    for (const auto& [key, value] : json["summary"].items()) ASSERT_TRUE(std::isfinite(value.get<double>())) << key;
+    for (const auto& row : json["revolution"]["chamber_volume_mm3"]) {
+      for (const auto& v : row) ASSERT_GE(v.get<double>(), -1e-9 * result->summary.maximum.volume_m3 / units::mm3);
+    }
+    ASSERT_NEAR(result->summary.displacement_m3_per_rev / result->summary.displacement_closed_form_m3_per_rev, 1.0, 1e-9);
+  }
+  EXPECT_GT(valid, 40);
+  EXPECT_GT(invalid, 40);
 }
 
 TEST(RevolutionTable, HasOneRowPerStepAndZColumns) {

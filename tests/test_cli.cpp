@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+
+#include <unistd.h>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -31,7 +33,7 @@ std::string example(const std::string& name) { return std::string(GEROTOR_EXAMPL
 std::string data(const std::string& name) { return std::string(GEROTOR_EXAMPLES_DIR) + "/../tests/data/" + name; }
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto directory = std::filesystem::temp_directory_path() / "gerotor-cli-test";
+  const auto directory = std::filesystem::temp_directory_path() / ("gerotor-cli-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(directory);
   return directory / name;
 }
@@ -107,6 +109,36 @@ TEST(Cli, MissingFileIsExitOneAndBadArgumentsExitTwo) {
   EXPECT_EQ(r.exit_code, 2);
   r = run({"profile", "--svg", scratch("x.svg").string(), "--angle", "abc"});
   EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(Cli, InputMistakesGetTheirOwnMessageAndExitCode) {
+  CliRun r = run({"bogus"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown command 'bogus'"), std::string::npos) << r.err;
+  r = run({"analyze", ""});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("empty"), std::string::npos) << r.err;
+  r = run({"analyze", std::filesystem::temp_directory_path().string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("directory"), std::string::npos) << r.err;
+}
+
+TEST(Cli, AFailedWriteToStandardOutputIsAnIoError) {
+  std::ostream broken(nullptr);  // every write fails, like a full disk or a closed pipe
+  std::ostringstream err;
+  EXPECT_EQ(cli::run({"gerotor", "analyze"}, broken, err), 1);
+  EXPECT_NE(err.str().find("cannot write"), std::string::npos);
+}
+
+TEST(Cli, AngleIsReducedToOneTurnAndSummaryGetsCsvExtension) {
+  const auto svg = scratch("angle.svg");
+  CliRun r = run({"profile", "--svg", svg.string(), "--angle", "-370"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("shaft angle 350 deg"), std::string::npos) << r.out;
+  const auto table = scratch("volumes");
+  r = run({"analyze", "--csv", table.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(scratch("volumes-summary.csv")));
 }
 
 TEST(Cli, HelpEverywhereExitsZero) {

@@ -10,6 +10,8 @@
 #include <random>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "commands.hpp"
 #include "gerotor/design_io.hpp"
 #include "test_designs.hpp"
@@ -86,7 +88,7 @@ TEST(DesignFile, RandomValuesTypedByAUserSurviveSaveAndLoad) {
 }
 
 TEST(DesignFile, SaveIsAtomicAndLeavesNoTemporary) {
-  const auto directory = std::filesystem::temp_directory_path() / "gerotor-save-test";
+  const auto directory = std::filesystem::temp_directory_path() / ("gerotor-save-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(directory);
   const auto path = directory / "design.json";
   const Design d = testing::example_design("automotive-lube-pump.json");
@@ -97,8 +99,9 @@ TEST(DesignFile, SaveIsAtomicAndLeavesNoTemporary) {
   std::filesystem::remove_all(directory);
 }
 
-TEST(DesignFile, MissingFileIsAnIoError) {
+TEST(DesignFile, MissingFileOrADirectoryIsAnIoError) {
   EXPECT_THROW(read_design_file("/nonexistent/design.json"), std::runtime_error);
+  EXPECT_THROW(read_design_file(std::filesystem::temp_directory_path()), std::runtime_error);
 }
 
 struct BadFile {
@@ -141,6 +144,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"fractional teeth", example_with("\"tooth_count\": 9", "\"tooth_count\": 9.5"), rule::wrong_type, "tooth_count"},
         BadFile{"bad kind", example_with("\"circular_arc\"", "\"elliptic\""), rule::wrong_type, "elliptic"},
         BadFile{"missing root radius", example_with("\"root_radius_mm\": 14.5,", ""), rule::missing_key, "root_radius_mm"},
+        BadFile{"number beyond double range", example_with("\"width_mm\": 10.0", "\"width_mm\": 1e400"), rule::file_syntax, "overflow"},
+        BadFile{"huge integer", example_with("\"tooth_count\": 9", "\"tooth_count\": 100000000000"), rule::wrong_type, "out of range"},
         BadFile{"geometry not object", example_with("\"geometry\": {", "\"geometry\": 3, \"x\": {"), rule::wrong_type, "geometry"}),
     [](const ::testing::TestParamInfo<BadFile>& case_info) {
       std::string name = case_info.param.what;

@@ -58,9 +58,14 @@ class Reader {
     const json* value = member(object, path, key, required);
     if (value == nullptr) return;
     const double number = value->is_number() ? value->get<double>() : std::numeric_limits<double>::quiet_NaN();
-    if (!value->is_number() || number != std::floor(number) || std::abs(number) > 1e9) {
+    if (!value->is_number() || number != std::floor(number)) {
       out_.push_back({rule::wrong_type, strprintf("'%s%s' must be an integer, found %s", path.c_str(), key,
                                                    value->dump().c_str())});
+      return;
+    }
+    if (std::abs(number) > 1e9) {
+      out_.push_back({rule::wrong_type, strprintf("'%s%s' = %s is out of range (at most 1e9 in magnitude)",
+                                                   path.c_str(), key, value->dump().c_str())});
       return;
     }
     target = static_cast<int>(number);
@@ -130,7 +135,7 @@ Result<Design> parse_design_json(std::string_view text) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& error) {
+  } catch (const json::exception& error) {  // syntax errors, bad UTF-8, numbers beyond double range
     return Result<Design>::failure(rule::file_syntax, strprintf("not valid JSON: %s", error.what()));
   }
   Diagnostics problems;
@@ -268,6 +273,10 @@ std::string design_to_json(const Design& design) {
 }
 
 Result<Design> read_design_file(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    throw std::runtime_error("'" + path.string() + "' is a directory, not a design file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open design file '" + path.string() + "'");
   std::ostringstream buffer;

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "gerotor/text.hpp"
+#include "gerotor/validation.hpp"
 
 namespace gerotor {
 namespace {
@@ -320,7 +321,7 @@ Result<OuterProfile> OuterProfile::build_profile(const RotorGeometry& g, const I
     }
     if (profile.junction_t_ > profile.contact_start_t_ + 1e-12) {
       return Result<OuterProfile>::failure(
-          "outer_profile",
+          rule::outer_profile,
           strprintf("the root circle G = %g mm cuts the lobe arcs inside the contact range "
                     "(junction at %.6g deg from the lobe tip, contacts reach %.6g deg)",
                     G / units::mm, (pi - profile.junction_t_) / units::degree,
@@ -348,13 +349,23 @@ Result<OuterProfile> OuterProfile::build_profile(const RotorGeometry& g, const I
     const double r = envelope.radius[j];
     if (!(r > 0)) {
       return Result<OuterProfile>::failure(
-          "outer_profile", strprintf("the conjugate envelope has a hole at %.6g deg; raise the envelope "
+          rule::outer_profile, strprintf("the conjugate envelope has a hole at %.6g deg; raise the envelope "
                                      "resolution", beta / units::degree));
     }
     profile.root_piece_.push_back(polar(r, beta));
     root_radius = std::max(root_radius, r);
   }
   profile.root_piece_.push_back(end);
+  // The inner tips reach R2 + 2e − S from the outer centre; an envelope that falls short of it is
+  // under-resolved (the tips' chords cut inside) and would make the rotors interfere.
+  const double deepest_tip = R2 + 2 * g.eccentricity_m - S;
+  if (root_radius < deepest_tip - 1e-6 * R2) {
+    return Result<OuterProfile>::failure(
+        rule::outer_profile,
+        strprintf("the conjugate envelope reaches %.9g mm but the inner tips reach %.9g mm: raise "
+                  "envelope_samples_per_tooth (now %d)", root_radius / units::mm, deepest_tip / units::mm,
+                  resolution.envelope_samples_per_tooth));
+  }
   double integral = 0;
   for (std::size_t i = 0; i + 1 < profile.root_piece_.size(); ++i) {
     integral += 0.5 * cross(profile.root_piece_[i], profile.root_piece_[i + 1]);

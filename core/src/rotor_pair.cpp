@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gerotor/text.hpp"
 #include "gerotor/validation.hpp"
 
 namespace gerotor {
@@ -27,7 +28,17 @@ Result<RotorPair> RotorPair::build(const Design& design) {
   InnerProfile inner(design.geometry);
   auto outer = OuterProfile::build(design.geometry, inner, design.resolution);
   if (!outer) return outer.diagnostics();
-  return RotorPair(design, std::move(inner), std::move(outer).value());
+  RotorPair rotors(design, std::move(inner), std::move(outer).value());
+  // Chamber 0 is at its smallest at φ = π (its gap centred on the pitch-point side): it must not be
+  // negative, which would mean the rotors interfere.
+  const double least_area = rotors.chamber_area(0, pi);
+  const double scale = design.geometry.lobe_centre_radius_m * design.geometry.lobe_centre_radius_m;
+  if (least_area < -1e-12 * scale) {
+    return Result<RotorPair>::failure(
+        rule::outer_profile, strprintf("the smallest chamber has a negative area (%.6g mm2): the rotors interfere",
+                                       least_area / units::mm2));
+  }
+  return rotors;
 }
 
 RotorPair::RotorPair(const Design& design, InnerProfile inner, OuterProfile outer)

@@ -79,6 +79,32 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
     sizes_ok = false;
   }
   if (!sizes_ok) return out;
+  {
+    const double R2 = g.lobe_centre_radius_m;
+    if (!(R2 >= min_lobe_centre_radius_m && R2 <= max_lobe_centre_radius_m)) {
+      add(out, rule::size_range, strprintf("lobe centre radius R2 = %g mm must be between %g mm and %g mm", in_mm(R2),
+                                           in_mm(min_lobe_centre_radius_m), in_mm(max_lobe_centre_radius_m)));
+      return out;
+    }
+    const NamedSize relative[] = {{"eccentricity e", g.eccentricity_m},
+                                  {"lobe radius S", g.lobe_radius_m},
+                                  {"width H", g.width_m},
+                                  {"bore diameter", g.bore_diameter_m}};
+    for (const auto& size : relative) {
+      if (!(size.value >= min_fraction_of_R2 * R2)) {
+        add(out, rule::size_range, strprintf("%s = %g mm must be at least %g mm (%g x R2)", size.name, in_mm(size.value),
+                                             in_mm(min_fraction_of_R2 * R2), min_fraction_of_R2));
+      }
+    }
+    if (!(g.width_m <= max_width_m)) {
+      add(out, rule::size_range, strprintf("width H = %g mm must not exceed %g mm", in_mm(g.width_m), in_mm(max_width_m)));
+    }
+    if (!(g.outer_diameter_m <= max_outer_diameter_over_R2 * R2)) {
+      add(out, rule::size_range, strprintf("outer diameter %g mm must not exceed %g mm (%g x R2)", in_mm(g.outer_diameter_m),
+                                           in_mm(max_outer_diameter_over_R2 * R2), max_outer_diameter_over_R2));
+    }
+    if (!out.empty()) return out;
+  }
 
   const int Z = g.tooth_count;
   const double R2 = g.lobe_centre_radius_m;
@@ -156,20 +182,27 @@ Diagnostics validate_operating_point(const OperatingPoint& op) {
     add(out, rule::operating_point,
         strprintf("inlet pressure %g bar must be positive (absolute)", op.inlet_pressure_Pa / units::bar));
   }
+  if (!(op.outlet_pressure_Pa <= max_pressure_Pa)) {
+    add(out, rule::operating_point, strprintf("outlet pressure %g bar must not exceed %g bar",
+                                              op.outlet_pressure_Pa / units::bar, max_pressure_Pa / units::bar));
+  }
   if (!(op.outlet_pressure_Pa >= op.inlet_pressure_Pa)) {
     add(out, rule::operating_point,
         strprintf("outlet pressure %g bar must not be below inlet pressure %g bar (a pump raises pressure)",
                     op.outlet_pressure_Pa / units::bar, op.inlet_pressure_Pa / units::bar));
   }
-  if (!(op.speed_rad_s > 0)) {
-    add(out, rule::operating_point, strprintf("speed %g rpm must be positive", op.speed_rad_s / units::rpm));
+  if (!(op.speed_rad_s > 0 && op.speed_rad_s <= max_speed_rad_s)) {
+    add(out, rule::operating_point, strprintf("speed %g rpm must be positive and at most %g rpm",
+                                              op.speed_rad_s / units::rpm, max_speed_rad_s / units::rpm));
   }
-  if (!(op.viscosity_Pa_s > 0)) {
+  if (!(op.viscosity_Pa_s >= min_viscosity_Pa_s && op.viscosity_Pa_s <= max_viscosity_Pa_s)) {
     add(out, rule::operating_point,
-        strprintf("viscosity %g mPa*s must be positive", op.viscosity_Pa_s / units::mPa_s));
+        strprintf("viscosity %g mPa*s must be between %g and %g mPa*s", op.viscosity_Pa_s / units::mPa_s,
+                  min_viscosity_Pa_s / units::mPa_s, max_viscosity_Pa_s / units::mPa_s));
   }
-  if (!(op.density_kg_m3 > 0)) {
-    add(out, rule::operating_point, strprintf("density %g kg/m3 must be positive", op.density_kg_m3));
+  if (!(op.density_kg_m3 >= min_density_kg_m3 && op.density_kg_m3 <= max_density_kg_m3)) {
+    add(out, rule::operating_point, strprintf("density %g kg/m3 must be between %g and %g kg/m3", op.density_kg_m3,
+                                              min_density_kg_m3, max_density_kg_m3));
   }
   return out;
 }
@@ -191,9 +224,9 @@ Diagnostics validate_resolution(const Resolution& r) {
     add(out, rule::resolution,
         strprintf("envelope positions %d must be between 16 and 20000", r.envelope_positions));
   }
-  if (r.envelope_samples_per_tooth < 16 || r.envelope_samples_per_tooth > 20000) {
+  if (r.envelope_samples_per_tooth < 64 || r.envelope_samples_per_tooth > 20000) {
     add(out, rule::resolution,
-        strprintf("envelope samples per tooth %d must be between 16 and 20000", r.envelope_samples_per_tooth));
+        strprintf("envelope samples per tooth %d must be between 64 and 20000", r.envelope_samples_per_tooth));
   }
   return out;
 }
@@ -201,7 +234,17 @@ Diagnostics validate_resolution(const Resolution& r) {
 Diagnostics validate(const Design& design) {
   Diagnostics out = validate_geometry(design.geometry);
   for (auto& d : validate_operating_point(design.operating)) out.push_back(std::move(d));
-  for (auto& d : validate_resolution(design.resolution)) out.push_back(std::move(d));
+  Diagnostics resolution_problems = validate_resolution(design.resolution);
+  const Resolution& r = design.resolution;
+  const double work = static_cast<double>(r.envelope_positions) * r.envelope_samples_per_tooth * (design.geometry.tooth_count - 1);
+  if (resolution_problems.empty() && design.geometry.outer_kind == OuterRotorKind::conjugate && work > max_envelope_work) {
+    resolution_problems.push_back(
+        {rule::resolution, strprintf("conjugate envelope work %d positions x %d samples x %d teeth = %.3g exceeds %.3g; "
+                                     "lower the envelope resolution",
+                                     r.envelope_positions, r.envelope_samples_per_tooth, design.geometry.tooth_count - 1,
+                                     work, max_envelope_work)});
+  }
+  for (auto& d : resolution_problems) out.push_back(std::move(d));
   return out;
 }
 

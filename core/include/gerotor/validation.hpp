@@ -11,6 +11,7 @@ namespace rule {
 inline constexpr const char* finite_numbers = "finite_numbers";
 inline constexpr const char* tooth_count = "tooth_count";
 inline constexpr const char* positive_size = "positive_size";
+inline constexpr const char* size_range = "size_range";
 inline constexpr const char* arc_centre_path_loop = "arc_centre_path_loop";
 inline constexpr const char* inner_undercut = "inner_undercut";
 inline constexpr const char* outer_arcs_overlap = "outer_arcs_overlap";
@@ -20,11 +21,24 @@ inline constexpr const char* outer_rotor_wall = "outer_rotor_wall";
 inline constexpr const char* clearance_range = "clearance_range";
 inline constexpr const char* operating_point = "operating_point";
 inline constexpr const char* resolution = "resolution";
+inline constexpr const char* outer_profile = "outer_profile";
 }  // namespace rule
 
 /// Largest allowed clearance (jp and jc) as a fraction of R2: "far below the rotor size".
 inline constexpr double max_clearance_fraction_of_R2 = 0.02;
 inline constexpr int max_tooth_count = 40;
+/// Physical ranges that keep every result finite and meaningful (a gerotor between a watch and a ship).
+inline constexpr double min_lobe_centre_radius_m = 0.1e-3;
+inline constexpr double max_lobe_centre_radius_m = 10.0;
+inline constexpr double min_fraction_of_R2 = 1e-3;     ///< e, S, H and the bore at least this × R2
+inline constexpr double max_outer_diameter_over_R2 = 100.0;
+inline constexpr double max_width_m = 10.0;
+inline constexpr double max_pressure_Pa = 1e9;         ///< 10 000 bar
+inline constexpr double max_speed_rad_s = 1e6 * 2 * 3.141592653589793 / 60;  ///< 10⁶ rpm
+inline constexpr double min_viscosity_Pa_s = 1e-6, max_viscosity_Pa_s = 1e3;
+inline constexpr double min_density_kg_m3 = 1e-2, max_density_kg_m3 = 1e5;
+/// Cap on the conjugate envelope's work, positions × samples per tooth × (Z−1) (~1 s at the cap).
+inline constexpr double max_envelope_work = 3e7;
 
 /// Least radius of curvature of the arc-centre path C(θ) on its convex part,
 /// ρ(θ) = (R2²+r2²+2R2r2c)^{3/2} / (R2²+Z·r2²+(Z+1)R2r2c), c = cos((Z−1)θ) (SPEC §3), in closed form.
