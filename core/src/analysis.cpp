@@ -115,9 +115,17 @@ double closed_form_displacement_m3(const RotorGeometry& g) {
 }
 
 double ideal_theoretical_flow_m3_s(const RotorPair& rotors, double speed_rad_s, double shaft_angle_rad) {
-  double shrinking = 0;
-  for (int k = 0; k < rotors.tooth_count(); ++k) {
-    shrinking += std::max(0.0, -rotors.chamber_area_rate(k, shaft_angle_rad));
+  // Σ_k max(0, −dA_k/dφ) with dA_k/dφ = (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z): Z profile points, each shared
+  // by two chambers (inner frame).
+  const int Z = rotors.tooth_count();
+  const Vec2 pitch = rotate(rotors.pitch_point(), -shaft_angle_rad);
+  const double first = norm_squared(rotors.inner().point(rotors.contact_parameter_rad(0, shaft_angle_rad)) - pitch);
+  double previous = first, shrinking = 0;
+  for (int k = 1; k <= Z; ++k) {
+    const double current =
+        k < Z ? norm_squared(rotors.inner().point(rotors.contact_parameter_rad(k, shaft_angle_rad)) - pitch) : first;
+    shrinking += std::max(0.0, (previous - current) / (2.0 * Z));
+    previous = current;
   }
   return speed_rad_s * rotors.geometry().width_m * shrinking;
 }
