@@ -13,6 +13,7 @@
 #include "gerotor/analysis.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/profile_svg.hpp"
+#include "gerotor/pump.hpp"
 #include "gerotor/results_io.hpp"
 #include "gerotor/rotor_pair.hpp"
 #include "gerotor/text.hpp"
@@ -51,6 +52,19 @@ std::optional<RotorPair> build(const LoadedDesign& loaded, std::ostream& err, in
     return std::nullopt;
   }
   return std::move(rotors).value();
+}
+
+std::optional<PumpAnalysis> analyze_loaded(const LoadedDesign& loaded, const RotorPair& rotors, std::ostream& err,
+                                    int& exit_code) {
+  Result<PumpAnalysis> pump = analyze_pump(rotors, loaded.design);
+  if (!pump) {
+    for (const Diagnostic& d : pump.diagnostics()) {
+      err << "invalid design: " << loaded.label << ": " << d.rule << ": " << d.message << '\n';
+    }
+    exit_code = exit_invalid;
+    return std::nullopt;
+  }
+  return std::move(pump).value();
 }
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) {
@@ -158,7 +172,9 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       if (!loaded) return exit_code;
       auto rotors = build(*loaded, err, exit_code);
       if (!rotors) return exit_code;
-      const GeometricAnalysis analysis = analyze_geometry(*rotors, loaded->design.operating);
+      auto pump = analyze_loaded(*loaded, *rotors, err, exit_code);
+      if (!pump) return exit_code;
+      const PumpAnalysis& analysis = *pump;
       if (!csv_path.empty()) {
         write_text_file(csv_path, revolution_to_csv(analysis));
         write_text_file(summary_path_for(csv_path), summary_to_csv(loaded->design, analysis));
@@ -174,6 +190,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       if (!loaded) return exit_code;
       auto rotors = build(*loaded, err, exit_code);
       if (!rotors) return exit_code;
+      if (!analyze_loaded(*loaded, *rotors, err, exit_code)) return exit_code;  // port rules too
       return emit(out, err,
                   "valid: " + loaded->label + " (" + (loaded->design.name.empty() ? "unnamed" : loaded->design.name) +
                       ", Z = " + std::to_string(loaded->design.geometry.tooth_count) + ", " +
@@ -190,11 +207,14 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       if (!loaded) return exit_code;
       auto rotors = build(*loaded, err, exit_code);
       if (!rotors) return exit_code;
-      const GeometricAnalysis analysis = analyze_geometry(*rotors, loaded->design.operating);
+      auto pump = analyze_loaded(*loaded, *rotors, err, exit_code);
+      if (!pump) return exit_code;
       ProfileSvgOptions options;
       options.shaft_angle_rad = angle_deg * units::degree;
-      options.volume_scale_min_m3 = analysis.summary.minimum.volume_m3;
-      options.volume_scale_max_m3 = analysis.summary.maximum.volume_m3;
+      options.volume_scale_min_m3 = pump->geometry.summary.minimum.volume_m3;
+      options.volume_scale_max_m3 = pump->geometry.summary.maximum.volume_m3;
+      options.inlet_port = pump->flow.ports.inlet;
+      options.outlet_port = pump->flow.ports.outlet;
       write_text_file(svg_path, render_profile_svg(loaded->design, *rotors, options));
       return emit(out, err, "Wrote " + svg_path + " (shaft angle " + strprintf("%g", angle_deg) + " deg)\n");
     }

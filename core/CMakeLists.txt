@@ -3,7 +3,10 @@ add_library(gerotor_core
   src/analysis.cpp
   src/design_io.cpp
   src/profile.cpp
+  src/flow.cpp
+  src/ports.cpp
   src/profile_svg.cpp
+  src/pump.cpp
   src/result.cpp
   src/results_io.cpp
   src/rotor_pair.cpp
@@ -14,3 +17,7 @@ target_include_directories(gerotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_compile_options(gerotor_core PRIVATE ${GEROTOR_WARNINGS})
 target_compile_features(gerotor_core PUBLIC cxx_std_20)
 target_link_libraries(gerotor_core PRIVATE nlohmann_json::nlohmann_json)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+target_link_libraries(gerotor_core PRIVATE PkgConfig::POLYCLIPPING)

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gerotor/analysis.hpp"
+#include "gerotor/pump.hpp"
 #include "gerotor/results_io.hpp"
 #include "test_designs.hpp"
 
@@ -149,7 +150,7 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
     g.axial_clearance_m = 50e-6 * unit(random);
     d.resolution.envelope_positions = 60;
     d.resolution.envelope_samples_per_tooth = 128;
-    const auto result = analyze_geometry(d);
+    const auto result = analyze_pump(d);
     if (!result) {
       ++invalid;
       ASSERT_FALSE(result.diagnostics().empty());
@@ -160,9 +161,16 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
     const auto json = nlohmann::json::parse(analysis_to_json(d, *result));
     for (const auto& [key, value] : json["summary"].items()) ASSERT_TRUE(std::isfinite(value.get<double>())) << key;
     for (const auto& row : json["revolution"]["chamber_volume_mm3"]) {
-      for (const auto& v : row) ASSERT_GE(v.get<double>(), -1e-9 * result->summary.maximum.volume_m3 / units::mm3);
+      for (const auto& v : row) ASSERT_GE(v.get<double>(), -1e-9 * result->geometry.summary.maximum.volume_m3 / units::mm3);
     }
-    ASSERT_NEAR(result->summary.displacement_m3_per_rev / result->summary.displacement_closed_form_m3_per_rev, 1.0, 1e-9);
+    const auto& summary = result->geometry.summary;
+    ASSERT_NEAR(summary.displacement_m3_per_rev / summary.displacement_closed_form_m3_per_rev, 1.0, 1e-9);
+    const auto& v = result->volumetric;
+    for (const auto* b : {&v.paper, &v.refined}) {
+      ASSERT_GE(b->inter_profile_m3_s, 0.0);
+      ASSERT_GE(b->inter_face_m3_s, 0.0);
+      ASSERT_LE(b->volumetric_efficiency, 1.0);
+    }
   }
   EXPECT_GT(valid, 40);
   EXPECT_GT(invalid, 40);
@@ -182,7 +190,7 @@ TEST(Golden, ExampleSummariesMatchTheStoredResults) {
   // change in a figure beyond 1e-9 relative is a change in behaviour and must be explained.
   for (const auto& name : testing::example_file_names()) {
     const Design d = testing::example_design(name);
-    const auto analysis = analyze_geometry(d).value();
+    const auto analysis = analyze_pump(d).value();
     const auto current = nlohmann::json::parse(analysis_to_json(d, analysis))["summary"];
     std::ifstream in(std::string(GEROTOR_GOLDEN_DIR) + "/" + name.substr(0, name.size() - 5) + ".summary.json");
     ASSERT_TRUE(in.good()) << "missing golden file for " << name;

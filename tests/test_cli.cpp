@@ -68,7 +68,9 @@ TEST(Cli, CsvWritesTableAndSummaryFiles) {
   std::string header, line;
   std::getline(table, header);
   EXPECT_EQ(header.rfind("shaft_angle_deg,chamber_1_volume_mm3", 0), 0U);
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 6 + 2);
+  // Z volumes, total, 3 flows (ideal, real ports, real), 2Z port overlaps (Z = 6) after the angle.
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 6 + 1 + 3 + 12);
+  EXPECT_NE(header.find("chamber_6_outlet_mm2"), std::string::npos);
   int rows = 0;
   while (std::getline(table, line)) ++rows;
   EXPECT_EQ(rows, 360);

@@ -158,7 +158,8 @@ Result<Design> parse_design_json(std::string_view text) {
                                       version, design_file_version,
                                       version > design_file_version ? "; it was written by a newer Gerotor Studio" : ""));
   }
-  reader.check_keys(root, "", {"format", "version", "name", "description", "geometry", "operating_point", "resolution"});
+  reader.check_keys(root, "", {"format", "version", "name", "description", "geometry", "operating_point", "resolution",
+                               "ports", "leakage"});
 
   Design design;
   reader.text(root, "", "name", design.name, false);
@@ -212,6 +213,37 @@ Result<Design> parse_design_json(std::string_view text) {
     reader.integer(*r, path, "profile_samples_per_tooth", res.profile_samples_per_tooth, false);
     reader.integer(*r, path, "envelope_positions", res.envelope_positions, false);
     reader.integer(*r, path, "envelope_samples_per_tooth", res.envelope_samples_per_tooth, false);
+  }
+  if (const json* p = reader.object(root, "", "ports", false)) {
+    const std::string path = "ports.";
+    reader.check_keys(*p, path, {"extra_land_deg", "outlet_open_advance_deg", "outlet_close_delay_deg",
+                                 "inlet_open_advance_deg", "inlet_close_delay_deg", "inner_radius_mm", "outer_radius_mm"});
+    PortSettings& ports = design.ports;
+    reader.number(*p, path, "extra_land_deg", units::degree, ports.extra_land_rad, false);
+    reader.number(*p, path, "outlet_open_advance_deg", units::degree, ports.outlet_open_advance_rad, false);
+    reader.number(*p, path, "outlet_close_delay_deg", units::degree, ports.outlet_close_delay_rad, false);
+    reader.number(*p, path, "inlet_open_advance_deg", units::degree, ports.inlet_open_advance_rad, false);
+    reader.number(*p, path, "inlet_close_delay_deg", units::degree, ports.inlet_close_delay_rad, false);
+    reader.number(*p, path, "inner_radius_mm", units::mm, ports.inner_radius_m, false);
+    reader.number(*p, path, "outer_radius_mm", units::mm, ports.outer_radius_m, false);
+  }
+  if (const json* l = reader.object(root, "", "leakage", false)) {
+    const std::string path = "leakage.";
+    reader.check_keys(*l, path, {"model", "contraction_coefficient", "tip_inertial_loss", "tip_transition_reynolds"});
+    LeakageSettings& leakage = design.leakage;
+    std::string model = to_string(leakage.model);
+    reader.text(*l, path, "model", model, false);
+    if (model == "paper") {
+      leakage.model = LeakageModel::paper;
+    } else if (model == "refined") {
+      leakage.model = LeakageModel::refined;
+    } else {
+      problems.push_back({rule::wrong_type, strprintf("'leakage.model' is \"%s\"; it must be \"paper\" or \"refined\"",
+                                                      model.c_str())});
+    }
+    reader.number(*l, path, "contraction_coefficient", 1.0, leakage.contraction_coefficient, false);
+    reader.number(*l, path, "tip_inertial_loss", 1.0, leakage.tip_inertial_loss, false);
+    reader.number(*l, path, "tip_transition_reynolds", 1.0, leakage.tip_transition_reynolds, false);
   }
   if (!problems.empty()) return problems;
   return design;
@@ -269,6 +301,23 @@ std::string design_to_json(const Design& design) {
                                                 "viscosity_mPa_s", "density_kg_m3"});
   root["resolution"] = ordered(resolution, {"angular_step_deg", "profile_samples_per_tooth", "envelope_positions",
                                             "envelope_samples_per_tooth"});
+  const PortSettings& p = design.ports;
+  nlohmann::ordered_json ports;
+  ports["extra_land_deg"] = to_file_units(p.extra_land_rad, units::degree);
+  ports["outlet_open_advance_deg"] = to_file_units(p.outlet_open_advance_rad, units::degree);
+  ports["outlet_close_delay_deg"] = to_file_units(p.outlet_close_delay_rad, units::degree);
+  ports["inlet_open_advance_deg"] = to_file_units(p.inlet_open_advance_rad, units::degree);
+  ports["inlet_close_delay_deg"] = to_file_units(p.inlet_close_delay_rad, units::degree);
+  ports["inner_radius_mm"] = to_file_units(p.inner_radius_m, units::mm);
+  ports["outer_radius_mm"] = to_file_units(p.outer_radius_m, units::mm);
+  root["ports"] = ports;
+  const LeakageSettings& l = design.leakage;
+  nlohmann::ordered_json leakage;
+  leakage["model"] = to_string(l.model);
+  leakage["contraction_coefficient"] = l.contraction_coefficient;
+  leakage["tip_inertial_loss"] = l.tip_inertial_loss;
+  leakage["tip_transition_reynolds"] = l.tip_transition_reynolds;
+  root["leakage"] = leakage;
   return root.dump(2) + "\n";
 }
 

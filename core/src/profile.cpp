@@ -162,6 +162,13 @@ InnerProfile::ContactSample InnerProfile::contact_sample(double theta) const {
   return {C - S_ * n, 0.5 * twice_area, pi + turn, -r2_ * sin_u / m};
 }
 
+double InnerProfile::curvature(double theta) const {
+  const double u = (Z_ - 1) * theta;
+  const double m2 = R2_ * R2_ + r2_ * r2_ + 2 * R2_ * r2_ * std::cos(u);
+  const double psi_rate = 1.0 + (Z_ - 1) * r2_ * (r2_ + R2_ * std::cos(u)) / m2;
+  return psi_rate / (std::sqrt(m2) - S_ * psi_rate);
+}
+
 double InnerProfile::tip_radius_m() const { return R2_ + e_ - S_; }
 double InnerProfile::root_radius_m() const { return R2_ - e_ - S_; }
 

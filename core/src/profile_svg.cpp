@@ -86,6 +86,12 @@ std::string render_profile_svg(const Design& design, const RotorPair& rotors, co
   svg += strprintf("<path d=\"%s%s\" fill=\"#c9d3de\" fill-rule=\"evenodd\" stroke=\"#2f3e4e\" stroke-width=\"%.4f\"/>\n",
                    circle_path(rotors.outer_centre(), 0.5 * g.outer_diameter_m).c_str(),
                    path_of(rotors.outer_outline(phi)).c_str(), 0.15 * unit);
+  // Ports in the plate behind the rotors, seen through the chambers.
+  for (const auto& [port, colour] : {std::pair{&options.inlet_port, "#3a86ff"}, std::pair{&options.outlet_port, "#ff5a36"}}) {
+    if (port->size() < 3) continue;
+    svg += strprintf("<path d=\"%s\" fill=\"none\" stroke=\"%s\" stroke-width=\"%.4f\" stroke-dasharray=\"%.4f %.4f\"/>\n",
+                     path_of(*port).c_str(), colour, 0.35 * unit, 1.2 * unit, 0.5 * unit);
+  }
   // Chambers coloured by volume.
   const auto polygons = rotors.chamber_polygons(phi);
   std::vector<double> areas;
@@ -155,7 +161,8 @@ std::string render_profile_svg(const Design& design, const RotorPair& rotors, co
                    bar_x - 0.6 * font, bar_top + 0.5 * bar_height + 3 * font, font, bar_x - 0.6 * font,
                    bar_top + 0.5 * bar_height + 3 * font);
   svg += strprintf("<text x=\"%.4f\" y=\"%.4f\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"%.4f\" fill=\"#444\">"
-                   "red: contact points; I: pitch point; + rotor centres; rotation counterclockwise</text>\n",
+                   "red dots: contacts; I: pitch point; +: rotor centres; dashed: inlet (blue), outlet (red) ports; "
+                   "rotation counterclockwise</text>\n",
                    left + 0.5 * margin, top + height - 0.8 * font, 0.85 * font);
   svg += "</svg>\n";
   return svg;

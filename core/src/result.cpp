@@ -24,4 +24,12 @@ const char* to_string(OuterRotorKind kind) {
   return "unknown";
 }
 
+const char* to_string(LeakageModel model) {
+  switch (model) {
+    case LeakageModel::paper: return "paper";
+    case LeakageModel::refined: return "refined";
+  }
+  return "unknown";
+}
+
 }  // namespace gerotor

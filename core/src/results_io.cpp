@@ -18,9 +18,12 @@ struct Quantity {
   const char* description;
 };
 
-std::vector<Quantity> summary_quantities(const Design& design, const GeometricAnalysis& a) {
+std::vector<Quantity> summary_quantities(const Design& design, const PumpAnalysis& pump) {
+  const GeometricAnalysis& a = pump.geometry;
   const GeometricFigures& f = a.figures;
   const GeometricSummary& s = a.summary;
+  const VolumetricResult& v = pump.volumetric;
+  const PortGeometry& p = pump.flow.ports;
   const double speed_rpm = design.operating.speed_rad_s / units::rpm;
   return {
       {"inner_tip_radius_mm", f.inner_tip_radius_m / units::mm, "mm", "inner rotor tip radius R2+e-S"},
@@ -57,12 +60,49 @@ std::vector<Quantity> summary_quantities(const Design& design, const GeometricAn
        "least instantaneous theoretical flow, ideal ports"},
       {"flow_irregularity", s.flow_irregularity, "1", "(Q_max-Q_min)/Q_mean with ideal ports"},
       {"flow_period_deg", s.flow_period_rad / units::degree, "deg", "period of the flow pattern, 360/(Z-1)"},
+      {"outlet_open_deg", p.outlet_open_rad / units::degree, "deg", "outlet port opening edge, about the outer centre"},
+      {"outlet_close_deg", p.outlet_close_rad / units::degree, "deg", "outlet port closing edge"},
+      {"inlet_open_deg", p.inlet_open_rad / units::degree, "deg", "inlet port opening edge"},
+      {"inlet_close_deg", p.inlet_close_rad / units::degree, "deg", "inlet port closing edge"},
+      {"port_inner_radius_mm", p.inner_radius_m / units::mm, "mm", "ports' inner bound, about the inner centre"},
+      {"port_outer_radius_mm", p.outer_radius_m / units::mm, "mm", "ports' outer bound, about the outer centre"},
+      {"outlet_area_mm2", p.outlet_area_m2 / units::mm2, "mm2", "outlet port area"},
+      {"inlet_area_mm2", p.inlet_area_m2 / units::mm2, "mm2", "inlet port area"},
+      {"land_length_sup_mm", p.land_length_at_largest_m / units::mm, "mm",
+       "l_sup: least distance between the ports across the land at the largest chamber (x > e)"},
+      {"land_length_inf_mm", p.land_length_at_smallest_m / units::mm, "mm",
+       "l_inf: least distance between the ports across the land at the smallest chamber (x < e)"},
+      {"film_width_sup_mm", p.film_width_at_largest_m / units::mm, "mm", "b_sup: bore to outside diameter along +x"},
+      {"film_width_inf_mm", p.film_width_at_smallest_m / units::mm, "mm", "b_inf: bore to outside diameter along -x"},
+      {"theoretical_flow_real_ports_L_min", v.theoretical_flow_real_ports_m3_s / units::litre_per_min, "L/min",
+       "mean theoretical flow with the real ports (Eq. 3)"},
+      {"flow_irregularity_real_ports", v.irregularity_real_ports, "1", "(Q_max-Q_min)/Q_mean, real ports, table angles"},
+      {"leak_paths", v.mean_leak_paths, "1", "transition contacts between chambers of different pressure, per angle"},
+      {"leak_path_equivalent_radius_mm", v.mean_equivalent_radius_m / units::mm, "mm",
+       "mean equivalent radius 1/(1/S + curvature of the flank) at the leak paths"},
+      {"paper_inter_profile_leakage_L_min", v.paper.inter_profile_m3_s / units::litre_per_min, "L/min",
+       "paper model: vena contracta through jp (Eq. 4)"},
+      {"paper_inter_face_leakage_L_min", v.paper.inter_face_m3_s / units::litre_per_min, "L/min",
+       "paper model: four Poiseuille films (Eqs. 5-7)"},
+      {"paper_real_flow_L_min", v.paper.real_flow_m3_s / units::litre_per_min, "L/min", "paper model: Q_r"},
+      {"paper_volumetric_efficiency", v.paper.volumetric_efficiency, "1", "paper model: Q_r/Q_th"},
+      {"refined_inter_profile_leakage_L_min", v.refined.inter_profile_m3_s / units::litre_per_min, "L/min",
+       "refined model: viscous + inertial tip-gap flow"},
+      {"refined_inter_face_leakage_L_min", v.refined.inter_face_m3_s / units::litre_per_min, "L/min",
+       "refined model: Poiseuille films over the rotor faces"},
+      {"refined_couette_sup_L_min", v.refined.couette_at_largest_m3_s / units::litre_per_min, "L/min",
+       "refined model: Couette drag across the land at the largest chamber (negative: into the outlet)"},
+      {"refined_couette_inf_L_min", v.refined.couette_at_smallest_m3_s / units::litre_per_min, "L/min",
+       "refined model: Couette drag across the land at the smallest chamber"},
+      {"refined_real_flow_L_min", v.refined.real_flow_m3_s / units::litre_per_min, "L/min", "refined model: Q_r"},
+      {"refined_volumetric_efficiency", v.refined.volumetric_efficiency, "1", "refined model: Q_r/Q_th"},
   };
 }
 
 }  // namespace
 
-std::string analysis_to_json(const Design& design, const GeometricAnalysis& a) {
+std::string analysis_to_json(const Design& design, const PumpAnalysis& pump) {
+  const GeometricAnalysis& a = pump.geometry;
   nlohmann::ordered_json root;
   root["format"] = analysis_format;
   root["version"] = analysis_format_version;
@@ -71,33 +111,51 @@ std::string analysis_to_json(const Design& design, const GeometricAnalysis& a) {
   root["outer_rotor"] = to_string(design.geometry.outer_kind);
   root["tooth_count"] = design.geometry.tooth_count;
   nlohmann::ordered_json summary = nlohmann::ordered_json::object();
-  for (const Quantity& q : summary_quantities(design, a)) summary[q.key] = q.value;
+  for (const Quantity& q : summary_quantities(design, pump)) summary[q.key] = q.value;
   root["summary"] = summary;
+  root["headline_leakage_model"] = to_string(design.leakage.model);
   const RevolutionTable& t = a.revolution;
   nlohmann::ordered_json revolution;
   revolution["angular_step_deg"] = design.resolution.angular_step_rad / units::degree;
   std::vector<double> angles;
   std::vector<std::vector<double>> volumes;
-  std::vector<double> flows;
+  std::vector<double> flows, theoretical, real;
+  std::vector<std::vector<double>> inlet, outlet;
+  const PortTable& ports = pump.flow.port_table;
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     angles.push_back(t.shaft_angle_rad[j] / units::degree);
-    std::vector<double> row;
-    for (int k = 0; k < t.chamber_count; ++k) row.push_back(t.volume(j, k) / units::mm3);
+    std::vector<double> row, row_in, row_out;
+    for (int k = 0; k < t.chamber_count; ++k) {
+      row.push_back(t.volume(j, k) / units::mm3);
+      row_in.push_back(ports.inlet_overlap_m2[ports.index(j, k)] / units::mm2);
+      row_out.push_back(ports.outlet_overlap_m2[ports.index(j, k)] / units::mm2);
+    }
     volumes.push_back(std::move(row));
+    inlet.push_back(std::move(row_in));
+    outlet.push_back(std::move(row_out));
     flows.push_back(t.ideal_flow_m3_s[j] / units::litre_per_min);
+    theoretical.push_back(pump.volumetric.theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min);
+    real.push_back(pump.volumetric.real_flow_m3_s_per_angle[j] / units::litre_per_min);
   }
   revolution["shaft_angle_deg"] = angles;
   revolution["chamber_volume_mm3"] = volumes;
   revolution["ideal_flow_L_min"] = flows;
+  revolution["theoretical_flow_L_min"] = theoretical;
+  revolution["real_flow_L_min"] = real;
+  revolution["chamber_inlet_overlap_mm2"] = inlet;
+  revolution["chamber_outlet_overlap_mm2"] = outlet;
   root["revolution"] = revolution;
   return root.dump(2) + "\n";
 }
 
-std::string revolution_to_csv(const GeometricAnalysis& a) {
-  const RevolutionTable& t = a.revolution;
+std::string revolution_to_csv(const PumpAnalysis& pump) {
+  const RevolutionTable& t = pump.geometry.revolution;
+  const PortTable& ports = pump.flow.port_table;
   std::string csv = "shaft_angle_deg";
   for (int k = 0; k < t.chamber_count; ++k) csv += strprintf(",chamber_%d_volume_mm3", k + 1);
-  csv += ",total_volume_mm3,ideal_flow_L_min\n";
+  csv += ",total_volume_mm3,ideal_flow_L_min,theoretical_flow_L_min,real_flow_L_min";
+  for (int k = 0; k < t.chamber_count; ++k) csv += strprintf(",chamber_%d_inlet_mm2,chamber_%d_outlet_mm2", k + 1, k + 1);
+  csv += "\n";
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     csv += strprintf("%.10g", t.shaft_angle_rad[j] / units::degree);
     double total = 0;
@@ -105,18 +163,28 @@ std::string revolution_to_csv(const GeometricAnalysis& a) {
       csv += strprintf(",%.10g", t.volume(j, k) / units::mm3);
       total += t.volume(j, k);
     }
-    csv += strprintf(",%.10g,%.10g\n", total / units::mm3, t.ideal_flow_m3_s[j] / units::litre_per_min);
+    csv += strprintf(",%.10g,%.10g,%.10g,%.10g", total / units::mm3, t.ideal_flow_m3_s[j] / units::litre_per_min,
+                     pump.volumetric.theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min,
+                     pump.volumetric.real_flow_m3_s_per_angle[j] / units::litre_per_min);
+    for (int k = 0; k < t.chamber_count; ++k) {
+      csv += strprintf(",%.10g,%.10g", ports.inlet_overlap_m2[ports.index(j, k)] / units::mm2,
+                       ports.outlet_overlap_m2[ports.index(j, k)] / units::mm2);
+    }
+    csv += "\n";
   }
   return csv;
 }
 
-std::string summary_to_csv(const Design& design, const GeometricAnalysis& a) {
+std::string summary_to_csv(const Design& design, const PumpAnalysis& pump) {
   std::string csv = "quantity,value,unit\n";
-  for (const Quantity& q : summary_quantities(design, a)) csv += strprintf("%s,%.12g,%s\n", q.key, q.value, q.unit);
+  for (const Quantity& q : summary_quantities(design, pump)) csv += strprintf("%s,%.12g,%s\n", q.key, q.value, q.unit);
   return csv;
 }
 
-std::string analysis_report_text(const Design& design, const GeometricAnalysis& a) {
+std::string analysis_report_text(const Design& design, const PumpAnalysis& pump) {
+  const GeometricAnalysis& a = pump.geometry;
+  const VolumetricResult& v = pump.volumetric;
+  const PortGeometry& p = pump.flow.ports;
   const RotorGeometry& g = design.geometry;
   const OperatingPoint& o = design.operating;
   const GeometricFigures& f = a.figures;
@@ -165,6 +233,37 @@ std::string analysis_report_text(const Design& design, const GeometricAnalysis& 
                  s.ideal_flow_max_m3_s / units::litre_per_min);
   r += strprintf("  irregularity (Qmax-Qmin)/Qmean %10.4f %%  (period %.2f deg of shaft)\n", 100 * s.flow_irregularity,
                  s.flow_period_rad / units::degree);
+  r += "\nPorts (edges about the outer centre; lands seal the extreme chambers)\n";
+  r += strprintf("  outlet / inlet                 %.2f..%.2f deg / %.2f..%.2f deg, %.2f / %.2f mm2\n",
+                 p.outlet_open_rad / units::degree, p.outlet_close_rad / units::degree, p.inlet_open_rad / units::degree,
+                 p.inlet_close_rad / units::degree, p.outlet_area_m2 / units::mm2, p.inlet_area_m2 / units::mm2);
+  r += strprintf("  lands l_sup / l_inf            %10.4f / %.4f mm   films b_sup / b_inf %.3f / %.3f mm\n",
+                 p.land_length_at_largest_m / units::mm, p.land_length_at_smallest_m / units::mm,
+                 p.film_width_at_largest_m / units::mm, p.film_width_at_smallest_m / units::mm);
+  r += strprintf("  theoretical flow, real ports   %10.4f L/min, irregularity %.4f %%\n",
+                 v.theoretical_flow_real_ports_m3_s / units::litre_per_min, 100 * v.irregularity_real_ports);
+  const double dp_bar = (design.operating.outlet_pressure_Pa - design.operating.inlet_pressure_Pa) / units::bar;
+  r += strprintf("\nLeakage and volumetric efficiency at dP = %.4g bar, jp = %.4g um, jc = %.4g um, mu = %.4g mPa*s\n",
+                 dp_bar, g.profile_clearance_m / units::um, g.axial_clearance_m / units::um,
+                 design.operating.viscosity_Pa_s / units::mPa_s);
+  r += "                                     paper model    refined model\n";
+  auto row = [&](const char* label, double paper, double refined, const char* unit) {
+    r += strprintf("  %-32s %12.4f   %12.4f  %s\n", label, paper, refined, unit);
+  };
+  const double lpm = units::litre_per_min;
+  row("inter-profile leakage", v.paper.inter_profile_m3_s / lpm, v.refined.inter_profile_m3_s / lpm, "L/min");
+  row("inter-face leakage", v.paper.inter_face_m3_s / lpm, v.refined.inter_face_m3_s / lpm, "L/min");
+  row("real flow Q_r", v.paper.real_flow_m3_s / lpm, v.refined.real_flow_m3_s / lpm, "L/min");
+  row("volumetric efficiency", 100 * v.paper.volumetric_efficiency, 100 * v.refined.volumetric_efficiency, "%");
+  row("  inter-profile share", 100 * v.paper.inter_profile_share, 100 * v.refined.inter_profile_share, "%");
+  row("  inter-face share", 100 * v.paper.inter_face_share, 100 * v.refined.inter_face_share, "%");
+  r += strprintf("  (%s model headlined; %.3g leak paths per angle, mean equivalent radius %.4g mm; refined faces drag "
+                 "%.4g L/min across each land, cancelling)\n",
+                 to_string(design.leakage.model), v.mean_leak_paths, v.mean_equivalent_radius_m / units::mm,
+                 v.refined.couette_at_smallest_m3_s / lpm);
+  if (v.headline_breakdown().real_flow_m3_s <= 0) {
+    r += "  WARNING: the leakage exceeds the theoretical flow: this pump delivers nothing at this point.\n";
+  }
   return r;
 }
 

@@ -6,6 +6,7 @@
 // F(θ_{k+1}) − F(θ_k) (closed form). No polygon is involved: the polygons are an independent check.
 #include "gerotor/rotor_pair.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -42,7 +43,13 @@ Result<RotorPair> RotorPair::build(const Design& design) {
 }
 
 RotorPair::RotorPair(const Design& design, InnerProfile inner, OuterProfile outer)
-    : geometry_(design.geometry), resolution_(design.resolution), inner_(std::move(inner)), outer_(std::move(outer)) {}
+    : geometry_(design.geometry), resolution_(design.resolution), inner_(std::move(inner)), outer_(std::move(outer)) {
+  const int count = resolution_.profile_samples_per_tooth * (tooth_count() - 1);
+  inner_grid_theta_ = inner_.sampling_parameters(0, 2 * pi, count);
+  inner_grid_theta_.pop_back();  // 2π repeats 0
+  inner_grid_points_.reserve(inner_grid_theta_.size());
+  for (double theta : inner_grid_theta_) inner_grid_points_.push_back(inner_.point(theta));
+}
 
 double RotorPair::outer_angle_rad(double shaft_angle_rad) const {
   return (tooth_count() - 1) * shaft_angle_rad / tooth_count();
@@ -127,43 +134,71 @@ MeshState RotorPair::mesh_state(double shaft_angle_rad) const {
 }
 
 std::vector<std::vector<Vec2>> RotorPair::chamber_polygons(double shaft_angle_rad) const {
-  const int Z = tooth_count();
-  const int samples = resolution_.profile_samples_per_tooth;
-  const double t_j = outer_.junction_angle_rad();
   std::vector<std::vector<Vec2>> polygons;
-  polygons.reserve(static_cast<std::size_t>(Z));
-  for (int k = 0; k < Z; ++k) {
-    std::vector<Vec2> polygon;
-    const double t_start = inner_.contact_sample(contact_parameter_rad(k, shaft_angle_rad)).lobe_angle;
-    const double t_end = inner_.contact_sample(contact_parameter_rad(k + 1, shaft_angle_rad)).lobe_angle;
-    // Outer boundary, counterclockwise: lobe k from the contact to its junction, the root piece of
-    // gap k, lobe k+1 from its junction to the contact.
-    const int n_start = arc_segments(t_start - t_j, samples);
-    for (int i = 0; i < n_start; ++i) {
-      polygon.push_back(outer_to_fixed(outer_.lobe_point(k, t_start + (t_j - t_start) * i / n_start), shaft_angle_rad));
-    }
-    const double gamma = 2 * pi * k / Z;
-    for (const Vec2 q : outer_.root_piece()) polygon.push_back(outer_to_fixed(rotate(q, gamma), shaft_angle_rad));
-    const int n_end = arc_segments(2 * pi - t_j - t_end, samples);
-    for (int i = 1; i < n_end; ++i) {
-      const double t = (2 * pi - t_j) + (t_end - (2 * pi - t_j)) * i / n_end;
-      polygon.push_back(outer_to_fixed(outer_.lobe_point(k + 1, t), shaft_angle_rad));
-    }
-    // Inner boundary back from θ_{k+1} to θ_k (the profile's own sense is counterclockwise).
-    const double theta_a = contact_parameter_rad(k, shaft_angle_rad);
-    const double theta_b = contact_parameter_rad(k + 1, shaft_angle_rad);
-    const int n_inner = std::max(4, samples * (Z - 1) / Z);
-    const std::vector<double> parameters = inner_.sampling_parameters(theta_b, theta_a, n_inner);
-    for (int i = 0; i < n_inner; ++i) {
-      polygon.push_back(inner_to_fixed(inner_.point(parameters[static_cast<std::size_t>(i)]), shaft_angle_rad));
-    }
-    polygons.push_back(std::move(polygon));
-  }
+  polygons.reserve(static_cast<std::size_t>(tooth_count()));
+  for (int k = 0; k < tooth_count(); ++k) polygons.push_back(chamber_polygon(k, shaft_angle_rad));
   return polygons;
 }
 
+std::vector<Vec2> RotorPair::chamber_polygon(int k, double shaft_angle_rad) const {
+  const int Z = tooth_count();
+  const int samples = resolution_.profile_samples_per_tooth;
+  const double t_j = outer_.junction_angle_rad();
+  const double R2 = geometry_.lobe_centre_radius_m, S = geometry_.lobe_radius_m;
+  const double theta_a = contact_parameter_rad(k, shaft_angle_rad);
+  const double theta_b = contact_parameter_rad(k + 1, shaft_angle_rad);
+  const auto contact_a = inner_.contact_sample(theta_a), contact_b = inner_.contact_sample(theta_b);
+  const double phi_ext = outer_angle_rad(shaft_angle_rad);
+  const Vec2 centre = outer_centre();
+  std::vector<Vec2> polygon;
+  polygon.reserve(static_cast<std::size_t>(samples) * 2);
+  // Points of lobe `lobe` in the fixed frame for t from t0 by n steps of dt (first point included,
+  // last excluded), by rotating the radius vector step by step.
+  auto lobe_arc = [&](int lobe, double t0, double dt, int n, int first) {
+    const double lobe_angle = phi_ext + 2 * pi * lobe / Z;
+    const Vec2 lobe_centre = centre + polar(R2, lobe_angle);
+    const double c = std::cos(dt), s_ = std::sin(dt);
+    Vec2 radius = polar(S, lobe_angle + t0 + first * dt);
+    for (int i = first; i < n; ++i) {
+      polygon.push_back(lobe_centre + radius);
+      radius = rotate(radius, c, s_);
+    }
+  };
+  // Outer boundary, counterclockwise: lobe k from the contact to its junction, the root piece of
+  // gap k, lobe k+1 from its junction to the contact.
+  const int n_start = arc_segments(contact_a.lobe_angle - t_j, samples);
+  lobe_arc(k, contact_a.lobe_angle, (t_j - contact_a.lobe_angle) / n_start, n_start, 0);
+  const double gap_angle = phi_ext + 2 * pi * k / Z;
+  const double cos_gap = std::cos(gap_angle), sin_gap = std::sin(gap_angle);
+  for (const Vec2 q : outer_.root_piece()) polygon.push_back(centre + rotate(q, cos_gap, sin_gap));
+  const int n_end = arc_segments(2 * pi - t_j - contact_b.lobe_angle, samples);
+  lobe_arc(k + 1, 2 * pi - t_j, (contact_b.lobe_angle - (2 * pi - t_j)) / n_end, n_end, 1);
+  // Inner boundary back from θ_{k+1} to θ_k: the exact end point, then the cached samples strictly
+  // between, in descending θ (the first polygon point is the contact on lobe k, P(θ_k)).
+  const double cos_phi = std::cos(shaft_angle_rad), sin_phi = std::sin(shaft_angle_rad);
+  polygon.push_back(rotate(contact_b.point, cos_phi, sin_phi));
+  const auto n = inner_grid_theta_.size();
+  const double turn = 2 * pi;
+  const double low = theta_a - turn * std::floor(theta_a / turn);  // θ_k in [0, 2π)
+  const double high = low + (theta_b - theta_a);                   // may exceed 2π
+  auto grid_theta = [&](std::size_t i) { return inner_grid_theta_[i % n] + turn * static_cast<double>(i / n); };
+  // Last grid index below `high` (on the unrolled grid of two turns), walking down while above `low`.
+  std::size_t i = static_cast<std::size_t>(std::lower_bound(inner_grid_theta_.begin(), inner_grid_theta_.end(),
+                                                            high - (high >= turn ? turn : 0.0)) -
+                                           inner_grid_theta_.begin());
+  if (high >= turn) i += n;
+  while (i > 0) {
+    --i;
+    const double theta = grid_theta(i);
+    if (theta >= high) continue;
+    if (theta <= low) break;
+    polygon.push_back(rotate(inner_grid_points_[i % n], cos_phi, sin_phi));
+  }
+  return polygon;
+}
+
 std::vector<Vec2> RotorPair::inner_outline(double shaft_angle_rad) const {
-  std::vector<Vec2> points = inner_.polyline(resolution_.profile_samples_per_tooth);
+  std::vector<Vec2> points = inner_grid_points_;
   for (Vec2& p : points) p = inner_to_fixed(p, shaft_angle_rad);
   return points;
 }

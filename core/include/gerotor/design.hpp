@@ -51,13 +51,45 @@ struct Resolution {
   int envelope_samples_per_tooth = 512;           ///< conjugate envelope: inner-profile samples per tooth
 };
 
+/// Kidney ports in the port plate (fixed frame). Angular edges are rays from the outer centre; by
+/// default each edge sits where the chamber at its extreme volume (largest at 0°, smallest at 180°)
+/// just touches it, so that chamber is sealed exactly at the extreme ("minimal land"). Positive extra
+/// land widens both lands; advance moves an opening edge earlier, delay moves a closing edge later.
+/// Radial bounds: the inner rotor's root circle (about the inner centre) and the outer rotor's root
+/// circle (about the outer centre), unless given (0 = from the rotors).
+struct PortSettings {
+  double extra_land_rad = 0;             ///< added to each of the two sealing lands (split evenly on its sides)
+  double outlet_open_advance_rad = 0;    ///< outlet opens earlier (edge near 0° moves back)
+  double outlet_close_delay_rad = 0;     ///< outlet closes later (edge near 180° moves on)
+  double inlet_open_advance_rad = 0;     ///< inlet opens earlier (edge near 180° moves back)
+  double inlet_close_delay_rad = 0;      ///< inlet closes later (edge near 360° moves on)
+  double inner_radius_m = 0;             ///< inner radial bound about the inner centre (0: inner root circle)
+  double outer_radius_m = 0;             ///< outer radial bound about the outer centre (0: outer root circle)
+};
+
+enum class LeakageModel {
+  paper,    ///< Eq. 4 (inviscid vena contracta, contraction Cc) and Eqs. 5–7 (Poiseuille, land b from bore to OD)
+  refined,  ///< SPEC §8: viscous + inertial tip-gap flow (fitted to CFD) and face films over the rotor faces
+};
+
+struct LeakageSettings {
+  LeakageModel model = LeakageModel::paper;  ///< the model whose real flow and η_vol are headlined
+  double contraction_coefficient = 0.61;     ///< Cc in A_vc = H·Cc·jp (jp − H_p = Cc·jp; sharp 2-D slot ≈ 0.61)
+  double tip_inertial_loss = 0.9;            ///< K: share of the throat's dynamic head lost (refined tip gap)
+  double tip_transition_reynolds = 3.0;      ///< c in the inertial weight Re*/(Re* + c) (refined tip gap)
+};
+
 struct Design {
   std::string name;
   std::string description;
   RotorGeometry geometry;
   OperatingPoint operating;
   Resolution resolution;
+  PortSettings ports;
+  LeakageSettings leakage;
 };
+
+const char* to_string(LeakageModel model);
 
 const char* to_string(OuterRotorKind kind);
 

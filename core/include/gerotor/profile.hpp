@@ -49,6 +49,9 @@ class InnerProfile {
     double sin_lobe_angle;  ///< sin t = −r2·sin u / m
   };
   [[nodiscard]] ContactSample contact_sample(double theta) const;
+  /// Signed curvature of the inner profile at θ (1/m): positive where convex (tips), negative where
+  /// concave. κ = ψ'/(m − S·ψ'), ψ' = 1 + (Z−1)·r2·(r2 + R2·cos u)/m² (offset curves share tangents).
+  [[nodiscard]] double curvature(double theta) const;
   /// Area enclosed by the inner profile (no bore subtracted), F(2π).
   [[nodiscard]] double enclosed_area_m2() const { return enclosed_area_; }
   [[nodiscard]] double tip_radius_m() const;   ///< R2 + e − S

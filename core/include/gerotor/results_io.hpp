@@ -6,6 +6,7 @@
 
 #include "gerotor/analysis.hpp"
 #include "gerotor/design.hpp"
+#include "gerotor/pump.hpp"
 
 namespace gerotor {
 
@@ -13,13 +14,14 @@ inline constexpr const char* analysis_format = "gerotor-studio-analysis";
 inline constexpr int analysis_format_version = 1;
 
 /// Summary and per-angle table as JSON (format "gerotor-studio-analysis", version 1).
-std::string analysis_to_json(const Design& design, const GeometricAnalysis& analysis);
-/// Per-angle table: shaft_angle_deg, chamber_1_volume_mm3 … chamber_Z_volume_mm3, total_volume_mm3,
-/// ideal_flow_L_min.
-std::string revolution_to_csv(const GeometricAnalysis& analysis);
+std::string analysis_to_json(const Design& design, const PumpAnalysis& analysis);
+/// Per-angle table: shaft_angle_deg, chamber_k_volume_mm3, total_volume_mm3, ideal_flow_L_min,
+/// theoretical_flow_L_min (real ports), real_flow_L_min (headline model), chamber_k_inlet_mm2,
+/// chamber_k_outlet_mm2 (port overlaps).
+std::string revolution_to_csv(const PumpAnalysis& analysis);
 /// Summary as rows "quantity,value,unit".
-std::string summary_to_csv(const Design& design, const GeometricAnalysis& analysis);
+std::string summary_to_csv(const Design& design, const PumpAnalysis& analysis);
 /// The readable report of `gerotor analyze`.
-std::string analysis_report_text(const Design& design, const GeometricAnalysis& analysis);
+std::string analysis_report_text(const Design& design, const PumpAnalysis& analysis);
 
 }  // namespace gerotor

@@ -63,6 +63,8 @@ class RotorPair {
 
   /// Closed polygons (fixed frame, counterclockwise, first point not repeated) of the Z chambers.
   [[nodiscard]] std::vector<std::vector<Vec2>> chamber_polygons(double shaft_angle_rad) const;
+  /// The polygon of chamber k alone.
+  [[nodiscard]] std::vector<Vec2> chamber_polygon(int chamber, double shaft_angle_rad) const;
   /// Outlines of the rotors' profiles placed at φ (fixed frame, closed, counterclockwise).
   [[nodiscard]] std::vector<Vec2> inner_outline(double shaft_angle_rad) const;
   [[nodiscard]] std::vector<Vec2> outer_outline(double shaft_angle_rad) const;
@@ -78,6 +80,10 @@ class RotorPair {
   Resolution resolution_;
   InnerProfile inner_;
   OuterProfile outer_;
+  // The inner profile sampled once (adaptive parameters over [0, 2π), inner frame): chamber polygons
+  // take their inner boundary from it.
+  std::vector<double> inner_grid_theta_;
+  std::vector<Vec2> inner_grid_points_;
 };
 
 }  // namespace gerotor

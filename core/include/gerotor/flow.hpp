@@ -1,0 +1,96 @@
+// Theoretical and real flow, leakages and volumetric efficiency (paper Sect. 3.2, SPEC §6, §8).
+//
+// FlowGeometry holds everything the clearances, operating point and leakage settings do not change
+// (chamber rates, port connections, the transition contacts and their curvature, lands and film
+// widths); evaluate_volumetric() then costs microseconds, so clearance maps reuse one FlowGeometry.
+//
+// Leakage models (docs/flow-models.md):
+//  - "paper": inter-profile Eq. 4, Q_vc = H·Cc·jp·sqrt(2ΔP/ρ) per transition contact;
+//    inter-face Eqs. 5–7, 2·b·jc³·ΔP/(12μ·l) per land (two rotor sides), b from the bore to the outer
+//    rotor's outside circle along the line of centres, l the least distance between the ports.
+//  - "refined": inter-profile: lubrication flow through the gap between the lobe arc and the inner
+//    flank (equivalent radius 1/R = 1/S + κ_flank) plus an inertial loss K·½ρ(q/jp)² weighted by
+//    Re*/(Re* + c), fitted to the CFD of shared/validation (±8.1 % over its 20 cases);
+//    inter-face: Couette–Poiseuille films over the rotor faces only (not the chamber zone), with the
+//    Couette drag of each face reported per land (it cancels between the two lands for rigid rotors).
+#pragma once
+
+#include <vector>
+
+#include "gerotor/design.hpp"
+#include "gerotor/ports.hpp"
+#include "gerotor/result.hpp"
+#include "gerotor/rotor_pair.hpp"
+
+namespace gerotor {
+
+/// Paper Eq. 4 for one transition contact (m³/s).
+double vena_contracta_flow_m3_s(double width_m, double gap_m, double contraction_coefficient, double pressure_drop_Pa,
+                                double density_kg_m3);
+/// Flow per unit width (m²/s) through the gap between a flat wall and a cylinder of radius R at
+/// least gap h0: Δp = 12μ·q·∫dx/h³ + K·½ρ(q/h0)²·Re*/(Re*+c), with ∫dx/h³ = (3π/8)·sqrt(2R)·h0^(−5/2)
+/// and Re* = (q·ρ/μ)·sqrt(h0/(2R)). Exact lubrication limit for Re* → 0. Monotone in Δp; 0 for h0 = 0.
+double tip_gap_flow_per_width_m2_s(double gap_m, double equivalent_radius_m, double pressure_drop_Pa,
+                                   double viscosity_Pa_s, double density_kg_m3, double inertial_loss,
+                                   double transition_reynolds);
+/// Plane Poiseuille film: b·jc³·ΔP/(12μ·l) (m³/s).
+double poiseuille_film_flow_m3_s(double film_width_m, double gap_m, double pressure_drop_Pa, double viscosity_Pa_s,
+                                 double length_m);
+
+struct FlowGeometry {
+  int chamber_count = 0;
+  double width_m = 0;
+  std::vector<double> shaft_angle_rad;
+  /// Σ over chambers open to the outlet of −dA/dφ (m²/rad): multiply by ω·H for the flow (Eq. 3).
+  std::vector<double> outlet_area_rate_real_ports;
+  std::vector<double> outlet_area_rate_ideal_ports;
+  /// Equivalent radii (m) of the contacts that separate chambers of different pressure sides, per
+  /// angle (normally two: one at each land); the paper counts each as one vena contracta.
+  std::vector<std::vector<double>> leak_path_equivalent_radius_m;
+  /// The distinct values among those radii (the pattern repeats every 2π/(Z−1)) and, per angle, the
+  /// index of each path's radius in it: the refined model solves once per distinct radius.
+  std::vector<double> distinct_leak_radius_m;
+  std::vector<std::vector<std::size_t>> leak_path_radius_index;
+  PortGeometry ports;
+  PortTable port_table;
+  /// Mean polar radius of the inner profile about its centre and of the outer profile about its own.
+  double inner_profile_mean_radius_m = 0, outer_profile_mean_radius_m = 0;
+};
+
+Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSettings& ports);
+
+struct LeakageBreakdown {
+  double inter_profile_m3_s = 0;   ///< mean over the revolution
+  double inter_face_m3_s = 0;
+  double real_flow_m3_s = 0;       ///< Q_r = Q_th − Q_ip − Q_if
+  double volumetric_efficiency = 0;  ///< Q_r/Q_th (negative when the leakage exceeds the delivery)
+  double inter_profile_share = 0;  ///< Q_ip/Q_th
+  double inter_face_share = 0;     ///< Q_if/Q_th
+  /// Couette flux carried by the rotor faces across the land at the largest chamber (into the outlet,
+  /// counted negative) and at the smallest (out of it, positive); refined model only.
+  double couette_at_largest_m3_s = 0, couette_at_smallest_m3_s = 0;
+};
+
+struct VolumetricResult {
+  double theoretical_flow_ideal_ports_m3_s = 0;  ///< mean, = D·n
+  double theoretical_flow_real_ports_m3_s = 0;   ///< mean of Eq. 3 with the real ports
+  double irregularity_ideal_ports = 0;           ///< (Q_max − Q_min)/Q_mean on the table's angles
+  double irregularity_real_ports = 0;
+  double mean_leak_paths = 0;                    ///< transition contacts per angle, averaged (normally 2)
+  double mean_equivalent_radius_m = 0;           ///< of the leak-path contacts
+  LeakageBreakdown paper;
+  LeakageBreakdown refined;
+  LeakageModel headline = LeakageModel::paper;
+  [[nodiscard]] const LeakageBreakdown& headline_breakdown() const { return headline == LeakageModel::paper ? paper : refined; }
+  /// Per angle, real-port theoretical flow and the headline model's real flow (m³/s).
+  std::vector<double> theoretical_flow_real_ports_m3_s_per_angle;
+  std::vector<double> real_flow_m3_s_per_angle;
+};
+
+/// Leakages and efficiencies for the given clearances, operating point and settings (microseconds).
+/// With per_angle = false the per-angle arrays are left empty (maps and sweeps need only the means).
+VolumetricResult evaluate_volumetric(const FlowGeometry& flow, const RotorGeometry& geometry,
+                                     const OperatingPoint& operating, const LeakageSettings& leakage,
+                                     bool per_angle = true);
+
+}  // namespace gerotor

@@ -1,0 +1,325 @@
+// Kidney ports, chamber–port overlaps by Clipper, connections and pressure sides.
+#include "gerotor/ports.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include <polyclipping/clipper.hpp>
+
+#include "gerotor/polygon.hpp"
+#include "gerotor/text.hpp"
+
+namespace gerotor {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+constexpr double clipper_scale = 1e9;  // 1 nm grid
+
+ClipperLib::Path to_path(const std::vector<Vec2>& polygon) {
+  ClipperLib::Path path;
+  path.reserve(polygon.size());
+  for (const Vec2 p : polygon) {
+    path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * clipper_scale)),
+                      static_cast<ClipperLib::cInt>(std::llround(p.y * clipper_scale)));
+  }
+  return path;
+}
+
+struct Box {
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+};
+Box bounds(const std::vector<Vec2>& polygon) {
+  Box b;
+  for (const Vec2 p : polygon) {
+    b.x0 = std::min(b.x0, p.x), b.x1 = std::max(b.x1, p.x);
+    b.y0 = std::min(b.y0, p.y), b.y1 = std::max(b.y1, p.y);
+  }
+  return b;
+}
+bool disjoint(const Box& a, const Box& b) { return a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0; }
+
+double angle_about(Vec2 point, Vec2 centre) { return std::atan2(point.y - centre.y, point.x - centre.x); }
+
+/// Largest |polar angle − centre angle| about `centre` over the polygon's vertices.
+double half_width(const std::vector<Vec2>& polygon, Vec2 centre, double centre_angle) {
+  double widest = 0;
+  for (const Vec2 p : polygon) {
+    double d = angle_about(p, centre) - centre_angle;
+    d = std::remainder(d, 2 * pi);
+    widest = std::max(widest, std::abs(d));
+  }
+  return widest;
+}
+
+/// Kidney between the circle of radius r_inner about the origin and that of radius r_outer about
+/// `outer_centre`, from ray angle a to b about `outer_centre` (a < b), counterclockwise.
+std::vector<Vec2> kidney(Vec2 outer_centre, double r_inner, double r_outer, double a, double b) {
+  constexpr double max_step = 2.0 * pi / 180;  // outer chords circumscribed, inner ones inscribed: both lie outside the band
+  std::vector<Vec2> polygon;
+  const int n_outer = std::max(4, static_cast<int>(std::ceil((b - a) / max_step)));
+  const double step = (b - a) / n_outer;
+  const double circumscribed = r_outer / std::cos(0.5 * step);  // chords outside the circle
+  polygon.push_back(outer_centre + polar(r_outer, a));
+  for (int i = 1; i < n_outer; ++i) polygon.push_back(outer_centre + polar(circumscribed, a + step * i));
+  polygon.push_back(outer_centre + polar(r_outer, b));
+  // Where the edge rays leave the inner circle: |c + t·u| = r_inner, t > 0.
+  auto on_inner = [&](double angle) {
+    const Vec2 u = polar(1, angle);
+    const double cu = dot(outer_centre, u);
+    const double t = -cu + std::sqrt(cu * cu - norm_squared(outer_centre) + r_inner * r_inner);
+    return outer_centre + t * u;
+  };
+  const Vec2 inner_b = on_inner(b), inner_a = on_inner(a);
+  double start = std::atan2(inner_b.y, inner_b.x), end = std::atan2(inner_a.y, inner_a.x);
+  while (end > start) end -= 2 * pi;  // clockwise about the origin, from b's end back to a's
+  while (start - end > 2 * pi) end += 2 * pi;
+  const int n_inner = std::max(4, static_cast<int>(std::ceil((start - end) / max_step)));
+  for (int i = 0; i <= n_inner; ++i) polygon.push_back(polar(r_inner, start + (end - start) * i / n_inner));
+  return polygon;
+}
+
+double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double length_squared = norm_squared(d);
+  const double t = length_squared > 0 ? std::clamp(dot(p - a, d) / length_squared, 0.0, 1.0) : 0.0;
+  return norm(p - (a + t * d));
+}
+
+/// Area of polygon ∩ {p : cross(u_a, p − c) ≥ 0 and cross(p − c, u_b) ≥ 0}, the convex wedge from
+/// direction u_a to u_b (span ≤ π) about c: Sutherland–Hodgman against each edge line, then shoelace.
+double wedge_intersection_area(const std::vector<Vec2>& polygon, Vec2 c, Vec2 u_a, Vec2 u_b) {
+  auto clip = [](const std::vector<Vec2>& in, auto&& inside_distance) {
+    std::vector<Vec2> out;
+    out.reserve(in.size() + 4);
+    for (std::size_t i = 0; i < in.size(); ++i) {
+      const Vec2 p = in[i], q = in[(i + 1) % in.size()];
+      const double dp = inside_distance(p), dq = inside_distance(q);
+      if (dp >= 0) out.push_back(p);
+      if ((dp >= 0) != (dq >= 0)) out.push_back(p + (dp / (dp - dq)) * (q - p));
+    }
+    return out;
+  };
+  const auto first = clip(polygon, [&](Vec2 p) { return cross(u_a, p - c); });
+  const auto second = clip(first, [&](Vec2 p) { return cross(p - c, u_b); });
+  return std::max(0.0, signed_area(second));
+}
+
+}  // namespace
+
+double intersection_area_m2(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  if (a.size() < 3 || b.size() < 3 || disjoint(bounds(a), bounds(b))) return 0.0;
+  ClipperLib::Clipper clipper;
+  clipper.AddPath(to_path(a), ClipperLib::ptSubject, true);
+  clipper.AddPath(to_path(b), ClipperLib::ptClip, true);
+  ClipperLib::Paths result;
+  clipper.Execute(ClipperLib::ctIntersection, result, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  double area = 0;
+  for (const auto& path : result) area += ClipperLib::Area(path);
+  return std::abs(area) / (clipper_scale * clipper_scale);
+}
+
+double least_distance_m(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double x_split, int side) {
+  auto on_side = [&](Vec2 p) { return side > 0 ? p.x > x_split : p.x < x_split; };
+  double least = std::numeric_limits<double>::infinity();
+  auto scan = [&](const std::vector<Vec2>& points, const std::vector<Vec2>& segments) {
+    for (const Vec2 p : points) {
+      if (!on_side(p)) continue;
+      for (std::size_t i = 0; i < segments.size(); ++i) {
+        const Vec2 s0 = segments[i], s1 = segments[(i + 1) % segments.size()];
+        if (!on_side(s0) && !on_side(s1)) continue;
+        least = std::min(least, point_segment_distance(p, s0, s1));
+      }
+    }
+  };
+  scan(a, b);
+  scan(b, a);
+  return least;
+}
+
+Result<PortGeometry> build_ports(const RotorPair& rotors, const PortSettings& settings) {
+  const RotorGeometry& g = rotors.geometry();
+  const int Z = rotors.tooth_count();
+  PortGeometry ports;
+  ports.inner_radius_m = settings.inner_radius_m > 0 ? settings.inner_radius_m : rotors.inner().root_radius_m();
+  ports.outer_radius_m = settings.outer_radius_m > 0 ? settings.outer_radius_m : rotors.outer().root_radius_m();
+  const Vec2 outer_centre = rotors.outer_centre();
+  const double values[] = {settings.extra_land_rad, settings.outlet_open_advance_rad, settings.outlet_close_delay_rad,
+                           settings.inlet_open_advance_rad, settings.inlet_close_delay_rad, settings.inner_radius_m,
+                           settings.outer_radius_m};
+  if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) {
+    return Result<PortGeometry>::failure(rule::port_geometry, "every port setting must be a finite number");
+  }
+  if (!(ports.inner_radius_m + g.eccentricity_m < ports.outer_radius_m) || settings.inner_radius_m < 0 ||
+      settings.outer_radius_m < 0) {
+    return Result<PortGeometry>::failure(
+        rule::port_geometry, strprintf("port radial bounds are empty: inner %g mm (about the inner centre) must be "
+                                       "below outer %g mm (about the outer centre) minus e = %g mm",
+                                       ports.inner_radius_m / units::mm, ports.outer_radius_m / units::mm,
+                                       g.eccentricity_m / units::mm));
+  }
+  // Extreme chambers: chamber 0 is smallest at φ = π (gap centred at 180°) and largest at
+  // φ = −π/(Z−1) (gap centred at 0°).
+  ports.smallest_chamber_half_width_rad = half_width(rotors.chamber_polygons(pi).front(), outer_centre, pi);
+  ports.largest_chamber_half_width_rad =
+      half_width(rotors.chamber_polygons(-pi / (Z - 1)).front(), outer_centre, 0.0);
+  const double seal = 1e-6;  // rad: the extreme chamber is sealed at the extreme instant, not open to both
+  const double half_land = 0.5 * settings.extra_land_rad;
+  ports.outlet_open_rad = ports.largest_chamber_half_width_rad + seal + half_land - settings.outlet_open_advance_rad;
+  ports.outlet_close_rad = pi - ports.smallest_chamber_half_width_rad - seal - half_land + settings.outlet_close_delay_rad;
+  ports.inlet_open_rad = pi + ports.smallest_chamber_half_width_rad + seal + half_land - settings.inlet_open_advance_rad;
+  ports.inlet_close_rad = 2 * pi - ports.largest_chamber_half_width_rad - seal - half_land + settings.inlet_close_delay_rad;
+  const double outlet_span = ports.outlet_close_rad - ports.outlet_open_rad;
+  const double inlet_span = ports.inlet_close_rad - ports.inlet_open_rad;
+  for (const auto& [name, span] : {std::pair{"outlet", outlet_span}, std::pair{"inlet", inlet_span}}) {
+    if (!(span > 1 * units::degree && span <= pi)) {
+      return Result<PortGeometry>::failure(
+          rule::port_geometry, strprintf("the %s port would span %.4g deg about the outer centre; it must span more "
+                                         "than 1 deg and at most 180 deg (check the lands, advances and delays)",
+                                         name, span / units::degree));
+    }
+  }
+  ports.outlet = kidney(outer_centre, ports.inner_radius_m, ports.outer_radius_m, ports.outlet_open_rad, ports.outlet_close_rad);
+  ports.inlet = kidney(outer_centre, ports.inner_radius_m, ports.outer_radius_m, ports.inlet_open_rad, ports.inlet_close_rad);
+  ports.outlet_area_m2 = signed_area(ports.outlet);
+  ports.inlet_area_m2 = signed_area(ports.inlet);
+  const double overlap = intersection_area_m2(ports.inlet, ports.outlet);
+  if (overlap > 1e-9 * ports.outlet_area_m2) {
+    return Result<PortGeometry>::failure(
+        rule::ports_overlap, strprintf("the inlet and outlet ports overlap by %.4g mm2 (advances and delays eat up a land)",
+                                       overlap / units::mm2));
+  }
+  // The ports face each other across each land with their radial edges: the least distance between
+  // the two edge segments (they do not cross: the ports do not overlap).
+  auto edge = [&](double angle) {
+    const Vec2 u = polar(1, angle);
+    const double cu = dot(outer_centre, u);
+    const double t = -cu + std::sqrt(cu * cu - norm_squared(outer_centre) + ports.inner_radius_m * ports.inner_radius_m);
+    return std::pair{outer_centre + t * u, outer_centre + polar(ports.outer_radius_m, angle)};
+  };
+  auto segment_distance = [](std::pair<Vec2, Vec2> a, std::pair<Vec2, Vec2> b) {
+    return std::min({point_segment_distance(a.first, b.first, b.second), point_segment_distance(a.second, b.first, b.second),
+                     point_segment_distance(b.first, a.first, a.second), point_segment_distance(b.second, a.first, a.second)});
+  };
+  ports.land_length_at_largest_m = segment_distance(edge(ports.outlet_open_rad), edge(ports.inlet_close_rad));
+  ports.land_length_at_smallest_m = segment_distance(edge(ports.outlet_close_rad), edge(ports.inlet_open_rad));
+  const double outside_radius = 0.5 * g.outer_diameter_m, bore_radius = 0.5 * g.bore_diameter_m;
+  ports.film_width_at_largest_m = g.eccentricity_m + outside_radius - bore_radius;
+  ports.film_width_at_smallest_m = outside_radius - g.eccentricity_m - bore_radius;
+  return ports;
+}
+
+Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports) {
+  const int Z = rotors.tooth_count();
+  const double step = rotors.resolution().angular_step_rad;
+  const auto count = static_cast<std::size_t>(std::llround(2 * pi / step));
+  PortTable table;
+  table.chamber_count = Z;
+  table.shaft_angle_rad.resize(count);
+  for (std::size_t j = 0; j < count; ++j) table.shaft_angle_rad[j] = 2 * pi * static_cast<double>(j) / static_cast<double>(count);
+  const std::size_t cells = count * static_cast<std::size_t>(Z);
+  table.inlet_overlap_m2.assign(cells, 0.0);
+  table.outlet_overlap_m2.assign(cells, 0.0);
+
+  // Chamber k at φ is chamber 0 at φ + 2πk/(Z−1) (one inner and one outer pitch on): when that shift
+  // is a whole number of steps, one pass of chamber 0 over its cycle serves every chamber.
+  const double shift_steps = 2 * pi / (Z - 1) / step;
+  const bool commensurate = std::abs(shift_steps - std::round(shift_steps)) < 1e-9;
+  // A chamber lies inside the ports' radial band (its boundary runs between the two root circles), so
+  // against a port it is wholly inside the wedge (overlap = its exact area), wholly outside (0), or
+  // across an edge: only then is it clipped.
+  const Vec2 c = rotors.outer_centre();
+  const bool default_band = ports.inner_radius_m <= rotors.inner().root_radius_m() * (1 + 1e-12) &&
+                            ports.outer_radius_m >= rotors.outer().root_radius_m() * (1 - 1e-12);
+  auto overlap = [&](const std::vector<Vec2>& polygon, const std::vector<Vec2>& port, double open, double close,
+                     double exact_area) {
+    if (default_band) {
+      const Vec2 u_open = polar(1, open), u_close = polar(1, close);
+      bool all_inside = true, all_before = true, all_after = true;
+      for (const Vec2 p : polygon) {
+        const Vec2 d = p - c;
+        const bool after_open = cross(u_open, d) >= 0, before_close = cross(d, u_close) >= 0;
+        all_inside = all_inside && after_open && before_close;
+        all_before = all_before && !after_open;
+        all_after = all_after && !before_close;
+      }
+      if (all_inside) return exact_area;
+      if (all_before || all_after) return 0.0;
+      return wedge_intersection_area(polygon, c, u_open, u_close);  // the band holds the chamber: only the wedge cuts
+    }
+    return intersection_area_m2(polygon, port);
+  };
+  auto overlaps_of_chamber_0 = [&](double phi, double& inlet, double& outlet) {
+    const std::vector<Vec2> polygon = rotors.chamber_polygon(0, phi);
+    const double area = rotors.chamber_area(0, phi);
+    inlet = overlap(polygon, ports.inlet, ports.inlet_open_rad, ports.inlet_close_rad, area);
+    outlet = overlap(polygon, ports.outlet, ports.outlet_open_rad, ports.outlet_close_rad, area);
+  };
+  if (commensurate) {
+    const auto shift = static_cast<std::size_t>(std::llround(shift_steps));
+    const std::size_t cycle = shift * static_cast<std::size_t>(Z);
+    std::vector<double> inlet(cycle), outlet(cycle);
+    for (std::size_t m = 0; m < cycle; ++m) overlaps_of_chamber_0(static_cast<double>(m) * step, inlet[m], outlet[m]);
+    for (std::size_t j = 0; j < count; ++j) {
+      for (int k = 0; k < Z; ++k) {
+        const std::size_t m = (j + static_cast<std::size_t>(k) * shift) % cycle;
+        table.inlet_overlap_m2[table.index(j, k)] = inlet[m];
+        table.outlet_overlap_m2[table.index(j, k)] = outlet[m];
+      }
+    }
+  } else {
+    for (std::size_t j = 0; j < count; ++j) {
+      for (int k = 0; k < Z; ++k) {
+        overlaps_of_chamber_0(table.shaft_angle_rad[j] + 2 * pi * k / (Z - 1), table.inlet_overlap_m2[table.index(j, k)],
+                              table.outlet_overlap_m2[table.index(j, k)]);
+      }
+    }
+  }
+
+  // Connections, with a threshold above Clipper's 1 nm rounding; cross-connection is a design error.
+  const double largest = rotors.chamber_area(0, -pi / (Z - 1));  // chamber 0 at its largest
+  const double threshold = 1e-5 * largest;
+  table.connection.assign(cells, PortSide::none);
+  for (std::size_t j = 0; j < count; ++j) {
+    for (int k = 0; k < Z; ++k) {
+      const std::size_t i = table.index(j, k);
+      const bool to_inlet = table.inlet_overlap_m2[i] > threshold, to_outlet = table.outlet_overlap_m2[i] > threshold;
+      if (to_inlet && to_outlet) {
+        return Result<PortTable>::failure(
+            rule::port_cross_connection,
+            strprintf("chamber %d at shaft angle %.4g deg is open to both ports (inlet %.4g mm2, outlet %.4g mm2): "
+                      "widen the lands or reduce the advances/delays",
+                      k + 1, table.shaft_angle_rad[j] / units::degree, table.inlet_overlap_m2[i] / units::mm2,
+                      table.outlet_overlap_m2[i] / units::mm2));
+      }
+      table.connection[i] = to_inlet ? PortSide::inlet : (to_outlet ? PortSide::outlet : PortSide::none);
+    }
+  }
+  // Pressure sides: a sealed chamber keeps the pressure of the port it last left. Follow the chamber
+  // through its cycle: cell (j, k) has phase ψ = φ_j + 2πk/(Z−1) of chamber 0's cycle 2πZ/(Z−1);
+  // walk the cells in phase order twice so that the start settles.
+  table.pressure_side = table.connection;
+  const double cycle_length = 2 * pi * Z / (Z - 1);
+  std::vector<std::pair<double, std::size_t>> by_phase;
+  by_phase.reserve(cells);
+  for (std::size_t j = 0; j < count; ++j) {
+    for (int k = 0; k < Z; ++k) {
+      by_phase.emplace_back(std::fmod(table.shaft_angle_rad[j] + 2 * pi * k / (Z - 1), cycle_length), table.index(j, k));
+    }
+  }
+  std::sort(by_phase.begin(), by_phase.end());
+  PortSide last = PortSide::inlet;
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const auto& [phase, i] : by_phase) {
+      if (table.connection[i] != PortSide::none) {
+        last = table.connection[i];
+      } else {
+        table.pressure_side[i] = last;
+      }
+    }
+  }
+  return table;
+}
+
+}  // namespace gerotor

@@ -1,0 +1,22 @@
+// The whole analysis of a design.
+#include "gerotor/pump.hpp"
+
+namespace gerotor {
+
+Result<PumpAnalysis> analyze_pump(const RotorPair& rotors, const Design& design) {
+  auto flow = build_flow_geometry(rotors, design.ports);
+  if (!flow) return flow.diagnostics();
+  PumpAnalysis analysis;
+  analysis.geometry = analyze_geometry(rotors, design.operating);
+  analysis.flow = std::move(flow).value();
+  analysis.volumetric = evaluate_volumetric(analysis.flow, design.geometry, design.operating, design.leakage);
+  return analysis;
+}
+
+Result<PumpAnalysis> analyze_pump(const Design& design) {
+  auto rotors = RotorPair::build(design);
+  if (!rotors) return rotors.diagnostics();
+  return analyze_pump(*rotors, design);
+}
+
+}  // namespace gerotor
