@@ -8,6 +8,8 @@ add_executable(gerotor_tests
   test_analysis.cpp
   test_design_io.cpp
   test_cli.cpp
+  test_ports.cpp
+  test_flow.cpp
 )
 target_link_libraries(gerotor_tests PRIVATE gerotor_core gerotor_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})

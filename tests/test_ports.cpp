@@ -1,0 +1,179 @@
+// Ports: clipping against closed forms, the wedge fast path against Clipper, sum rules, mirror
+// symmetry, connections that follow the chambers' rates, and the port rules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "gerotor/analysis.hpp"
+#include "gerotor/polygon.hpp"
+#include "gerotor/ports.hpp"
+#include "test_designs.hpp"
+
+namespace gerotor {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+std::vector<Vec2> annular_sector(double r_inner, double r_outer, double a, double b, int n) {
+  std::vector<Vec2> polygon;
+  for (int i = 0; i <= n; ++i) polygon.push_back(polar(r_outer, a + (b - a) * i / n));
+  for (int i = n; i >= 0; --i) polygon.push_back(polar(r_inner, a + (b - a) * i / n));
+  return polygon;
+}
+
+bool has_rule(const Diagnostics& diagnostics, const char* name) {
+  for (const auto& d : diagnostics) {
+    if (d.rule == name) return true;
+  }
+  return false;
+}
+
+TEST(Clipping, AnnularSectorsIntersectAsTheClosedFormSays) {
+  // Same centre: the intersection is the sector over the common angles, ½(ro² − ri²)·Δθ.
+  const double ri = 0.01, ro = 0.02;
+  const auto a = annular_sector(ri, ro, 0.0, 1.0, 4000), b = annular_sector(0.005, 0.03, 0.5, 2.0, 4000);
+  EXPECT_NEAR(intersection_area_m2(a, b) / (0.5 * (ro * ro - ri * ri) * 0.5), 1.0, 1e-6);
+  // Disjoint angles: nothing.
+  EXPECT_EQ(intersection_area_m2(a, annular_sector(ri, ro, 3.0, 4.0, 100)), 0.0);
+  // Nested: the smaller one.
+  const auto inner = annular_sector(0.012, 0.018, 0.2, 0.4, 500);
+  EXPECT_NEAR(intersection_area_m2(a, inner) / signed_area(inner), 1.0, 1e-7);  // Clipper's 1 nm grid
+}
+
+TEST(Ports, DefaultPortsAreMirrorImagesAndTheLandsAreMeasured) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto rotors = RotorPair::build(d).value();
+    const auto ports = build_ports(rotors, d.ports).value();
+    EXPECT_NEAR(ports.inlet_area_m2 / ports.outlet_area_m2, 1.0, 1e-9) << testing::label(d);
+    EXPECT_NEAR(ports.outlet_open_rad + ports.inlet_close_rad, 2 * pi, 1e-12);
+    EXPECT_NEAR(ports.outlet_close_rad + ports.inlet_open_rad, 2 * pi, 1e-12);
+    // Edge-based land lengths against the generic least distance between the two polygons.
+    EXPECT_NEAR(ports.land_length_at_largest_m, least_distance_m(ports.inlet, ports.outlet, rotors.outer_centre().x, +1), 1e-7);
+    EXPECT_NEAR(ports.land_length_at_smallest_m, least_distance_m(ports.inlet, ports.outlet, rotors.outer_centre().x, -1), 1e-7);
+    EXPECT_GT(ports.land_length_at_smallest_m, 0.0);
+    EXPECT_NEAR(ports.film_width_at_largest_m - ports.film_width_at_smallest_m, 2 * d.geometry.eccentricity_m, 1e-15);
+  }
+}
+
+TEST(Ports, TableOverlapsAgreeWithClipperOnEveryChamberAndAngle) {
+  for (const auto& name : testing::example_file_names()) {
+    const Design d = testing::example_design(name);
+    const auto rotors = RotorPair::build(d).value();
+    const auto ports = build_ports(rotors, d.ports).value();
+    const auto table = port_table(rotors, ports).value();
+    const double largest = rotors.chamber_area(0, -pi / (d.geometry.tooth_count - 1));
+    for (std::size_t j = 0; j < table.angle_count(); j += 3) {
+      for (int k = 0; k < rotors.tooth_count(); ++k) {
+        const auto polygon = rotors.chamber_polygon(k, table.shaft_angle_rad[j]);
+        const std::size_t i = table.index(j, k);
+        // Polygon vs exact area where a chamber is wholly inside: the polygon's own error (≈3e-4).
+        ASSERT_NEAR(table.inlet_overlap_m2[i], intersection_area_m2(polygon, ports.inlet), 5e-4 * largest) << name << " " << j << " " << k;
+        ASSERT_NEAR(table.outlet_overlap_m2[i], intersection_area_m2(polygon, ports.outlet), 5e-4 * largest) << name << " " << j << " " << k;
+      }
+    }
+  }
+}
+
+TEST(Ports, SumRulesHold) {
+  const Design d = testing::example_design("automotive-lube-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto ports = build_ports(rotors, d.ports).value();
+  const auto table = port_table(rotors, ports).value();
+  std::vector<double> areas;
+  for (std::size_t j = 0; j < table.angle_count(); ++j) {
+    rotors.chamber_areas(table.shaft_angle_rad[j], areas);
+    double inlet = 0, outlet = 0, chambers = 0;
+    for (int k = 0; k < rotors.tooth_count(); ++k) {
+      const std::size_t i = table.index(j, k);
+      const double area = areas[static_cast<std::size_t>(k)];
+      EXPECT_LE(table.inlet_overlap_m2[i] + table.outlet_overlap_m2[i], area * (1 + 1e-3));
+      inlet += table.inlet_overlap_m2[i];
+      outlet += table.outlet_overlap_m2[i];
+      chambers += area;
+    }
+    EXPECT_LE(inlet, ports.inlet_area_m2);
+    EXPECT_LE(outlet, ports.outlet_area_m2);
+    // All chamber area is over a port except what lies over the two lands (at most two chambers' worth).
+    EXPECT_GT(inlet + outlet, chambers - 2.5 * chambers / rotors.tooth_count());
+  }
+}
+
+TEST(Ports, OverlapsAreMirrorSymmetric) {
+  // Reflecting in the line of centres and reversing time swaps inlet and outlet: chamber 0 whose gap
+  // centre is at γ matches chamber 0 with its gap centre at −γ.
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto ports = build_ports(rotors, d.ports).value();
+  const int Z = d.geometry.tooth_count;
+  for (double psi : {0.05, 0.4, 0.9, 1.6, 2.3, 3.0}) {
+    const double gamma = (Z - 1) * psi / Z + pi / Z;
+    const double mirrored = Z / (Z - 1.0) * (-gamma - pi / Z);
+    const double outlet = intersection_area_m2(rotors.chamber_polygon(0, psi), ports.outlet);
+    const double inlet = intersection_area_m2(rotors.chamber_polygon(0, mirrored), ports.inlet);
+    EXPECT_NEAR(outlet, inlet, 1e-5 * rotors.chamber_area(0, psi) + 1e-12) << psi;
+  }
+}
+
+TEST(Ports, ShrinkingChambersFeedTheOutletAndGrowingOnesDrawFromTheInlet) {
+  for (const auto& d : testing::all_test_designs()) {
+    const auto rotors = RotorPair::build(d).value();
+    const auto table = port_table(rotors, build_ports(rotors, d.ports).value()).value();
+    const double tolerance = 1e-3 * d.geometry.lobe_centre_radius_m * d.geometry.lobe_centre_radius_m;
+    for (std::size_t j = 0; j < table.angle_count(); j += 2) {
+      for (int k = 0; k < rotors.tooth_count(); ++k) {
+        const double rate = rotors.chamber_area_rate(k, table.shaft_angle_rad[j]);
+        const PortSide side = table.connection[table.index(j, k)];
+        if (side == PortSide::outlet) {
+          ASSERT_LT(rate, tolerance) << testing::label(d);
+        }
+        if (side == PortSide::inlet) {
+          ASSERT_GT(rate, -tolerance) << testing::label(d);
+        }
+      }
+    }
+  }
+}
+
+TEST(Ports, NarrowLandsCrossConnectAndWideLandsSeal) {
+  Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  PortSettings narrow = d.ports;
+  narrow.extra_land_rad = -8 * units::degree;
+  const auto crossed = port_table(rotors, build_ports(rotors, narrow).value());
+  ASSERT_FALSE(crossed.ok());
+  EXPECT_TRUE(has_rule(crossed.diagnostics(), rule::port_cross_connection));
+  EXPECT_NE(crossed.diagnostics().front().message.find("open to both ports"), std::string::npos);
+
+  PortSettings wide = d.ports;
+  wide.extra_land_rad = 10 * units::degree;
+  const auto table = port_table(rotors, build_ports(rotors, wide).value()).value();
+  int sealed = 0;
+  for (std::size_t i = 0; i < table.connection.size(); ++i) {
+    if (table.connection[i] != PortSide::none) continue;
+    ++sealed;
+    EXPECT_NE(table.pressure_side[i], PortSide::none);
+  }
+  EXPECT_GT(sealed, 0);
+}
+
+TEST(Ports, BadSettingsAreNamed) {
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  PortSettings s = d.ports;
+  s.outlet_open_advance_rad = 30 * units::degree;  // eats the land at 0°
+  s.inlet_close_delay_rad = 30 * units::degree;
+  EXPECT_TRUE(has_rule(build_ports(rotors, s).diagnostics(), rule::ports_overlap));
+  s = d.ports;
+  s.extra_land_rad = 170 * units::degree;
+  EXPECT_TRUE(has_rule(build_ports(rotors, s).diagnostics(), rule::port_geometry));
+  s = d.ports;
+  s.inner_radius_m = rotors.outer().root_radius_m() - 0.5 * d.geometry.eccentricity_m;  // band narrower than e
+  EXPECT_TRUE(has_rule(build_ports(rotors, s).diagnostics(), rule::port_geometry));
+  s = d.ports;
+  s.extra_land_rad = std::nan("");
+  EXPECT_TRUE(has_rule(build_ports(rotors, s).diagnostics(), rule::port_geometry));
+}
+
+}  // namespace
+}  // namespace gerotor
