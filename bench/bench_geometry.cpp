@@ -8,6 +8,8 @@
 #include "gerotor/analysis.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/profile_svg.hpp"
+#include "gerotor/pump.hpp"
+#include "gerotor/sweep.hpp"
 
 namespace {
 
@@ -69,6 +71,45 @@ void profile_svg(benchmark::State& state) {
   }
 }
 BENCHMARK(profile_svg)->Unit(benchmark::kMicrosecond);
+
+/// Issue 3 budget: the full analysis with ports, flows and both leakage models ≤ 2 ms.
+void full_pump_analysis(benchmark::State& state, const char* file) {
+  const gerotor::Design design = load(file);
+  for (auto _ : state) {
+    auto analysis = gerotor::analyze_pump(design);
+    benchmark::DoNotOptimize(analysis);
+  }
+}
+BENCHMARK_CAPTURE(full_pump_analysis, aerospace_fuel_pump_Z9_arcs, "aerospace-fuel-pump.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(full_pump_analysis, coolant_pump_Z6_conjugate, "conjugate-coolant-pump.json")->Unit(benchmark::kMicrosecond);
+
+/// Issue 3 budget: a 41×41 (jp, jc) map ≤ 50 ms, end to end (one geometry build included), on one
+/// thread and on all cores.
+void clearance_map_41x41(benchmark::State& state) {
+  const gerotor::Design design = load("aerospace-fuel-pump.json");
+  const auto jp = gerotor::parse_sweep_axis("jp=10:100:2.25um").value();
+  const auto jc = gerotor::parse_sweep_axis("jc=5:50:1.125um").value();
+  gerotor::SweepOptions options;
+  options.threads = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    auto map = gerotor::run_sweep(design, {jp, jc}, options);
+    benchmark::DoNotOptimize(map);
+  }
+  state.counters["points"] = static_cast<double>(jp.values.size() * jc.values.size());
+}
+BENCHMARK(clearance_map_41x41)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+/// One evaluation of the leakage models on a prepared geometry (what a map point costs).
+void volumetric_evaluation(benchmark::State& state) {
+  const gerotor::Design design = load("aerospace-fuel-pump.json");
+  const auto rotors = gerotor::RotorPair::build(design).value();
+  const auto flow = gerotor::build_flow_geometry(rotors, design.ports).value();
+  for (auto _ : state) {
+    auto v = gerotor::evaluate_volumetric(flow, design.geometry, design.operating, design.leakage, false);
+    benchmark::DoNotOptimize(v);
+  }
+}
+BENCHMARK(volumetric_evaluation)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // Subcommands of `gerotor`. Thin: load a design, call the core, write what it returns.
 #include "commands.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
 #include "gerotor/analysis.hpp"
 #include "gerotor/design_io.hpp"
@@ -16,6 +18,7 @@
 #include "gerotor/pump.hpp"
 #include "gerotor/results_io.hpp"
 #include "gerotor/rotor_pair.hpp"
+#include "gerotor/sweep.hpp"
 #include "gerotor/text.hpp"
 
 namespace gerotor::cli {
@@ -130,11 +133,37 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   // A first word that is neither an option nor a command gets its own message (CLI11 would only say
   // that a subcommand is required).
   if (arguments.size() > 1 && !arguments[1].empty() && arguments[1][0] != '-' &&
-      arguments[1] != "analyze" && arguments[1] != "check" && arguments[1] != "profile") {
-    err << "error: unknown command '" << arguments[1] << "' (commands: analyze, check, profile)\n"
+      arguments[1] != "analyze" && arguments[1] != "check" && arguments[1] != "profile" && arguments[1] != "sweep") {
+    err << "error: unknown command '" << arguments[1] << "' (commands: analyze, check, profile, sweep)\n"
         << "Run 'gerotor --help' for usage.\n";
     return exit_invalid;
   }
+  std::string sweep_path;
+  std::vector<std::string> sweep_axes;
+  std::string sweep_metric = "eta_vol";
+  std::string sweep_model;
+  std::string sweep_csv, sweep_json, sweep_svg;
+  int sweep_threads = 0;
+  std::string parameter_help;
+  for (const auto& p : sweep_parameters()) {
+    parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
+  }
+  std::string metric_help;
+  for (const auto& m : sweep_metrics()) metric_help += strprintf("\n  %-20s %s [%s]", m.name, m.description, m.unit);
+  auto* sweep = app.add_subcommand("sweep", "Evaluate a design over one or two parameter axes (in parallel) and write "
+                                            "CSV/JSON and an SVG heat map or line plot.");
+  auto* sweep_design = sweep->add_option("design", sweep_path, "design file (JSON); default: the embedded example");
+  sweep->add_option("--vary", sweep_axes,
+                    "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]; once or twice. Parameters:" + parameter_help)
+      ->required()
+      ->expected(1, 2);
+  sweep->add_option("--metric", sweep_metric, "metric to plot and summarise (default eta_vol):" + metric_help);
+  sweep->add_option("--model", sweep_model, "headline leakage model: paper or refined (default: the design's)");
+  sweep->add_option("--csv", sweep_csv, "write every point to this CSV file");
+  sweep->add_option("--json", sweep_json, "write every point to this JSON file");
+  sweep->add_option("--svg", sweep_svg, "write a heat map (two axes) or line plot (one axis) of the metric");
+  sweep->add_option("--threads", sweep_threads, "worker threads (default: all cores)");
+
   std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
   if (!reversed.empty()) reversed.pop_back();  // argv[0]
   try {
@@ -158,7 +187,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
     return exit_invalid;
   }
 
-  for (const auto* option : {analyze_design, check_design, profile_design}) {
+  for (const auto* option : {analyze_design, check_design, profile_design, sweep_design}) {
     if (option->count() > 0 && option->as<std::string>().empty()) {
       err << "error: the design file name is empty\n";
       return exit_invalid;
@@ -217,6 +246,91 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       options.outlet_port = pump->flow.ports.outlet;
       write_text_file(svg_path, render_profile_svg(loaded->design, *rotors, options));
       return emit(out, err, "Wrote " + svg_path + " (shaft angle " + strprintf("%g", angle_deg) + " deg)\n");
+    }
+    if (sweep->parsed()) {
+      std::vector<SweepAxis> axes;
+      for (const auto& text : sweep_axes) {
+        auto axis = parse_sweep_axis(text);
+        if (!axis) {
+          err << "error: --vary " << text << ": " << axis.diagnostics().front().message << '\n';
+          return exit_invalid;
+        }
+        axes.push_back(std::move(axis).value());
+      }
+      const auto& metrics = sweep_metrics();
+      const auto metric = std::find_if(metrics.begin(), metrics.end(), [&](const SweepMetric& m) { return sweep_metric == m.name; });
+      if (metric == metrics.end()) {
+        err << "error: unknown metric '" << sweep_metric << "'; see 'gerotor sweep --help'\n";
+        return exit_invalid;
+      }
+      auto loaded = load(sweep_path, err, exit_code);
+      if (!loaded) return exit_code;
+      if (sweep_model == "paper") {
+        loaded->design.leakage.model = LeakageModel::paper;
+      } else if (sweep_model == "refined") {
+        loaded->design.leakage.model = LeakageModel::refined;
+      } else if (!sweep_model.empty()) {
+        err << "error: --model must be paper or refined, not '" << sweep_model << "'\n";
+        return exit_invalid;
+      }
+      SweepOptions options;
+      options.threads = sweep_threads;
+      if (::isatty(2) != 0) {
+        options.progress = [&err](std::size_t done, std::size_t total) {
+          err << strprintf("\rsweep: %3.0f %% (%zu/%zu)", 100.0 * static_cast<double>(done) / static_cast<double>(total), done, total)
+              << std::flush;
+        };
+      }
+      auto result = run_sweep(loaded->design, axes, options);
+      if (options.progress) err << "\r" << std::string(40, ' ') << "\r";
+      if (!result) {
+        for (const Diagnostic& d : result.diagnostics()) {
+          err << "invalid design: " << loaded->label << ": " << d.rule << ": " << d.message << '\n';
+        }
+        return exit_invalid;
+      }
+      const SweepResult& s = *result;
+      if (!sweep_csv.empty()) write_text_file(sweep_csv, sweep_to_csv(s));
+      if (!sweep_json.empty()) write_text_file(sweep_json, sweep_to_json(s));
+      if (!sweep_svg.empty()) {
+        std::string title = (loaded->design.name.empty() ? std::string("design") : loaded->design.name) + ": " + metric->name +
+                            " (" + to_string(loaded->design.leakage.model) + " leakage model)";
+        write_text_file(sweep_svg, sweep_to_svg(s, metric->name, title).value());
+      }
+      // Summary: counts, the metric's range and where, the invalid points with their rules.
+      const auto column = static_cast<std::size_t>(metric - metrics.begin());
+      std::size_t valid = 0;
+      const SweepPoint* best = nullptr;
+      const SweepPoint* worst = nullptr;
+      for (const auto& p : s.points) {
+        if (!p.valid) continue;
+        ++valid;
+        if (best == nullptr || p.metrics[column] > best->metrics[column]) best = &p;
+        if (worst == nullptr || p.metrics[column] < worst->metrics[column]) worst = &p;
+      }
+      auto where = [&](const SweepPoint& p) {
+        std::string text;
+        for (std::size_t a = 0; a < s.axes.size(); ++a) {
+          text += strprintf("%s%s = %g %s", a ? ", " : "", s.axes[a].parameter.c_str(), p.axis_values[a], s.axes[a].unit.c_str());
+        }
+        return text;
+      };
+      std::string text = strprintf("sweep: %zu points, %zu valid, %zu invalid; %s geometry; %.3f s on %s\n", s.points.size(), valid,
+                                   s.points.size() - valid, s.shared_geometry ? "one shared" : "per-point", s.seconds,
+                                   sweep_threads > 0 ? std::to_string(sweep_threads).append(" thread(s)").c_str() : "all cores");
+      if (best != nullptr) {
+        text += strprintf("%s [%s]: highest %.6g at %s; lowest %.6g at %s\n", metric->name, metric->unit, best->metrics[column],
+                          where(*best).c_str(), worst->metrics[column], where(*worst).c_str());
+      }
+      std::size_t shown = 0;
+      for (const auto& p : s.points) {
+        if (p.valid || shown >= 10) continue;
+        text += "  invalid at " + where(p) + ": " + p.rule + ": " + p.message + "\n";
+        ++shown;
+      }
+      if (s.points.size() - valid > shown) text += strprintf("  ... and %zu more invalid points\n", s.points.size() - valid - shown);
+      if (s.cancelled) text += "  (cancelled before the end)\n";
+      return emit(out, err, text);
     }
   } catch (const std::exception& error) {
     err << "error: " << error.what() << '\n';

@@ -8,6 +8,8 @@ add_library(gerotor_core
   src/profile_svg.cpp
   src/pump.cpp
   src/result.cpp
+  src/svg_plot.cpp
+  src/sweep.cpp
   src/results_io.cpp
   src/rotor_pair.cpp
   src/text.cpp
@@ -21,3 +23,5 @@ target_link_libraries(gerotor_core PRIVATE nlohmann_json::nlohmann_json)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 target_link_libraries(gerotor_core PRIVATE PkgConfig::POLYCLIPPING)
+find_package(Threads REQUIRED)
+target_link_libraries(gerotor_core PUBLIC Threads::Threads)

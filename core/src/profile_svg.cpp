@@ -3,10 +3,10 @@
 #include "gerotor/profile_svg.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 
 #include "gerotor/polygon.hpp"
+#include "gerotor/svg_plot.hpp"
 #include "gerotor/text.hpp"
 #include "gerotor/units.hpp"
 
@@ -26,23 +26,6 @@ std::string escape(const std::string& text) {
     }
   }
   return out;
-}
-
-/// Viridis colour map at t ∈ [0, 1], as "#rrggbb".
-std::string viridis(double t) {
-  static constexpr std::array<std::array<double, 3>, 6> stops = {{{68, 1, 84},
-                                                                  {65, 68, 135},
-                                                                  {42, 120, 142},
-                                                                  {34, 168, 132},
-                                                                  {122, 209, 81},
-                                                                  {253, 231, 37}}};
-  t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0);
-  const double x = t * (stops.size() - 1);
-  const auto i = std::min(static_cast<std::size_t>(x), stops.size() - 2);
-  const double f = x - static_cast<double>(i);
-  int rgb[3];
-  for (int c = 0; c < 3; ++c) rgb[c] = static_cast<int>(std::lround((1 - f) * stops[i][c] + f * stops[i + 1][c]));
-  return strprintf("#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
 }
 
 std::string path_of(const std::vector<Vec2>& points) {

@@ -1,0 +1,75 @@
+// Parameter sweeps over one or two axes (any design or operating parameter), evaluated in parallel.
+// When only clearances, operating values or leakage settings vary, the geometry (rotors, ports,
+// chamber rates, leak-path curvatures) is built once and each point costs microseconds.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gerotor/design.hpp"
+#include "gerotor/result.hpp"
+
+namespace gerotor {
+
+struct SweepParameter {
+  const char* name;         ///< as typed on the command line, e.g. "jp"
+  const char* description;  ///< e.g. "inter-profile clearance"
+  const char* default_unit; ///< e.g. "um"
+  bool changes_geometry;    ///< false: evaluated on one shared geometry
+};
+/// Every parameter a sweep can vary.
+const std::vector<SweepParameter>& sweep_parameters();
+
+struct SweepAxis {
+  std::string parameter;
+  std::string unit;           ///< as given (or the default)
+  double unit_factor = 1;     ///< SI per unit
+  std::vector<double> values; ///< in the axis unit
+};
+
+/// Parses "jp=10:100:10um" (start:stop:step, unit suffix optional) or "jp=10,20,50um" (a list).
+Result<SweepAxis> parse_sweep_axis(const std::string& text);
+
+struct SweepMetric {
+  const char* name;
+  const char* unit;
+  const char* description;
+};
+/// Metrics every sweep point reports, in order.
+const std::vector<SweepMetric>& sweep_metrics();
+
+struct SweepPoint {
+  std::vector<double> axis_values;  ///< in the axis units
+  bool valid = false;
+  std::string rule;                 ///< first violated rule when invalid
+  std::string message;
+  std::vector<double> metrics;      ///< in sweep_metrics() order (empty when invalid)
+};
+
+struct SweepOptions {
+  int threads = 0;  ///< 0: all cores
+  /// Called from the calling thread about ten times a second with (done, total).
+  std::function<void(std::size_t, std::size_t)> progress;
+  const std::atomic<bool>* cancel = nullptr;  ///< set by another thread to stop early
+};
+
+struct SweepResult {
+  std::vector<SweepAxis> axes;
+  std::vector<SweepPoint> points;  ///< row-major: the last axis varies fastest
+  bool shared_geometry = false;    ///< true when one geometry served every point
+  bool cancelled = false;
+  double seconds = 0;
+};
+
+/// Fails only when the base design itself cannot be analysed with a shared geometry (its rules are
+/// returned); invalid points are reported as invalid, never dropped.
+Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& axes, const SweepOptions& options);
+
+std::string sweep_to_csv(const SweepResult& sweep);
+std::string sweep_to_json(const SweepResult& sweep);
+/// Heat map (two axes) or line plot (one axis) of the named metric.
+Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& metric, const std::string& title);
+
+}  // namespace gerotor

@@ -1,0 +1,345 @@
+// Sweeps: axis parsing, parameter setters with units, parallel evaluation, outputs.
+#include "gerotor/sweep.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "gerotor/flow.hpp"
+#include "gerotor/pump.hpp"
+#include "gerotor/svg_plot.hpp"
+#include "gerotor/text.hpp"
+#include "gerotor/validation.hpp"
+
+namespace gerotor {
+namespace {
+
+struct UnitFactor {
+  const char* unit;
+  double factor;
+};
+
+/// The units accepted for a parameter, by its default unit's family.
+std::vector<UnitFactor> units_like(const std::string& default_unit) {
+  if (default_unit == "um" || default_unit == "mm") return {{"um", units::um}, {"mm", units::mm}, {"m", 1.0}};
+  if (default_unit == "bar") return {{"bar", units::bar}, {"kPa", 1e3}, {"MPa", 1e6}, {"Pa", 1.0}};
+  if (default_unit == "rpm") return {{"rpm", units::rpm}, {"rad_s", 1.0}};
+  if (default_unit == "mPa_s") return {{"mPa_s", units::mPa_s}, {"cP", units::mPa_s}, {"Pa_s", 1.0}};
+  if (default_unit == "deg") return {{"deg", units::degree}, {"rad", 1.0}};
+  if (default_unit == "kg_m3") return {{"kg_m3", 1.0}};
+  return {{"", 1.0}};
+}
+
+/// Sets parameter `name` of the design to `si` (SI units).
+void apply(Design& d, const std::string& name, double si) {
+  RotorGeometry& g = d.geometry;
+  OperatingPoint& o = d.operating;
+  if (name == "jp") g.profile_clearance_m = si;
+  else if (name == "jc") g.axial_clearance_m = si;
+  else if (name == "speed") o.speed_rad_s = si;
+  else if (name == "inlet_pressure") o.inlet_pressure_Pa = si;
+  else if (name == "outlet_pressure") o.outlet_pressure_Pa = si;
+  else if (name == "dp") o.outlet_pressure_Pa = o.inlet_pressure_Pa + si;
+  else if (name == "viscosity") o.viscosity_Pa_s = si;
+  else if (name == "density") o.density_kg_m3 = si;
+  else if (name == "cc") d.leakage.contraction_coefficient = si;
+  else if (name == "Z") g.tooth_count = static_cast<int>(std::lround(si));
+  else if (name == "R2") g.lobe_centre_radius_m = si;
+  else if (name == "e") g.eccentricity_m = si;
+  else if (name == "S") g.lobe_radius_m = si;
+  else if (name == "G") g.root_radius_m = si;
+  else if (name == "H") g.width_m = si;
+  else if (name == "bore") g.bore_diameter_m = si;
+  else if (name == "od") g.outer_diameter_m = si;
+  else if (name == "extra_land") d.ports.extra_land_rad = si;
+}
+
+std::vector<double> metrics_of(const VolumetricResult& v, double displacement, double irregularity) {
+  const auto& h = v.headline_breakdown();
+  const double lpm = units::litre_per_min;
+  return {h.volumetric_efficiency,       v.paper.volumetric_efficiency, v.refined.volumetric_efficiency,
+          h.real_flow_m3_s / lpm,        v.theoretical_flow_real_ports_m3_s / lpm, h.inter_profile_m3_s / lpm,
+          h.inter_face_m3_s / lpm,       displacement / units::cm3,     irregularity};
+}
+
+}  // namespace
+
+const std::vector<SweepParameter>& sweep_parameters() {
+  static const std::vector<SweepParameter> parameters = {
+      {"jp", "inter-profile clearance", "um", false},   {"jc", "axial clearance", "um", false},
+      {"speed", "shaft speed", "rpm", false},           {"inlet_pressure", "inlet pressure", "bar", false},
+      {"outlet_pressure", "outlet pressure", "bar", false}, {"dp", "pressure rise over the inlet", "bar", false},
+      {"viscosity", "dynamic viscosity", "mPa_s", false}, {"density", "fluid density", "kg_m3", false},
+      {"cc", "contraction coefficient (paper model)", "", false}, {"Z", "tooth count", "", true},
+      {"R2", "lobe centre radius", "mm", true},         {"e", "eccentricity", "mm", true},
+      {"S", "lobe radius", "mm", true},                 {"G", "root circle radius", "mm", true},
+      {"H", "rotor width", "mm", true},                 {"bore", "bore diameter", "mm", true},
+      {"od", "outer diameter", "mm", true},             {"extra_land", "extra sealing land", "deg", true},
+  };
+  return parameters;
+}
+
+const std::vector<SweepMetric>& sweep_metrics() {
+  static const std::vector<SweepMetric> metrics = {
+      {"eta_vol", "1", "volumetric efficiency, headline leakage model"},
+      {"eta_vol_paper", "1", "volumetric efficiency, paper model"},
+      {"eta_vol_refined", "1", "volumetric efficiency, refined model"},
+      {"real_flow", "L/min", "real flow Q_r, headline model"},
+      {"theoretical_flow", "L/min", "theoretical flow with the real ports"},
+      {"leak_inter_profile", "L/min", "inter-profile leakage, headline model"},
+      {"leak_inter_face", "L/min", "inter-face leakage, headline model"},
+      {"displacement", "cm3/rev", "displacement per shaft revolution"},
+      {"irregularity", "1", "flow irregularity with ideal ports"},
+  };
+  return metrics;
+}
+
+Result<SweepAxis> parse_sweep_axis(const std::string& text) {
+  const auto equals = text.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    return Result<SweepAxis>::failure("sweep_axis", "expected NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT], got '" + text + "'");
+  }
+  SweepAxis axis;
+  axis.parameter = text.substr(0, equals);
+  const auto known = std::find_if(sweep_parameters().begin(), sweep_parameters().end(),
+                                  [&](const SweepParameter& p) { return axis.parameter == p.name; });
+  if (known == sweep_parameters().end()) {
+    std::string names;
+    for (const auto& p : sweep_parameters()) names += (names.empty() ? "" : ", ") + std::string(p.name);
+    return Result<SweepAxis>::failure("sweep_axis", "unknown parameter '" + axis.parameter + "' (known: " + names + ")");
+  }
+  std::string body = text.substr(equals + 1);
+  // Unit: the longest accepted unit name the text ends with (none: the parameter's default unit).
+  const auto accepted = units_like(known->default_unit);
+  const UnitFactor* unit = nullptr;
+  for (const auto& u : accepted) {
+    const std::string name = u.unit;
+    if (!name.empty() && body.size() > name.size() && body.compare(body.size() - name.size(), name.size(), name) == 0 &&
+        (unit == nullptr || name.size() > std::string(unit->unit).size())) {
+      unit = &u;
+    }
+  }
+  if (unit != nullptr) {
+    body.resize(body.size() - std::string(unit->unit).size());
+  } else if (!body.empty() && (std::isalpha(static_cast<unsigned char>(body.back())) || body.back() == '_')) {
+    std::string names;
+    for (const auto& u : accepted) names += (names.empty() ? "" : ", ") + std::string(*u.unit ? u.unit : "(none)");
+    return Result<SweepAxis>::failure("sweep_axis", "the unit of '" + text + "' does not fit " + axis.parameter + " (use " + names + ")");
+  } else {
+    unit = &*std::find_if(accepted.begin(), accepted.end(), [&](const UnitFactor& u) { return std::string(u.unit) == known->default_unit; });
+  }
+  axis.unit = unit->unit;
+  axis.unit_factor = unit->factor;
+  auto number = [&](const std::string& s, double& out) {
+    char* end = nullptr;
+    out = std::strtod(s.c_str(), &end);
+    return !s.empty() && end == s.c_str() + s.size() && std::isfinite(out);
+  };
+  if (body.find(':') != std::string::npos) {
+    const auto c1 = body.find(':'), c2 = body.find(':', c1 + 1);
+    double start = 0, stop = 0, step = 0;
+    if (c2 == std::string::npos || !number(body.substr(0, c1), start) || !number(body.substr(c1 + 1, c2 - c1 - 1), stop) ||
+        !number(body.substr(c2 + 1), step) || !(step > 0) || stop < start) {
+      return Result<SweepAxis>::failure("sweep_axis", "range '" + text + "' must be START:STOP:STEP with STEP > 0 and STOP >= START");
+    }
+    const double count = std::floor((stop - start) / step + 1e-9) + 1;
+    if (count > 100000) return Result<SweepAxis>::failure("sweep_axis", "range '" + text + "' has more than 100000 values");
+    for (int i = 0; i < static_cast<int>(count); ++i) axis.values.push_back(start + i * step);
+  } else {
+    std::size_t from = 0;
+    while (from <= body.size()) {
+      const auto comma = body.find(',', from);
+      double v = 0;
+      if (!number(body.substr(from, comma - from), v)) {
+        return Result<SweepAxis>::failure("sweep_axis", "value list '" + text + "' must be numbers separated by commas");
+      }
+      axis.values.push_back(v);
+      if (comma == std::string::npos) break;
+      from = comma + 1;
+    }
+  }
+  return axis;
+}
+
+Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& axes, const SweepOptions& options) {
+  const auto start_time = std::chrono::steady_clock::now();
+  SweepResult sweep;
+  sweep.axes = axes;
+  std::size_t total = 1;
+  for (const auto& axis : axes) total *= axis.values.size();
+  bool geometry_changes = false;
+  for (const auto& axis : axes) {
+    for (const auto& p : sweep_parameters()) {
+      if (axis.parameter == p.name && p.changes_geometry) geometry_changes = true;
+    }
+  }
+  sweep.shared_geometry = !geometry_changes;
+  // Shared geometry: built once from the base design (whose clearances and operating point do not
+  // enter it). The base must be valid for this.
+  std::optional<RotorPair> rotors;
+  std::optional<FlowGeometry> flow;
+  double displacement = 0, irregularity = 0;
+  if (sweep.shared_geometry) {
+    auto built = RotorPair::build(base);
+    if (!built) return built.diagnostics();
+    auto flow_built = build_flow_geometry(*built, base.ports);
+    if (!flow_built) return flow_built.diagnostics();
+    const GeometricAnalysis geometric = analyze_geometry(*built, base.operating);
+    displacement = geometric.summary.displacement_m3_per_rev;
+    irregularity = geometric.summary.flow_irregularity;
+    rotors = std::move(built).value();
+    flow = std::move(flow_built).value();
+  }
+  sweep.points.resize(total);
+  auto evaluate = [&](std::size_t index) {
+    SweepPoint& point = sweep.points[index];
+    Design d = base;
+    std::size_t rest = index;
+    point.axis_values.resize(axes.size());
+    for (std::size_t a = axes.size(); a-- > 0;) {
+      const std::size_t i = rest % axes[a].values.size();
+      rest /= axes[a].values.size();
+      point.axis_values[a] = axes[a].values[i];
+      apply(d, axes[a].parameter, axes[a].values[i] * axes[a].unit_factor);
+    }
+    if (sweep.shared_geometry) {
+      Diagnostics problems = validate_geometry(d.geometry);
+      for (auto& p : validate_operating_point(d.operating)) problems.push_back(std::move(p));
+      if (!problems.empty()) {
+        point.rule = problems.front().rule;
+        point.message = problems.front().message;
+        return;
+      }
+      const VolumetricResult v = evaluate_volumetric(*flow, d.geometry, d.operating, d.leakage, false);
+      point.metrics = metrics_of(v, displacement, irregularity);
+      point.valid = true;
+      return;
+    }
+    auto pump = analyze_pump(d);
+    if (!pump) {
+      point.rule = pump.diagnostics().front().rule;
+      point.message = pump.diagnostics().front().message;
+      return;
+    }
+    point.metrics = metrics_of(pump->volumetric, pump->geometry.summary.displacement_m3_per_rev,
+                               pump->geometry.summary.flow_irregularity);
+    point.valid = true;
+  };
+  std::atomic<std::size_t> next{0}, done{0};
+  const unsigned hardware = std::max(1U, std::thread::hardware_concurrency());
+  const unsigned threads = std::min<unsigned>(options.threads > 0 ? static_cast<unsigned>(options.threads) : hardware,
+                                              static_cast<unsigned>(std::max<std::size_t>(1, total)));
+  auto worker = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < total;) {
+      if (options.cancel != nullptr && options.cancel->load()) break;
+      evaluate(i);
+      done.fetch_add(1);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  if (options.progress && total > 1) {
+    // Progress from this thread; the workers do the work.
+    std::thread last(worker);
+    while (done.load() < total && !(options.cancel != nullptr && options.cancel->load())) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      options.progress(done.load(), total);
+    }
+    last.join();
+  } else {
+    worker();
+  }
+  for (auto& t : pool) t.join();
+  sweep.cancelled = done.load() < total;
+  sweep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
+  return sweep;
+}
+
+/// A unit as it may stand in a column name: "L/min" → "L_min", "cm3/rev" → "cm3_per_rev".
+std::string column_unit(const std::string& unit) {
+  if (unit == "L/min") return "L_min";
+  std::string out;
+  for (char c : unit) out += c == '/' ? std::string("_per_") : std::string(1, c);
+  return out;
+}
+
+std::string sweep_to_csv(const SweepResult& sweep) {
+  std::string csv;
+  for (const auto& axis : sweep.axes) csv += axis.parameter + (axis.unit.empty() ? "" : "_" + axis.unit) + ",";
+  csv += "valid";
+  for (const auto& m : sweep_metrics()) csv += std::string(",") + m.name + (std::string(m.unit) == "1" ? "" : "_" + column_unit(m.unit));
+  csv += ",rule\n";
+  for (const auto& p : sweep.points) {
+    for (double v : p.axis_values) csv += strprintf("%.10g,", v);
+    csv += p.valid ? "1" : "0";
+    for (std::size_t i = 0; i < sweep_metrics().size(); ++i) csv += p.valid ? strprintf(",%.10g", p.metrics[i]) : ",";
+    csv += "," + p.rule + "\n";
+  }
+  return csv;
+}
+
+std::string sweep_to_json(const SweepResult& sweep) {
+  nlohmann::ordered_json root;
+  root["format"] = "gerotor-studio-sweep";
+  root["version"] = 1;
+  root["shared_geometry"] = sweep.shared_geometry;
+  root["cancelled"] = sweep.cancelled;
+  nlohmann::ordered_json axes = nlohmann::ordered_json::array();
+  for (const auto& a : sweep.axes) axes.push_back({{"parameter", a.parameter}, {"unit", a.unit}, {"values", a.values}});
+  root["axes"] = axes;
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::array();
+  for (const auto& m : sweep_metrics()) metrics.push_back({{"name", m.name}, {"unit", m.unit}, {"description", m.description}});
+  root["metrics"] = metrics;
+  nlohmann::ordered_json points = nlohmann::ordered_json::array();
+  for (const auto& p : sweep.points) {
+    nlohmann::ordered_json point;
+    point["axis_values"] = p.axis_values;
+    point["valid"] = p.valid;
+    if (p.valid) {
+      point["metrics"] = p.metrics;
+    } else {
+      point["rule"] = p.rule;
+      point["message"] = p.message;
+    }
+    points.push_back(point);
+  }
+  root["points"] = points;
+  return root.dump(1) + "\n";
+}
+
+Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& metric, const std::string& title) {
+  const auto& metrics = sweep_metrics();
+  const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const SweepMetric& m) { return metric == m.name; });
+  if (it == metrics.end()) {
+    std::string names;
+    for (const auto& m : metrics) names += (names.empty() ? "" : ", ") + std::string(m.name);
+    return Result<std::string>::failure("sweep_metric", "unknown metric '" + metric + "' (known: " + names + ")");
+  }
+  const auto column = static_cast<std::size_t>(it - metrics.begin());
+  std::vector<double> values;
+  for (const auto& p : sweep.points) values.push_back(p.valid ? p.metrics[column] : std::numeric_limits<double>::quiet_NaN());
+  auto axis_label = [](const SweepAxis& a) { return a.parameter + (a.unit.empty() ? "" : " [" + a.unit + "]"); };
+  PlotLabels labels;
+  labels.title = title;
+  labels.value_label = std::string(it->name) + (std::string(it->unit) == "1" ? "" : " [" + std::string(it->unit) + "]");
+  if (sweep.axes.size() == 1) {
+    labels.x_label = axis_label(sweep.axes[0]);
+    labels.y_label = labels.value_label;
+    return line_plot_svg(sweep.axes[0].values, values, labels);
+  }
+  if (sweep.axes.size() == 2) {
+    // Points are row-major with the second axis fastest: x = second axis, y = first, as in the paper's maps.
+    labels.x_label = axis_label(sweep.axes[1]);
+    labels.y_label = axis_label(sweep.axes[0]);
+    return heat_map_svg(sweep.axes[1].values, sweep.axes[0].values, values, labels);
+  }
+  return Result<std::string>::failure("sweep_axis", "an SVG plot needs one or two axes");
+}
+
+}  // namespace gerotor

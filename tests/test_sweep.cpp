@@ -1,0 +1,150 @@
+// Sweeps: axis parsing with units, shared-geometry points equal full analyses, invalid points kept
+// and named, thread count does not change results, outputs, and the CLI face.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "gerotor/pump.hpp"
+#include "gerotor/sweep.hpp"
+#include "test_designs.hpp"
+
+namespace gerotor {
+namespace {
+
+TEST(SweepAxis, ParsesRangesListsAndUnits) {
+  auto a = parse_sweep_axis("jp=10:100:10um").value();
+  EXPECT_EQ(a.parameter, "jp");
+  EXPECT_EQ(a.unit, "um");
+  ASSERT_EQ(a.values.size(), 10U);
+  EXPECT_DOUBLE_EQ(a.values.back(), 100);
+  EXPECT_DOUBLE_EQ(a.unit_factor, units::um);
+  a = parse_sweep_axis("jc=0.005,0.01,0.02mm").value();
+  EXPECT_EQ(a.values.size(), 3U);
+  EXPECT_DOUBLE_EQ(a.unit_factor, units::mm);
+  a = parse_sweep_axis("speed=1000:3000:1000").value();  // default unit
+  EXPECT_EQ(a.unit, "rpm");
+  a = parse_sweep_axis("density=800,900kg_m3").value();
+  EXPECT_EQ(a.values.size(), 2U);
+  a = parse_sweep_axis("Z=5:9:1").value();
+  EXPECT_EQ(a.values.size(), 5U);
+  for (const char* bad : {"jp", "=1:2:1", "xyz=1:2:1", "jp=1:2:0um", "jp=5:1:1um", "jp=1:2:1bar", "jp=a,bum", "jp=1:2um"}) {
+    EXPECT_FALSE(parse_sweep_axis(bad).ok()) << bad;
+  }
+}
+
+TEST(Sweep, SharedGeometryPointsEqualFullAnalyses) {
+  const Design base = testing::example_design("automotive-lube-pump.json");
+  const auto jp = parse_sweep_axis("jp=20,60um").value(), jc = parse_sweep_axis("jc=10,40um").value();
+  const auto sweep = run_sweep(base, {jp, jc}, {}).value();
+  EXPECT_TRUE(sweep.shared_geometry);
+  ASSERT_EQ(sweep.points.size(), 4U);
+  for (const auto& point : sweep.points) {
+    Design d = base;
+    d.geometry.profile_clearance_m = point.axis_values[0] * units::um;
+    d.geometry.axial_clearance_m = point.axis_values[1] * units::um;
+    const auto full = analyze_pump(d).value();
+    ASSERT_TRUE(point.valid);
+    EXPECT_NEAR(point.metrics[0], full.volumetric.headline_breakdown().volumetric_efficiency, 1e-12);
+    EXPECT_NEAR(point.metrics[2], full.volumetric.refined.volumetric_efficiency, 1e-12);
+  }
+}
+
+TEST(Sweep, InvalidPointsAreKeptAndNamed) {
+  const Design base = testing::example_design("aerospace-fuel-pump.json");
+  // e beyond R2/Z makes the arc-centre path loop; a geometry axis: per-point analysis.
+  const auto e = parse_sweep_axis("e=1.0,1.2,1.8mm").value();
+  const auto sweep = run_sweep(base, {e}, {}).value();
+  EXPECT_FALSE(sweep.shared_geometry);
+  ASSERT_EQ(sweep.points.size(), 3U);
+  EXPECT_TRUE(sweep.points[1].valid);
+  EXPECT_FALSE(sweep.points[2].valid);
+  EXPECT_EQ(sweep.points[2].rule, "arc_centre_path_loop");
+  // Clearances beyond the rule on a shared geometry: invalid too.
+  const auto jp = parse_sweep_axis("jp=20,500um").value();
+  const auto shared = run_sweep(base, {jp}, {}).value();
+  EXPECT_TRUE(shared.points[0].valid);
+  EXPECT_FALSE(shared.points[1].valid);
+  EXPECT_EQ(shared.points[1].rule, "clearance_range");
+  EXPECT_NE(sweep_to_csv(shared).find(",clearance_range"), std::string::npos);
+}
+
+TEST(Sweep, ResultsDoNotDependOnTheThreadCount) {
+  const Design base = testing::example_design("aerospace-fuel-pump.json");
+  const auto jp = parse_sweep_axis("jp=10:100:5um").value(), jc = parse_sweep_axis("jc=5:50:5um").value();
+  SweepOptions one, many;
+  one.threads = 1;
+  many.threads = 4;
+  const auto a = run_sweep(base, {jp, jc}, one).value(), b = run_sweep(base, {jp, jc}, many).value();
+  ASSERT_EQ(a.points.size(), b.points.size());
+  for (std::size_t i = 0; i < a.points.size(); ++i) EXPECT_EQ(a.points[i].metrics, b.points[i].metrics);
+}
+
+TEST(Sweep, EfficiencyFallsAlongBothClearanceAxes) {
+  const Design base = testing::example_design("aerospace-fuel-pump.json");
+  const auto sweep = run_sweep(base, {parse_sweep_axis("jp=10:90:20um").value(), parse_sweep_axis("jc=5:45:10um").value()}, {}).value();
+  const std::size_t nx = 5;
+  for (std::size_t iy = 0; iy < 5; ++iy) {
+    for (std::size_t ix = 0; ix < nx; ++ix) {
+      const double here = sweep.points[iy * nx + ix].metrics[0];
+      if (ix + 1 < nx) {
+        EXPECT_GT(here, sweep.points[iy * nx + ix + 1].metrics[0]);
+      }
+      if (iy + 1 < 5) {
+        EXPECT_GT(here, sweep.points[(iy + 1) * nx + ix].metrics[0]);
+      }
+    }
+  }
+}
+
+TEST(Sweep, CancelStopsEarly) {
+  const Design base = testing::example_design("aerospace-fuel-pump.json");
+  std::atomic<bool> cancel{true};
+  SweepOptions options;
+  options.cancel = &cancel;
+  const auto sweep = run_sweep(base, {parse_sweep_axis("jp=10:100:1um").value()}, options).value();
+  EXPECT_TRUE(sweep.cancelled);
+}
+
+TEST(Sweep, OutputsAreComplete) {
+  const Design base = testing::example_design("aerospace-fuel-pump.json");
+  const auto sweep = run_sweep(base, {parse_sweep_axis("jp=20,500um").value(), parse_sweep_axis("jc=10,20,30um").value()}, {}).value();
+  const auto json = nlohmann::json::parse(sweep_to_json(sweep));
+  EXPECT_EQ(json["points"].size(), 6U);
+  EXPECT_EQ(json["points"][5]["valid"], false);
+  const std::string svg = sweep_to_svg(sweep, "eta_vol", "test").value();
+  EXPECT_NE(svg.find("invalid design"), std::string::npos);
+  EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 6, true);
+  EXPECT_FALSE(sweep_to_svg(sweep, "no_such_metric", "x").ok());
+  const std::string line = sweep_to_svg(run_sweep(base, {parse_sweep_axis("jc=10,20,30um").value()}, {}).value(), "real_flow", "t").value();
+  EXPECT_NE(line.find("<path d=\"M"), std::string::npos);
+}
+
+TEST(SweepCli, WritesFilesAndSummarises) {
+  const auto dir = std::filesystem::temp_directory_path() / ("gerotor-sweep-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ostringstream out, err;
+  const int code = cli::run({"gerotor", "sweep", "--vary", "jp=10:100:10um", "--vary", "jc=5:50:5um", "--metric", "eta_vol",
+                             "--csv", (dir / "m.csv").string(), "--svg", (dir / "m.svg").string(), "--json", (dir / "m.json").string()},
+                            out, err);
+  EXPECT_EQ(code, 0) << err.str();
+  EXPECT_NE(out.str().find("100 points, 100 valid"), std::string::npos) << out.str();
+  EXPECT_TRUE(std::filesystem::exists(dir / "m.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "m.svg"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "m.json"));
+  std::ostringstream out2, err2;
+  EXPECT_EQ(cli::run({"gerotor", "sweep", "--vary", "jp=1:2:0um"}, out2, err2), 2);
+  EXPECT_EQ(cli::run({"gerotor", "sweep", "--vary", "jp=10um", "--metric", "nope"}, out2, err2), 2);
+  EXPECT_EQ(cli::run({"gerotor", "sweep"}, out2, err2), 2);  // --vary is required
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace gerotor
