@@ -116,6 +116,12 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   analyze->add_flag("--json", json_output, "print the results as JSON (summary and per-angle table) instead of the report");
   analyze->add_option("--csv", csv_path,
                       "write the per-angle chamber volume table to FILE and the summary to FILE-summary.csv");
+  bool torque_output = false;
+  double analyze_angle_deg = 0;
+  analyze->add_flag("--torques", torque_output,
+                    "print the per-chamber pressure force and torque table at --angle (like the paper's Table 1); with "
+                    "--json, as JSON");
+  analyze->add_option("--angle", analyze_angle_deg, "shaft angle in degrees for --torques (default 0)");
 
   std::string check_path;
   auto* check = app.add_subcommand("check", "Validate a design file only: one line per violated rule.");
@@ -204,6 +210,15 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       auto pump = analyze_loaded(*loaded, *rotors, err, exit_code);
       if (!pump) return exit_code;
       const PumpAnalysis& analysis = *pump;
+      if (torque_output) {
+        if (!std::isfinite(analyze_angle_deg)) {
+          err << "error: --angle must be a finite number of degrees\n";
+          return exit_invalid;
+        }
+        const double reduced = std::fmod(std::fmod(analyze_angle_deg, 360.0) + 360.0, 360.0);
+        const TorqueTable table = torque_table(*rotors, analysis.flow.ports, loaded->design.operating, reduced * units::degree);
+        return emit(out, err, json_output ? torque_table_json(table) : torque_table_text(table));
+      }
       if (!csv_path.empty()) {
         write_text_file(csv_path, revolution_to_csv(analysis));
         write_text_file(summary_path_for(csv_path), summary_to_csv(loaded->design, analysis));

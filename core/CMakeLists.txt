@@ -13,6 +13,7 @@ add_library(gerotor_core
   src/results_io.cpp
   src/rotor_pair.cpp
   src/text.cpp
+  src/torque.cpp
   src/validation.cpp
 )
 target_include_directories(gerotor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -10,6 +10,9 @@ Result<PumpAnalysis> analyze_pump(const RotorPair& rotors, const Design& design)
   analysis.geometry = analyze_geometry(rotors, design.operating);
   analysis.flow = std::move(flow).value();
   analysis.volumetric = evaluate_volumetric(analysis.flow, design.geometry, design.operating, design.leakage);
+  analysis.faces = build_face_geometry(rotors, analysis.flow);
+  analysis.mechanical = evaluate_mechanical(analysis.faces, design.geometry, design.operating, analysis.volumetric,
+                                            analysis.geometry.summary.displacement_m3_per_rev);
   return analysis;
 }
 

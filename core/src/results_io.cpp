@@ -96,6 +96,38 @@ std::vector<Quantity> summary_quantities(const Design& design, const PumpAnalysi
        "refined model: Couette drag across the land at the smallest chamber"},
       {"refined_real_flow_L_min", v.refined.real_flow_m3_s / units::litre_per_min, "L/min", "refined model: Q_r"},
       {"refined_volumetric_efficiency", v.refined.volumetric_efficiency, "1", "refined model: Q_r/Q_th"},
+      {"inner_pressure_torque_Nmm", pump.mechanical.mean_inner_pressure_torque_Nm * 1e3, "N.mm",
+       "mean pressure torque on the inner rotor, opposing the rotation"},
+      {"outer_pressure_torque_Nmm", pump.mechanical.mean_outer_pressure_torque_Nm * 1e3, "N.mm",
+       "mean pressure torque on the outer rotor, about its centre"},
+      {"shaft_pressure_torque_Nmm", pump.mechanical.mean_shaft_pressure_torque_Nm * 1e3, "N.mm",
+       "mean pressure torque at the shaft, inner + (Z-1)/Z outer"},
+      {"ideal_shaft_pressure_torque_Nmm", pump.mechanical.ideal_shaft_pressure_torque_Nm * 1e3, "N.mm", "dP*D/(2 pi)"},
+      {"pressure_power_W", pump.mechanical.pressure_power_W, "W", "W_pt (Eq. 15)"},
+      {"hydraulic_power_W", pump.mechanical.hydraulic_power_W, "W", "W_hyd = Q_r dP (Eq. 8)"},
+      {"equivalent_ring_radius_inner_mm", pump.mechanical.viscous.ring_radius_inner_m / units::mm, "mm", "r_er of the inner rotor"},
+      {"equivalent_ring_radius_outer_mm", pump.mechanical.viscous.ring_radius_outer_m / units::mm, "mm", "r_er of the outer rotor"},
+      {"face_area_inner_mm2", pump.mechanical.viscous.face_area_inner_m2 / units::mm2, "mm2", "one face of the inner rotor"},
+      {"face_area_outer_mm2", pump.mechanical.viscous.face_area_outer_m2 / units::mm2, "mm2", "one face of the outer rotor"},
+      {"viscous_gradient_length_mm", pump.mechanical.viscous.gradient_length_m / units::mm, "mm",
+       "L in dp/dx = dP/L (paper viscous model): the mean land length"},
+      {"paper_viscous_torque_inner_Nmm", pump.mechanical.viscous.paper_torque_inner_Nm * 1e3, "N.mm", "Eq. 10, two faces"},
+      {"paper_viscous_torque_outer_Nmm", pump.mechanical.viscous.paper_torque_outer_Nm * 1e3, "N.mm", "Eq. 11, two faces"},
+      {"paper_viscous_power_W", pump.mechanical.viscous.paper_power_W, "W", "W_vt (Eq. 9), equivalent rings"},
+      {"refined_viscous_torque_inner_Nmm", pump.mechanical.viscous.refined_torque_inner_Nm * 1e3, "N.mm",
+       "exact Couette face integrals, two faces"},
+      {"refined_viscous_torque_outer_Nmm",
+       (pump.mechanical.viscous.refined_torque_outer_faces_Nm + pump.mechanical.viscous.refined_torque_outer_diameter_Nm) * 1e3,
+       "N.mm", "exact Couette face integrals and the outside-diameter film"},
+      {"refined_viscous_power_W", pump.mechanical.viscous.refined_power_W, "W", "refined W_vt"},
+      {"paper_mechanical_efficiency", pump.mechanical.paper_mechanical_efficiency, "1",
+       "W_hyd/(W_hyd + W_vt + W_pt), as the paper defines it"},
+      {"hydromechanical_efficiency_paper_viscous", pump.mechanical.hydromechanical_efficiency_paper_viscous, "1",
+       "W_pt/(W_pt + W_vt), energy-consistent, paper viscous model"},
+      {"hydromechanical_efficiency", pump.mechanical.hydromechanical_efficiency_refined_viscous, "1",
+       "W_pt/(W_pt + W_vt), energy-consistent, refined viscous model"},
+      {"total_efficiency", pump.mechanical.total_efficiency, "1", "eta_vol (headline) x eta_hm"},
+      {"shaft_power_W", pump.mechanical.shaft_power_W, "W", "W_pt + W_vt (refined)"},
   };
 }
 
@@ -144,6 +176,9 @@ std::string analysis_to_json(const Design& design, const PumpAnalysis& pump) {
   revolution["real_flow_L_min"] = real;
   revolution["chamber_inlet_overlap_mm2"] = inlet;
   revolution["chamber_outlet_overlap_mm2"] = outlet;
+  std::vector<double> shaft_torque;
+  for (double t_Nm : pump.mechanical.shaft_pressure_torque_Nm_per_angle) shaft_torque.push_back(t_Nm * 1e3);
+  revolution["shaft_pressure_torque_Nmm"] = shaft_torque;
   root["revolution"] = revolution;
   return root.dump(2) + "\n";
 }
@@ -264,7 +299,82 @@ std::string analysis_report_text(const Design& design, const PumpAnalysis& pump)
   if (v.headline_breakdown().real_flow_m3_s <= 0) {
     r += "  WARNING: the leakage exceeds the theoretical flow: this pump delivers nothing at this point.\n";
   }
+  const MechanicalResult& m = pump.mechanical;
+  r += "\nTorques and mechanical efficiency (torques oppose the rotation; means over the revolution)\n";
+  r += strprintf("  pressure torque inner / outer   %9.3f / %.3f N.mm, at the shaft %.3f N.mm (ideal dP*D/2pi %.3f)\n",
+                 m.mean_inner_pressure_torque_Nm * 1e3, m.mean_outer_pressure_torque_Nm * 1e3,
+                 m.mean_shaft_pressure_torque_Nm * 1e3, m.ideal_shaft_pressure_torque_Nm * 1e3);
+  r += strprintf("  equivalent rings inner / outer  %9.3f / %.3f mm (faces %.1f / %.1f mm2, gradient length %.3f mm)\n",
+                 m.viscous.ring_radius_inner_m / units::mm, m.viscous.ring_radius_outer_m / units::mm,
+                 m.viscous.face_area_inner_m2 / units::mm2, m.viscous.face_area_outer_m2 / units::mm2,
+                 m.viscous.gradient_length_m / units::mm);
+  r += "                                     paper model    refined model\n";
+  row("viscous torque inner", m.viscous.paper_torque_inner_Nm * 1e3, m.viscous.refined_torque_inner_Nm * 1e3, "N.mm");
+  row("viscous torque outer", m.viscous.paper_torque_outer_Nm * 1e3,
+      (m.viscous.refined_torque_outer_faces_Nm + m.viscous.refined_torque_outer_diameter_Nm) * 1e3, "N.mm");
+  row("viscous power W_vt", m.viscous.paper_power_W, m.viscous.refined_power_W, "W");
+  row("hydromechanical efficiency", 100 * m.hydromechanical_efficiency_paper_viscous,
+      100 * m.hydromechanical_efficiency_refined_viscous, "%");
+  r += strprintf("  pressure power W_pt %.2f W, hydraulic power W_hyd = Q_r*dP %.2f W, shaft power %.2f W\n", m.pressure_power_W,
+                 m.hydraulic_power_W, m.shaft_power_W);
+  r += strprintf("  mechanical efficiency, paper definition   %7.3f %%  W_hyd/(W_hyd + W_vt + W_pt): counts the pressure\n"
+                 "                                                      torque as a loss, so it stays below 50 %%\n",
+                 100 * m.paper_mechanical_efficiency);
+  r += strprintf("  hydromechanical efficiency (energy)       %7.3f %%  W_pt/(W_pt + W_vt): the pressure torque is the\n"
+                 "                                                      useful load, only dissipation is lost\n",
+                 100 * m.hydromechanical_efficiency_refined_viscous);
+  r += strprintf("  total efficiency eta_vol * eta_hm         %7.3f %%  = Q_r*dP / shaft power\n", 100 * m.total_efficiency);
   return r;
+}
+
+}  // namespace gerotor
+
+namespace gerotor {
+
+std::string torque_table_text(const TorqueTable& t) {
+  std::string r = strprintf("Pressure forces and torques per chamber at shaft angle %.3f deg (torques oppose the rotation;\n"
+                            "projected areas of the walls, Eqs. 16-18)\n",
+                            t.shaft_angle_rad / units::degree);
+  r += "  chamber  port     p [bar]  A_yz,int   A_xz,int [mm2]  F_int x, y [N]        M_int [N.mm]  M_ext [N.mm]\n";
+  for (const ChamberTorque& c : t.chambers) {
+    const char* port = c.port == PortSide::inlet ? "inlet" : (c.port == PortSide::outlet ? "outlet" : "sealed");
+    r += strprintf("  %5d    %-7s %8.3f  %9.3f %9.3f      %9.3f %9.3f   %11.3f  %11.3f\n", c.chamber + 1, port,
+                   c.pressure_Pa / units::bar, c.inner.area_yz_m2 / units::mm2, c.inner.area_xz_m2 / units::mm2,
+                   c.inner.force_N.x, c.inner.force_N.y, c.inner_torque_Nm * 1e3, c.outer_torque_Nm * 1e3);
+  }
+  r += strprintf("  sum                                                %9.3f %9.3f   %11.3f  %11.3f\n", t.inner_force_N.x,
+                 t.inner_force_N.y, t.inner_sum_Nm * 1e3, t.outer_sum_Nm * 1e3);
+  r += strprintf("  shaft pressure torque inner + (Z-1)/Z outer: %.3f N.mm\n", t.shaft_pressure_torque_Nm * 1e3);
+  return r;
+}
+
+std::string torque_table_json(const TorqueTable& t) {
+  nlohmann::ordered_json root;
+  root["format"] = "gerotor-studio-torques";
+  root["version"] = 1;
+  root["shaft_angle_deg"] = t.shaft_angle_rad / units::degree;
+  root["sign_convention"] = "torques about each rotor's own centre, positive when opposing the rotation";
+  nlohmann::ordered_json chambers = nlohmann::ordered_json::array();
+  for (const ChamberTorque& c : t.chambers) {
+    chambers.push_back({{"chamber", c.chamber + 1},
+                        {"port", c.port == PortSide::inlet ? "inlet" : (c.port == PortSide::outlet ? "outlet" : "sealed")},
+                        {"pressure_bar", c.pressure_Pa / units::bar},
+                        {"inner_area_yz_mm2", c.inner.area_yz_m2 / units::mm2},
+                        {"inner_area_xz_mm2", c.inner.area_xz_m2 / units::mm2},
+                        {"inner_force_x_N", c.inner.force_N.x},
+                        {"inner_force_y_N", c.inner.force_N.y},
+                        {"outer_force_x_N", c.outer.force_N.x},
+                        {"outer_force_y_N", c.outer.force_N.y},
+                        {"inner_torque_Nmm", c.inner_torque_Nm * 1e3},
+                        {"outer_torque_Nmm", c.outer_torque_Nm * 1e3}});
+  }
+  root["chambers"] = chambers;
+  root["inner_torque_sum_Nmm"] = t.inner_sum_Nm * 1e3;
+  root["outer_torque_sum_Nmm"] = t.outer_sum_Nm * 1e3;
+  root["shaft_pressure_torque_Nmm"] = t.shaft_pressure_torque_Nm * 1e3;
+  root["inner_force_N"] = {t.inner_force_N.x, t.inner_force_N.y};
+  root["outer_force_N"] = {t.outer_force_N.x, t.outer_force_N.y};
+  return root.dump(2) + "\n";
 }
 
 }  // namespace gerotor

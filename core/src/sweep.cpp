@@ -15,6 +15,7 @@
 #include "gerotor/pump.hpp"
 #include "gerotor/svg_plot.hpp"
 #include "gerotor/text.hpp"
+#include "gerotor/torque.hpp"
 #include "gerotor/validation.hpp"
 
 namespace gerotor {
@@ -60,12 +61,15 @@ void apply(Design& d, const std::string& name, double si) {
   else if (name == "extra_land") d.ports.extra_land_rad = si;
 }
 
-std::vector<double> metrics_of(const VolumetricResult& v, double displacement, double irregularity) {
+std::vector<double> metrics_of(const VolumetricResult& v, const MechanicalResult& m, double displacement, double irregularity) {
   const auto& h = v.headline_breakdown();
   const double lpm = units::litre_per_min;
   return {h.volumetric_efficiency,       v.paper.volumetric_efficiency, v.refined.volumetric_efficiency,
           h.real_flow_m3_s / lpm,        v.theoretical_flow_real_ports_m3_s / lpm, h.inter_profile_m3_s / lpm,
-          h.inter_face_m3_s / lpm,       displacement / units::cm3,     irregularity};
+          h.inter_face_m3_s / lpm,       displacement / units::cm3,     irregularity,
+          m.paper_mechanical_efficiency, m.hydromechanical_efficiency_paper_viscous,
+          m.hydromechanical_efficiency_refined_viscous, m.total_efficiency, m.shaft_power_W,
+          m.mean_shaft_pressure_torque_Nm * 1e3};
 }
 
 }  // namespace
@@ -96,6 +100,12 @@ const std::vector<SweepMetric>& sweep_metrics() {
       {"leak_inter_face", "L/min", "inter-face leakage, headline model"},
       {"displacement", "cm3/rev", "displacement per shaft revolution"},
       {"irregularity", "1", "flow irregularity with ideal ports"},
+      {"eta_mec_paper", "1", "mechanical efficiency as the paper defines it"},
+      {"eta_hm_paper_viscous", "1", "hydromechanical efficiency, energy-consistent, paper viscous model"},
+      {"eta_hm", "1", "hydromechanical efficiency, energy-consistent, refined viscous model"},
+      {"eta_total", "1", "total efficiency eta_vol x eta_hm"},
+      {"shaft_power", "W", "shaft power (pressure + refined viscous)"},
+      {"shaft_torque", "N.mm", "mean pressure torque at the shaft"},
   };
   return metrics;
 }
@@ -184,6 +194,7 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   // enter it). The base must be valid for this.
   std::optional<RotorPair> rotors;
   std::optional<FlowGeometry> flow;
+  std::optional<FaceGeometry> faces;
   double displacement = 0, irregularity = 0;
   if (sweep.shared_geometry) {
     auto built = RotorPair::build(base);
@@ -193,6 +204,7 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
     const GeometricAnalysis geometric = analyze_geometry(*built, base.operating);
     displacement = geometric.summary.displacement_m3_per_rev;
     irregularity = geometric.summary.flow_irregularity;
+    faces = build_face_geometry(*built, *flow_built);
     rotors = std::move(built).value();
     flow = std::move(flow_built).value();
   }
@@ -217,7 +229,8 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
         return;
       }
       const VolumetricResult v = evaluate_volumetric(*flow, d.geometry, d.operating, d.leakage, false);
-      point.metrics = metrics_of(v, displacement, irregularity);
+      const MechanicalResult m = evaluate_mechanical(*faces, d.geometry, d.operating, v, displacement, false);
+      point.metrics = metrics_of(v, m, displacement, irregularity);
       point.valid = true;
       return;
     }
@@ -227,7 +240,7 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
       point.message = pump.diagnostics().front().message;
       return;
     }
-    point.metrics = metrics_of(pump->volumetric, pump->geometry.summary.displacement_m3_per_rev,
+    point.metrics = metrics_of(pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
                                pump->geometry.summary.flow_irregularity);
     point.valid = true;
   };

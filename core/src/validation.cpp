@@ -46,7 +46,7 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
   Diagnostics out;
   const double values[] = {g.lobe_centre_radius_m, g.eccentricity_m, g.lobe_radius_m, g.root_radius_m,
                            g.width_m, g.bore_diameter_m, g.outer_diameter_m, g.profile_clearance_m,
-                           g.axial_clearance_m};
+                           g.axial_clearance_m, g.outer_diameter_clearance_m};
   if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) {
     add(out, rule::finite_numbers, "every geometric value must be a finite number (found NaN or infinity)");
     return out;
@@ -158,7 +158,8 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
   }
   const double clearance_limit = max_clearance_fraction_of_R2 * R2;
   const NamedSize clearances[] = {{"profile clearance jp", g.profile_clearance_m},
-                                  {"axial clearance jc", g.axial_clearance_m}};
+                                  {"axial clearance jc", g.axial_clearance_m},
+                                  {"outer diameter clearance", g.outer_diameter_clearance_m}};
   for (const auto& clearance : clearances) {
     if (!(clearance.value >= 0 && clearance.value <= clearance_limit)) {
       add(out, rule::clearance_range,
@@ -166,6 +167,10 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
                       clearance.value / units::um, clearance_limit / units::um,
                       100 * max_clearance_fraction_of_R2));
     }
+  }
+  if (g.axial_clearance_m == 0) {
+    add(out, rule::clearance_range, "axial clearance jc = 0 um: the rotor faces would run dry (infinite film shear); "
+                                    "it must be positive");
   }
   return out;
 }

@@ -29,6 +29,7 @@ struct RotorGeometry {
   double outer_diameter_m = 0;       ///< outside diameter of the outer rotor
   double profile_clearance_m = 0;    ///< jp, inter-profile clearance
   double axial_clearance_m = 0;      ///< jc, axial clearance, rotor face to cover
+  double outer_diameter_clearance_m = 0;  ///< radial clearance of the outer rotor in its housing (0: film not modelled)
 
   /// r1 = (Z−1)e, inner (fixed) pitch circle.
   [[nodiscard]] double inner_pitch_radius_m() const { return (tooth_count - 1) * eccentricity_m; }

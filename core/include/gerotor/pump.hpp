@@ -6,6 +6,7 @@
 #include "gerotor/flow.hpp"
 #include "gerotor/result.hpp"
 #include "gerotor/rotor_pair.hpp"
+#include "gerotor/torque.hpp"
 
 namespace gerotor {
 
@@ -13,6 +14,8 @@ struct PumpAnalysis {
   GeometricAnalysis geometry;
   FlowGeometry flow;
   VolumetricResult volumetric;
+  FaceGeometry faces;
+  MechanicalResult mechanical;
 };
 
 /// Validates, builds the rotors and ports, and analyses. Fails with the diagnostics of any rule.

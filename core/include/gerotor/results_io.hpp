@@ -23,5 +23,8 @@ std::string revolution_to_csv(const PumpAnalysis& analysis);
 std::string summary_to_csv(const Design& design, const PumpAnalysis& analysis);
 /// The readable report of `gerotor analyze`.
 std::string analysis_report_text(const Design& design, const PumpAnalysis& analysis);
+/// The per-chamber torque table at one angle (like the paper's Table 1), as text and as JSON.
+std::string torque_table_text(const TorqueTable& table);
+std::string torque_table_json(const TorqueTable& table);
 
 }  // namespace gerotor

@@ -1,0 +1,180 @@
+// Pressure torques per chamber (projected areas, Eqs. 16–18), viscous torques (equivalent ring,
+// Eqs. 9–14; exact face integrals), mechanical and hydromechanical efficiencies.
+#include "gerotor/torque.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "gerotor/polygon.hpp"
+
+namespace gerotor {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+/// Polar moment ∫(x² + y²) dA of a counterclockwise polygon about `centre`.
+double polar_moment(const std::vector<Vec2>& polygon, Vec2 centre) {
+  double sum = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2 a = polygon[i] - centre, b = polygon[(i + 1) % polygon.size()] - centre;
+    sum += cross(a, b) * (a.x * a.x + a.x * b.x + b.x * b.x + a.y * a.y + a.y * b.y + b.y * b.y);
+  }
+  return sum / 12.0;
+}
+
+double safe_ratio(double numerator, double denominator) { return denominator > 0 ? numerator / denominator : 0.0; }
+
+}  // namespace
+
+ProjectedForce projected_pressure_force(Vec2 a, Vec2 b, Vec2 centre, double pressure, double width, double side) {
+  // Eq. 17: F = P·A_yz·i + P·A_xz·j with the signed projections of the wetted wall; Eq. 18: applied
+  // at the mid-points of the projections; Eq. 16: M = r × F.
+  ProjectedForce f;
+  f.area_yz_m2 = side * width * -(b.y - a.y);
+  f.area_xz_m2 = side * width * (b.x - a.x);
+  f.force_N = {pressure * f.area_yz_m2, pressure * f.area_xz_m2};
+  f.arm_m = 0.5 * (a + b) - centre;
+  f.torque_ccw_Nm = cross(f.arm_m, f.force_N);
+  return f;
+}
+
+TorqueTable torque_table(const RotorPair& rotors, const PortGeometry& ports, const OperatingPoint& op, double phi) {
+  TorqueTable table;
+  table.shaft_angle_rad = phi;
+  const int Z = rotors.tooth_count();
+  const double H = rotors.geometry().width_m;
+  const MeshState state = rotors.mesh_state(phi);
+  const double largest = rotors.chamber_area(0, -pi / (Z - 1));
+  const double threshold = 1e-5 * largest;  // as in port_table
+  for (int k = 0; k < Z; ++k) {
+    ChamberTorque c;
+    c.chamber = k;
+    const auto polygon = rotors.chamber_polygon(k, phi);
+    const bool to_inlet = intersection_area_m2(polygon, ports.inlet) > threshold;
+    const bool to_outlet = intersection_area_m2(polygon, ports.outlet) > threshold;
+    c.port = to_outlet ? PortSide::outlet : (to_inlet ? PortSide::inlet : PortSide::none);
+    PortSide side = c.port;
+    if (side == PortSide::none) {
+      // Sealed: on the largest-chamber side it was filling from the inlet, on the other side it was
+      // delivering to the outlet.
+      const double gap_centre = rotors.outer_angle_rad(phi) + 2 * pi * (k + 0.5) / Z;
+      side = std::cos(gap_centre) > 0 ? PortSide::inlet : PortSide::outlet;
+    }
+    c.pressure_Pa = side == PortSide::outlet ? op.outlet_pressure_Pa : op.inlet_pressure_Pa;
+    const Vec2 a = state.contact_points[static_cast<std::size_t>(k)];
+    const Vec2 b = state.contact_points[static_cast<std::size_t>((k + 1) % Z)];
+    c.inner = projected_pressure_force(a, b, rotors.inner_centre(), c.pressure_Pa, H, +1.0);  // fluid on the right
+    c.outer = projected_pressure_force(a, b, rotors.outer_centre(), c.pressure_Pa, H, -1.0);  // fluid on the left
+    c.inner_torque_Nm = -c.inner.torque_ccw_Nm;  // opposing the counterclockwise rotation
+    c.outer_torque_Nm = -c.outer.torque_ccw_Nm;
+    table.inner_sum_Nm += c.inner_torque_Nm;
+    table.outer_sum_Nm += c.outer_torque_Nm;
+    table.inner_force_N = table.inner_force_N + c.inner.force_N;
+    table.outer_force_N = table.outer_force_N + c.outer.force_N;
+    table.chambers.push_back(c);
+  }
+  table.shaft_pressure_torque_Nm = table.inner_sum_Nm + (Z - 1.0) / Z * table.outer_sum_Nm;
+  return table;
+}
+
+FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& flow) {
+  const RotorGeometry& g = rotors.geometry();
+  FaceGeometry faces;
+  const double r_bore = 0.5 * g.bore_diameter_m;
+  faces.outside_radius_m = 0.5 * g.outer_diameter_m;
+  const double R_o = faces.outside_radius_m;
+  const auto inner = rotors.inner().polyline(std::max(256, rotors.resolution().profile_samples_per_tooth));
+  const auto outer = rotors.outer().polyline(std::max(256, rotors.resolution().profile_samples_per_tooth));
+  faces.face_area_inner_m2 = rotors.inner().enclosed_area_m2() - pi * r_bore * r_bore;
+  faces.face_area_outer_m2 = pi * R_o * R_o - rotors.outer().enclosed_area_m2();
+  faces.polar_moment_inner_m4 = polar_moment(inner, {0, 0}) - 0.5 * pi * std::pow(r_bore, 4);
+  faces.polar_moment_outer_m4 = 0.5 * pi * std::pow(R_o, 4) - polar_moment(outer, {0, 0});
+  // Equivalent rings (Sect. 3.3.1): half the face area, inner radius fixed for the inner rotor, outer
+  // radius fixed for the outer rotor.
+  faces.ring_radius_inner_m = std::sqrt(r_bore * r_bore + faces.face_area_inner_m2 / (2 * pi));
+  faces.ring_radius_outer_m = std::sqrt(R_o * R_o - faces.face_area_outer_m2 / (2 * pi));
+  faces.gradient_length_m = 0.5 * (flow.ports.land_length_at_largest_m + flow.ports.land_length_at_smallest_m);
+  // Outlet-side wall moments per angle, from the contact points only.
+  const PortTable& t = flow.port_table;
+  const int Z = rotors.tooth_count();
+  const Vec2 o_ext = rotors.outer_centre();
+  for (std::size_t j = 0; j < t.angle_count(); ++j) {
+    const MeshState state = rotors.mesh_state(t.shaft_angle_rad[j]);
+    double inner_moment = 0, outer_moment = 0;
+    for (int k = 0; k < Z; ++k) {
+      if (t.pressure_side[t.index(j, k)] != PortSide::outlet) continue;
+      const Vec2 a = state.contact_points[static_cast<std::size_t>(k)];
+      const Vec2 b = state.contact_points[static_cast<std::size_t>((k + 1) % Z)];
+      inner_moment += 0.5 * (norm_squared(b) - norm_squared(a));
+      outer_moment -= 0.5 * (norm_squared(b - o_ext) - norm_squared(a - o_ext));
+    }
+    faces.inner_outlet_moment_m2.push_back(inner_moment);
+    faces.outer_outlet_moment_m2.push_back(outer_moment);
+  }
+  return faces;
+}
+
+MechanicalResult evaluate_mechanical(const FaceGeometry& faces, const RotorGeometry& g, const OperatingPoint& op,
+                                     const VolumetricResult& volumetric, double displacement_m3, bool per_angle) {
+  MechanicalResult m;
+  const int Z = g.tooth_count;
+  const double omega = op.speed_rad_s, omega_ext = omega * (Z - 1.0) / Z;
+  const double dp = op.outlet_pressure_Pa - op.inlet_pressure_Pa;
+  const double mu = op.viscosity_Pa_s, jc = g.axial_clearance_m, H = g.width_m;
+
+  // Pressure torques (opposing the rotation): −H·ΔP·moment, averaged over the revolution.
+  const std::size_t n = faces.inner_outlet_moment_m2.size();
+  double inner = 0, outer = 0;
+  if (per_angle) m.shaft_pressure_torque_Nm_per_angle.resize(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    const double mi = -H * dp * faces.inner_outlet_moment_m2[j], mo = -H * dp * faces.outer_outlet_moment_m2[j];
+    inner += mi;
+    outer += mo;
+    if (per_angle) m.shaft_pressure_torque_Nm_per_angle[j] = mi + (Z - 1.0) / Z * mo;
+  }
+  const double count = n > 0 ? static_cast<double>(n) : 1.0;
+  m.mean_inner_pressure_torque_Nm = inner / count;
+  m.mean_outer_pressure_torque_Nm = outer / count;
+  m.mean_shaft_pressure_torque_Nm = m.mean_inner_pressure_torque_Nm + (Z - 1.0) / Z * m.mean_outer_pressure_torque_Nm;
+  m.ideal_shaft_pressure_torque_Nm = dp * displacement_m3 / (2 * pi);
+  // Eq. 15: W_pt = M_p,int·ω_int + M_p,ext·ω_ext.
+  m.pressure_power_W = m.mean_inner_pressure_torque_Nm * omega + m.mean_outer_pressure_torque_Nm * omega_ext;
+
+  // Viscous, paper model (Eqs. 9–14): equivalent ring, both faces of each rotor.
+  ViscousResult& v = m.viscous;
+  v.ring_radius_inner_m = faces.ring_radius_inner_m;
+  v.ring_radius_outer_m = faces.ring_radius_outer_m;
+  v.face_area_inner_m2 = faces.face_area_inner_m2;
+  v.face_area_outer_m2 = faces.face_area_outer_m2;
+  v.polar_moment_inner_m4 = faces.polar_moment_inner_m4;
+  v.polar_moment_outer_m4 = faces.polar_moment_outer_m4;
+  v.gradient_length_m = faces.gradient_length_m;
+  // Eq. 14 at y = 0: |dv/dy| = ΔP/L·jc/(2μ) + ω·r_er/jc; Eq. 12: F = A·μ·|dv/dy|, for two faces.
+  auto paper_force = [&](double area, double w, double r) {
+    return 2 * area * (mu * w * r / jc + 0.5 * safe_ratio(dp, faces.gradient_length_m) * jc);
+  };
+  v.paper_force_inner_N = paper_force(faces.face_area_inner_m2, omega, faces.ring_radius_inner_m);
+  v.paper_force_outer_N = paper_force(faces.face_area_outer_m2, omega_ext, faces.ring_radius_outer_m);
+  v.paper_torque_inner_Nm = v.paper_force_inner_N * faces.ring_radius_inner_m;  // Eq. 10
+  v.paper_torque_outer_Nm = v.paper_force_outer_N * faces.ring_radius_outer_m;  // Eq. 11
+  v.paper_power_W = v.paper_torque_inner_Nm * omega + v.paper_torque_outer_Nm * omega_ext;  // Eq. 9
+  // Refined: Couette on both faces, ∫ μ·ω·r/jc · r dA = μ·ω·J/jc, and the outside-diameter film.
+  v.refined_torque_inner_Nm = 2 * mu * omega * faces.polar_moment_inner_m4 / jc;
+  v.refined_torque_outer_faces_Nm = 2 * mu * omega_ext * faces.polar_moment_outer_m4 / jc;
+  const double R = faces.outside_radius_m, c = g.outer_diameter_clearance_m;
+  v.refined_torque_outer_diameter_Nm = c > 0 ? 2 * pi * mu * omega_ext * R * R * R * H / c : 0.0;
+  v.refined_power_W = v.refined_torque_inner_Nm * omega +
+                      (v.refined_torque_outer_faces_Nm + v.refined_torque_outer_diameter_Nm) * omega_ext;
+
+  // Efficiencies.
+  const double q_r = volumetric.headline_breakdown().real_flow_m3_s;
+  m.hydraulic_power_W = q_r * dp;  // Eq. 8
+  m.paper_mechanical_efficiency = safe_ratio(m.hydraulic_power_W, m.hydraulic_power_W + v.paper_power_W + m.pressure_power_W);
+  m.hydromechanical_efficiency_paper_viscous = safe_ratio(m.pressure_power_W, m.pressure_power_W + v.paper_power_W);
+  m.hydromechanical_efficiency_refined_viscous = safe_ratio(m.pressure_power_W, m.pressure_power_W + v.refined_power_W);
+  m.total_efficiency = volumetric.headline_breakdown().volumetric_efficiency * m.hydromechanical_efficiency_refined_viscous;
+  m.shaft_power_W = m.pressure_power_W + v.refined_power_W;
+  return m;
+}
+
+}  // namespace gerotor
