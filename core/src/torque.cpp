@@ -12,8 +12,11 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-/// Polar moment ∫(x² + y²) dA of a counterclockwise polygon about `centre`.
-double polar_moment(const std::vector<Vec2>& polygon, Vec2 centre) {
+double safe_ratio(double numerator, double denominator) { return denominator > 0 ? numerator / denominator : 0.0; }
+
+}  // namespace
+
+double polar_moment_m4(const std::vector<Vec2>& polygon, Vec2 centre) {
   double sum = 0;
   for (std::size_t i = 0; i < polygon.size(); ++i) {
     const Vec2 a = polygon[i] - centre, b = polygon[(i + 1) % polygon.size()] - centre;
@@ -22,9 +25,8 @@ double polar_moment(const std::vector<Vec2>& polygon, Vec2 centre) {
   return sum / 12.0;
 }
 
-double safe_ratio(double numerator, double denominator) { return denominator > 0 ? numerator / denominator : 0.0; }
-
-}  // namespace
+double equivalent_ring_radius_from_inside_m(double r_fixed, double area) { return std::sqrt(r_fixed * r_fixed + area / (2 * pi)); }
+double equivalent_ring_radius_from_outside_m(double r_fixed, double area) { return std::sqrt(r_fixed * r_fixed - area / (2 * pi)); }
 
 ProjectedForce projected_pressure_force(Vec2 a, Vec2 b, Vec2 centre, double pressure, double width, double side) {
   // Eq. 17: F = P·A_yz·i + P·A_xz·j with the signed projections of the wetted wall; Eq. 18: applied
@@ -87,12 +89,12 @@ FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& fl
   const auto outer = rotors.outer().polyline(std::max(256, rotors.resolution().profile_samples_per_tooth));
   faces.face_area_inner_m2 = rotors.inner().enclosed_area_m2() - pi * r_bore * r_bore;
   faces.face_area_outer_m2 = pi * R_o * R_o - rotors.outer().enclosed_area_m2();
-  faces.polar_moment_inner_m4 = polar_moment(inner, {0, 0}) - 0.5 * pi * std::pow(r_bore, 4);
-  faces.polar_moment_outer_m4 = 0.5 * pi * std::pow(R_o, 4) - polar_moment(outer, {0, 0});
+  faces.polar_moment_inner_m4 = polar_moment_m4(inner, {0, 0}) - 0.5 * pi * std::pow(r_bore, 4);
+  faces.polar_moment_outer_m4 = 0.5 * pi * std::pow(R_o, 4) - polar_moment_m4(outer, {0, 0});
   // Equivalent rings (Sect. 3.3.1): half the face area, inner radius fixed for the inner rotor, outer
   // radius fixed for the outer rotor.
-  faces.ring_radius_inner_m = std::sqrt(r_bore * r_bore + faces.face_area_inner_m2 / (2 * pi));
-  faces.ring_radius_outer_m = std::sqrt(R_o * R_o - faces.face_area_outer_m2 / (2 * pi));
+  faces.ring_radius_inner_m = equivalent_ring_radius_from_inside_m(r_bore, faces.face_area_inner_m2);
+  faces.ring_radius_outer_m = equivalent_ring_radius_from_outside_m(R_o, faces.face_area_outer_m2);
   faces.gradient_length_m = 0.5 * (flow.ports.land_length_at_largest_m + flow.ports.land_length_at_smallest_m);
   // Outlet-side wall moments per angle, from the contact points only.
   const PortTable& t = flow.port_table;

@@ -109,6 +109,13 @@ struct FaceGeometry {
 };
 FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& flow);
 
+/// Equivalent ring of a face (Sect. 3.3.1): the ring of half its area, from a fixed inner radius
+/// outwards (inner rotor) or from a fixed outer radius inwards (outer rotor).
+double equivalent_ring_radius_from_inside_m(double fixed_inner_radius_m, double face_area_m2);
+double equivalent_ring_radius_from_outside_m(double fixed_outer_radius_m, double face_area_m2);
+/// Polar moment ∫ r² dA of a counterclockwise polygon about `centre`.
+double polar_moment_m4(const std::vector<Vec2>& polygon, Vec2 centre);
+
 /// Torques, powers and efficiencies for the given clearances and operating point (microseconds).
 /// `volumetric` supplies Q_r and η_vol; `displacement_m3` gives the ideal torque ΔP·D/(2π).
 MechanicalResult evaluate_mechanical(const FaceGeometry& faces, const RotorGeometry& geometry, const OperatingPoint& operating,

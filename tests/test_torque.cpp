@@ -1,0 +1,194 @@
+// Torques: projected areas against the exact wall torque and quadrature, virtual work (instantaneous
+// and mean), the equivalent ring against the exact Couette torque on an annulus, and the efficiencies.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "gerotor/pump.hpp"
+#include "gerotor/torque.hpp"
+#include "test_designs.hpp"
+
+namespace gerotor {
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+/// Torque about c of pressure p on a polyline wall (width H), by summing r × dF over its segments,
+/// with the fluid on the right (side = +1) or left (−1) of the direction of travel.
+double quadrature_torque(const std::vector<Vec2>& wall, Vec2 c, double p, double H, double side) {
+  double torque = 0;
+  for (std::size_t i = 0; i + 1 < wall.size(); ++i) {
+    const Vec2 d = wall[i + 1] - wall[i];
+    const Vec2 force = side * p * H * Vec2{-d.y, d.x};  // pressure pushes from the fluid into the wall
+    torque += cross(0.5 * (wall[i] + wall[i + 1]) - c, force);
+  }
+  return torque;
+}
+
+TEST(PressureTorque, ProjectedAreasEqualTheExactWallTorqueAndQuadratureChamberByChamber) {
+  for (auto d : {testing::example_design("aerospace-fuel-pump.json"), testing::example_design("conjugate-coolant-pump.json"),
+                 testing::family_design(4, OuterRotorKind::circular_arc), testing::family_design(12, OuterRotorKind::circular_arc)}) {
+    d.resolution.profile_samples_per_tooth = 1024;
+    const auto rotors = RotorPair::build(d).value();
+    const int Z = d.geometry.tooth_count;
+    const double H = d.geometry.width_m, p = 4.2e5;
+    for (double phi : {0.0, 0.37, 1.9}) {
+      const MeshState state = rotors.mesh_state(phi);
+      for (int k = 0; k < Z; ++k) {
+        const Vec2 a = state.contact_points[static_cast<std::size_t>(k)], b = state.contact_points[static_cast<std::size_t>((k + 1) % Z)];
+        const auto inner = projected_pressure_force(a, b, rotors.inner_centre(), p, H, +1);
+        const auto outer = projected_pressure_force(a, b, rotors.outer_centre(), p, H, -1);
+        // Closed form p·H·(ρ_B² − ρ_A²)/2 (SPEC §7), with the wall's sense.
+        EXPECT_NEAR(inner.torque_ccw_Nm, p * H * (norm_squared(b) - norm_squared(a)) / 2, 1e-12);
+        const Vec2 o = rotors.outer_centre();
+        EXPECT_NEAR(outer.torque_ccw_Nm, -p * H * (norm_squared(b - o) - norm_squared(a - o)) / 2, 1e-12);
+        // Quadrature along the real walls of the chamber polygon: outer boundary first (contact k to
+        // contact k+1), then the inner boundary back.
+        const auto polygon = rotors.chamber_polygon(k, phi);
+        std::size_t split = 0;
+        for (std::size_t i = 0; i < polygon.size(); ++i) {
+          if (norm(polygon[i] - b) < 1e-12) split = i;
+        }
+        ASSERT_GT(split, 0U);
+        std::vector<Vec2> outer_wall(polygon.begin(), polygon.begin() + static_cast<std::ptrdiff_t>(split) + 1);
+        std::vector<Vec2> inner_wall(polygon.begin() + static_cast<std::ptrdiff_t>(split), polygon.end());
+        inner_wall.push_back(polygon.front());
+        std::reverse(inner_wall.begin(), inner_wall.end());  // from contact k to contact k+1
+        const double scale = p * H * d.geometry.lobe_centre_radius_m * d.geometry.lobe_centre_radius_m;
+        EXPECT_NEAR(inner.torque_ccw_Nm, quadrature_torque(inner_wall, rotors.inner_centre(), p, H, +1), 1e-9 * scale);
+        EXPECT_NEAR(outer.torque_ccw_Nm, quadrature_torque(outer_wall, rotors.outer_centre(), p, H, -1), 1e-9 * scale);
+      }
+    }
+  }
+}
+
+TEST(PressureTorque, VirtualWorkHoldsAtEveryAngleForAnyPressures) {
+  // Shaft torque inner + (Z−1)/Z·outer = Σ p_k·(−dV_k/dφ), whatever the chamber pressures.
+  const Design d = testing::example_design("automotive-lube-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const int Z = d.geometry.tooth_count;
+  const double H = d.geometry.width_m;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> pressure(1e5, 2e6);
+  for (int step = 0; step < 40; ++step) {
+    const double phi = 0.157 * step;
+    const MeshState state = rotors.mesh_state(phi);
+    double shaft = 0, work = 0;
+    for (int k = 0; k < Z; ++k) {
+      const double p = pressure(random);
+      const Vec2 a = state.contact_points[static_cast<std::size_t>(k)], b = state.contact_points[static_cast<std::size_t>((k + 1) % Z)];
+      shaft += -projected_pressure_force(a, b, rotors.inner_centre(), p, H, +1).torque_ccw_Nm -
+               (Z - 1.0) / Z * projected_pressure_force(a, b, rotors.outer_centre(), p, H, -1).torque_ccw_Nm;
+      work += p * H * -state.chamber_area_rate_m2_per_rad[static_cast<std::size_t>(k)];
+    }
+    EXPECT_NEAR(shaft, work, 1e-12 * std::abs(work) + 1e-15) << phi;
+  }
+}
+
+TEST(PressureTorque, MeanShaftTorqueWithIdealPortsIsDeltaPTimesDisplacementOverTwoPi) {
+  for (const auto& name : testing::example_file_names()) {
+    const Design d = testing::example_design(name);
+    const auto rotors = RotorPair::build(d).value();
+    const int Z = d.geometry.tooth_count;
+    const double H = d.geometry.width_m, dp = d.operating.outlet_pressure_Pa - d.operating.inlet_pressure_Pa;
+    double mean = 0;
+    const int n = 4000;
+    for (int i = 0; i < n; ++i) {
+      const MeshState state = rotors.mesh_state(2 * pi * (i + 0.5) / n);
+      for (int k = 0; k < Z; ++k) {
+        const double rate = state.chamber_area_rate_m2_per_rad[static_cast<std::size_t>(k)];
+        const double p = rate < 0 ? d.operating.outlet_pressure_Pa : d.operating.inlet_pressure_Pa;  // ideal ports
+        mean += p * H * -rate / n;
+      }
+    }
+    const auto analysis = analyze_pump(d).value();
+    EXPECT_NEAR(mean / (dp * analysis.geometry.summary.displacement_m3_per_rev / (2 * pi)), 1.0, 1e-6) << name;
+    // The analysis' own mean with the real (minimal-land) ports agrees within the port threshold.
+    EXPECT_NEAR(analysis.mechanical.mean_shaft_pressure_torque_Nm / analysis.mechanical.ideal_shaft_pressure_torque_Nm, 1.0, 5e-4);
+  }
+}
+
+TEST(ViscousTorque, EquivalentRingIsExactForTheCouetteTorqueOnAnAnnulus) {
+  // The ring of half the area gives μω·r_er²·A/jc; the exact Couette torque is μω/jc·π(r_o⁴ − r_i⁴)/2.
+  const double r_i = 0.005, r_o = 0.02, area = pi * (r_o * r_o - r_i * r_i);
+  for (double r_er : {equivalent_ring_radius_from_inside_m(r_i, area), equivalent_ring_radius_from_outside_m(r_o, area)}) {
+    EXPECT_NEAR(r_er * r_er * area, pi * (std::pow(r_o, 4) - std::pow(r_i, 4)) / 2, 1e-18);
+  }
+  // Polar moment of a polygonal annulus sector against its closed form.
+  std::vector<Vec2> ring;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) ring.push_back(polar(r_o, 2 * pi * i / n));
+  EXPECT_NEAR(polar_moment_m4(ring, {0, 0}) / (pi * std::pow(r_o, 4) / 2), 1.0, 1e-7);
+}
+
+TEST(ViscousTorque, RealFacesLieBetweenTheirBoundingAnnuli) {
+  for (const auto& d : testing::all_test_designs()) {
+    auto design = d;
+    const auto analysis = analyze_pump(design).value();
+    const auto& f = analysis.faces;
+    const double r_b = 0.5 * d.geometry.bore_diameter_m;
+    const double tip = d.geometry.lobe_centre_radius_m + d.geometry.eccentricity_m - d.geometry.lobe_radius_m;
+    const double root = d.geometry.lobe_centre_radius_m - d.geometry.eccentricity_m - d.geometry.lobe_radius_m;
+    EXPECT_GT(f.polar_moment_inner_m4, pi * (std::pow(root, 4) - std::pow(r_b, 4)) / 2) << testing::label(d);
+    EXPECT_LT(f.polar_moment_inner_m4, pi * (std::pow(tip, 4) - std::pow(r_b, 4)) / 2) << testing::label(d);
+    EXPECT_GT(f.ring_radius_inner_m, r_b);
+    EXPECT_LT(f.ring_radius_outer_m, f.outside_radius_m);
+  }
+}
+
+TEST(Efficiency, DefinitionsAndIdentities) {
+  for (const auto& name : testing::example_file_names()) {
+    const Design d = testing::example_design(name);
+    const auto a = analyze_pump(d).value();
+    const auto& m = a.mechanical;
+    const double dp = d.operating.outlet_pressure_Pa - d.operating.inlet_pressure_Pa;
+    const double q_r = a.volumetric.headline_breakdown().real_flow_m3_s;
+    EXPECT_LT(m.paper_mechanical_efficiency, 0.5) << "the paper counts W_pt ≈ ΔP·Q_th as a loss";
+    EXPECT_NEAR(m.paper_mechanical_efficiency, m.hydraulic_power_W / (m.hydraulic_power_W + m.viscous.paper_power_W + m.pressure_power_W), 1e-15);
+    EXPECT_NEAR(m.pressure_power_W, dp * a.volumetric.theoretical_flow_real_ports_m3_s, 1e-9 * m.pressure_power_W);
+    EXPECT_NEAR(m.total_efficiency, q_r * dp / m.shaft_power_W, 1e-9);
+    EXPECT_GT(m.hydromechanical_efficiency_refined_viscous, 0.0);
+    EXPECT_LE(m.hydromechanical_efficiency_refined_viscous, 1.0);
+  }
+}
+
+TEST(Efficiency, ViscousTorquesScaleAndZeroPressureRiseGivesZeroNotNaN) {
+  Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto base = analyze_pump(d).value().mechanical;
+  d.operating.viscosity_Pa_s *= 2;
+  d.geometry.axial_clearance_m *= 2;
+  const auto same = analyze_pump(d).value().mechanical;  // μ/jc unchanged: refined faces unchanged
+  EXPECT_NEAR(same.viscous.refined_torque_inner_Nm / base.viscous.refined_torque_inner_Nm, 1.0, 1e-12);
+  d = testing::example_design("aerospace-fuel-pump.json");
+  d.geometry.outer_diameter_clearance_m *= 2;
+  EXPECT_NEAR(analyze_pump(d).value().mechanical.viscous.refined_torque_outer_diameter_Nm / base.viscous.refined_torque_outer_diameter_Nm, 0.5, 1e-12);
+  d = testing::example_design("aerospace-fuel-pump.json");
+  d.operating.outlet_pressure_Pa = d.operating.inlet_pressure_Pa;
+  const auto idle = analyze_pump(d).value().mechanical;
+  EXPECT_EQ(idle.paper_mechanical_efficiency, 0.0);
+  EXPECT_EQ(idle.hydromechanical_efficiency_refined_viscous, 0.0);
+  EXPECT_TRUE(std::isfinite(idle.total_efficiency));
+}
+
+TEST(TorqueCli, TableHasEveryChamberAndTheSums) {
+  std::ostringstream out, err;
+  ASSERT_EQ(cli::run({"gerotor", "analyze", "--torques", "--angle", "12"}, out, err), 0) << err.str();
+  EXPECT_NE(out.str().find("shaft angle 12.000 deg"), std::string::npos);
+  EXPECT_NE(out.str().find("  sum "), std::string::npos);
+  std::ostringstream json_out;
+  ASSERT_EQ(cli::run({"gerotor", "analyze", "--torques", "--json"}, json_out, err), 0);
+  const auto json = nlohmann::json::parse(json_out.str());
+  EXPECT_EQ(json["chambers"].size(), 9U);
+  double sum = 0;
+  for (const auto& c : json["chambers"]) sum += c["inner_torque_Nmm"].get<double>();
+  EXPECT_NEAR(sum, json["inner_torque_sum_Nmm"].get<double>(), 1e-9);
+}
+
+}  // namespace
+}  // namespace gerotor
