@@ -173,6 +173,20 @@ TEST(Ports, BadSettingsAreNamed) {
   s = d.ports;
   s.extra_land_rad = std::nan("");
   EXPECT_TRUE(has_rule(build_ports(rotors, s).diagnostics(), rule::port_geometry));
+  // Radii that would put the edge rays' inner ends off the circle (a NaN before) or inside the bore.
+  for (double inner_mm : {0.3, 4.0}) {
+    s = d.ports;
+    s.inner_radius_m = inner_mm * units::mm;
+    const auto built = build_ports(rotors, s);
+    ASSERT_FALSE(built.ok()) << inner_mm;
+    EXPECT_NE(built.diagnostics().front().message.find("bore radius"), std::string::npos);
+  }
+  s = d.ports;
+  s.outer_radius_m = 1.0;
+  EXPECT_TRUE(has_rule(build_ports(rotors, s).diagnostics(), rule::port_geometry));
+  s = d.ports;
+  s.inner_radius_m = -1e-3;
+  EXPECT_NE(build_ports(rotors, s).diagnostics().front().message.find("must not be negative"), std::string::npos);
 }
 
 }  // namespace

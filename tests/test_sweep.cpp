@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <thread>
 
 #include <unistd.h>
 
@@ -35,8 +36,58 @@ TEST(SweepAxis, ParsesRangesListsAndUnits) {
   EXPECT_EQ(a.values.size(), 2U);
   a = parse_sweep_axis("Z=5:9:1").value();
   EXPECT_EQ(a.values.size(), 5U);
-  for (const char* bad : {"jp", "=1:2:1", "xyz=1:2:1", "jp=1:2:0um", "jp=5:1:1um", "jp=1:2:1bar", "jp=a,bum", "jp=1:2um"}) {
+  for (const char* bad : {"jp", "=1:2:1", "xyz=1:2:1", "jp=1:2:0um", "jp=5:1:1um", "jp=1:2:1bar", "jp=a,bum", "jp=1:2um", "Z=8.6"}) {
     EXPECT_FALSE(parse_sweep_axis(bad).ok()) << bad;
+  }
+  // A unit that ends like an accepted one ("rpm" ends in "m") is named as a unit problem.
+  const auto wrong_unit = parse_sweep_axis("jp=10:100:10rpm");
+  ASSERT_FALSE(wrong_unit.ok());
+  EXPECT_NE(wrong_unit.diagnostics().front().message.find("unit"), std::string::npos);
+  // Lists are sorted and deduplicated.
+  EXPECT_EQ(parse_sweep_axis("jp=50,10,20,10um").value().values, (std::vector<double>{10, 20, 50}));
+}
+
+TEST(Sweep, AxisOrderDoesNotMatterAndConflictingAxesAreRefused) {
+  const Design base = testing::example_design("aerospace-fuel-pump.json");
+  const auto inlet = parse_sweep_axis("inlet_pressure=1,2bar").value(), dp = parse_sweep_axis("dp=3,5bar").value();
+  const auto ab = run_sweep(base, {inlet, dp}, {}).value(), ba = run_sweep(base, {dp, inlet}, {}).value();
+  // Same set of points in transposed order: (inlet i, dp j) ↔ (dp j, inlet i).
+  for (std::size_t i = 0; i < 2; ++i) {
+    for (std::size_t j = 0; j < 2; ++j) EXPECT_EQ(ab.points[i * 2 + j].metrics, ba.points[j * 2 + i].metrics);
+  }
+  const auto jp = parse_sweep_axis("jp=10,20um").value();
+  EXPECT_FALSE(run_sweep(base, {jp, jp}, {}).ok());
+  EXPECT_FALSE(run_sweep(base, {parse_sweep_axis("outlet_pressure=5,6bar").value(), dp}, {}).ok());
+}
+
+TEST(Sweep, AnOutOfRangeBaseValueThatIsSweptDoesNotBlockTheSweep) {
+  Design base = testing::example_design("aerospace-fuel-pump.json");
+  base.geometry.profile_clearance_m = 500e-6;  // beyond clearance_range, but the sweep replaces it
+  base.operating.speed_rad_s = 0;              // invalid, swept below
+  const auto sweep = run_sweep(base, {parse_sweep_axis("jp=10:30:10um").value(), parse_sweep_axis("speed=1000,2000rpm").value()}, {});
+  ASSERT_TRUE(sweep.ok()) << format_diagnostics(sweep.diagnostics());
+  for (const auto& p : sweep->points) EXPECT_TRUE(p.valid) << p.rule << " " << p.message;
+}
+
+TEST(Sweep, LeakageSettingsAreValidatedPerPoint) {
+  const Design base = testing::example_design("aerospace-fuel-pump.json");
+  const auto sweep = run_sweep(base, {parse_sweep_axis("cc=0.61,50").value()}, {}).value();
+  EXPECT_TRUE(sweep.points[0].valid);
+  EXPECT_FALSE(sweep.points[1].valid);
+  EXPECT_EQ(sweep.points[1].rule, "leakage_settings");
+}
+
+TEST(Sweep, PerPointGeometryResultsDoNotDependOnTheThreadCount) {
+  const Design base = testing::example_design("automotive-lube-pump.json");
+  const auto e = parse_sweep_axis("e=2.0:3.0:0.25mm").value();
+  SweepOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto a = run_sweep(base, {e}, one).value(), b = run_sweep(base, {e}, two).value();
+  EXPECT_FALSE(a.shared_geometry);
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i].valid, b.points[i].valid);
+    EXPECT_EQ(a.points[i].metrics, b.points[i].metrics);
   }
 }
 
@@ -104,13 +155,26 @@ TEST(Sweep, EfficiencyFallsAlongBothClearanceAxes) {
   }
 }
 
-TEST(Sweep, CancelStopsEarly) {
-  const Design base = testing::example_design("aerospace-fuel-pump.json");
-  std::atomic<bool> cancel{true};
+TEST(Sweep, CancelDuringARunStopsItAndMarksTheRest) {
+  const Design base = testing::example_design("automotive-lube-pump.json");
+  std::atomic<bool> cancel{false};
   SweepOptions options;
   options.cancel = &cancel;
-  const auto sweep = run_sweep(base, {parse_sweep_axis("jp=10:100:1um").value()}, options).value();
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+    cancel = true;
+  });
+  // A per-point geometry sweep long enough (≈ 2 ms a point) to be cut short.
+  const auto sweep = run_sweep(base, {parse_sweep_axis("e=2.0:3.0:0.002mm").value()}, options).value();
+  canceller.join();
   EXPECT_TRUE(sweep.cancelled);
+  std::size_t evaluated = 0, not_evaluated = 0;
+  for (const auto& p : sweep.points) {
+    if (p.rule == "not_evaluated") ++not_evaluated;
+    else ++evaluated;
+  }
+  EXPECT_GT(evaluated, 0U);
+  EXPECT_GT(not_evaluated, 0U);
 }
 
 TEST(Sweep, OutputsAreComplete) {
@@ -121,7 +185,14 @@ TEST(Sweep, OutputsAreComplete) {
   EXPECT_EQ(json["points"][5]["valid"], false);
   const std::string svg = sweep_to_svg(sweep, "eta_vol", "test").value();
   EXPECT_NE(svg.find("invalid design"), std::string::npos);
-  EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 6, true);
+  std::size_t cells = 0;
+  for (std::size_t at = svg.find("<title>"); at != std::string::npos; at = svg.find("<title>", at + 1)) ++cells;
+  EXPECT_EQ(cells, 6U);  // one cell per point
+  // Uneven value lists: axis labels are the values themselves, never extrapolated ones.
+  const auto uneven = run_sweep(base, {parse_sweep_axis("jp=10,20,50,150um").value(), parse_sweep_axis("jc=10,40um").value()}, {}).value();
+  const std::string uneven_svg = sweep_to_svg(uneven, "eta_vol", "t").value();
+  EXPECT_NE(uneven_svg.find(">150</text>"), std::string::npos);
+  EXPECT_EQ(uneven_svg.find(">-"), std::string::npos);
   EXPECT_FALSE(sweep_to_svg(sweep, "no_such_metric", "x").ok());
   const std::string line = sweep_to_svg(run_sweep(base, {parse_sweep_axis("jc=10,20,30um").value()}, {}).value(), "real_flow", "t").value();
   EXPECT_NE(line.find("<path d=\"M"), std::string::npos);

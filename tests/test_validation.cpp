@@ -127,7 +127,12 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{rule::operating_point, [](Design& d) { d.operating.outlet_pressure_Pa = 1e12; }, "must not exceed 10000 bar"},
         RuleCase{rule::operating_point, [](Design& d) { d.operating.speed_rad_s = 1e9; }, "at most 1e+06 rpm"},
         RuleCase{rule::operating_point, [](Design& d) { d.operating.viscosity_Pa_s = 1e-9; }, "viscosity"},
-        RuleCase{rule::operating_point, [](Design& d) { d.operating.density_kg_m3 = 1e9; }, "density"}),
+        RuleCase{rule::operating_point, [](Design& d) { d.operating.density_kg_m3 = 1e9; }, "density"},
+        RuleCase{rule::clearance_range, [](Design& d) { d.geometry.axial_clearance_m = 0; }, "run dry"},
+        RuleCase{rule::leakage_settings, [](Design& d) { d.leakage.contraction_coefficient = -0.5; }, "Cc = -0.5"},
+        RuleCase{rule::leakage_settings, [](Design& d) { d.leakage.contraction_coefficient = 1.5; }, "Cc = 1.5"},
+        RuleCase{rule::leakage_settings, [](Design& d) { d.leakage.tip_inertial_loss = -1; }, "K = -1"},
+        RuleCase{rule::leakage_settings, [](Design& d) { d.leakage.tip_transition_reynolds = std::nan(""); }, "c = nan"}),
     [](const ::testing::TestParamInfo<RuleCase>& case_info) {
       return std::string(case_info.param.rule) + "_" + std::to_string(case_info.index);
     });

@@ -94,10 +94,12 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
     const double phi = t.shaft_angle_rad[j];
     rotors.chamber_areas_and_rates(phi, areas, rates);
     double real = 0, ideal = 0;
+    const double step = 2 * pi / static_cast<double>(t.angle_count());
     for (int k = 0; k < Z; ++k) {
       const double shrinking = -rates[static_cast<std::size_t>(k)];
       ideal += std::max(0.0, shrinking);
       if (t.connection[t.index(j, k)] == PortSide::outlet) real += shrinking;
+      if (t.connection[t.index(j, k)] == PortSide::none) flow.trapped_volume_per_rev_m3 += std::abs(shrinking) * step * g.width_m;
     }
     flow.outlet_area_rate_real_ports.push_back(real);
     flow.outlet_area_rate_ideal_ports.push_back(ideal);

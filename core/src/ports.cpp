@@ -151,8 +151,24 @@ Result<PortGeometry> build_ports(const RotorPair& rotors, const PortSettings& se
   if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) {
     return Result<PortGeometry>::failure(rule::port_geometry, "every port setting must be a finite number");
   }
-  if (!(ports.inner_radius_m + g.eccentricity_m < ports.outer_radius_m) || settings.inner_radius_m < 0 ||
-      settings.outer_radius_m < 0) {
+  if (settings.inner_radius_m < 0 || settings.outer_radius_m < 0) {
+    return Result<PortGeometry>::failure(
+        rule::port_geometry, strprintf("port radii must not be negative (inner %g mm, outer %g mm; 0 = from the rotors)",
+                                       settings.inner_radius_m / units::mm, settings.outer_radius_m / units::mm));
+  }
+  const double bore_radius = 0.5 * g.bore_diameter_m;
+  if (ports.inner_radius_m < std::max(bore_radius, g.eccentricity_m)) {
+    return Result<PortGeometry>::failure(
+        rule::port_geometry, strprintf("the ports' inner radius %g mm must be at least the shaft bore radius %g mm and the "
+                                       "eccentricity %g mm", ports.inner_radius_m / units::mm, bore_radius / units::mm,
+                                       g.eccentricity_m / units::mm));
+  }
+  if (ports.outer_radius_m > 0.5 * g.outer_diameter_m) {
+    return Result<PortGeometry>::failure(
+        rule::port_geometry, strprintf("the ports' outer radius %g mm must not exceed the outer rotor's radius %g mm",
+                                       ports.outer_radius_m / units::mm, 0.5 * g.outer_diameter_m / units::mm));
+  }
+  if (!(ports.inner_radius_m + g.eccentricity_m < ports.outer_radius_m)) {
     return Result<PortGeometry>::failure(
         rule::port_geometry, strprintf("port radial bounds are empty: inner %g mm (about the inner centre) must be "
                                        "below outer %g mm (about the outer centre) minus e = %g mm",
@@ -187,8 +203,8 @@ Result<PortGeometry> build_ports(const RotorPair& rotors, const PortSettings& se
   const double overlap = intersection_area_m2(ports.inlet, ports.outlet);
   if (overlap > 1e-9 * ports.outlet_area_m2) {
     return Result<PortGeometry>::failure(
-        rule::ports_overlap, strprintf("the inlet and outlet ports overlap by %.4g mm2 (advances and delays eat up a land)",
-                                       overlap / units::mm2));
+        rule::ports_overlap, strprintf("the inlet and outlet ports overlap by %.4g mm2 (check the lands, advances, delays "
+                                       "and radial bounds)", overlap / units::mm2));
   }
   // The ports face each other across each land with their radial edges: the least distance between
   // the two edge segments (they do not cross: the ports do not overlap).
@@ -204,9 +220,14 @@ Result<PortGeometry> build_ports(const RotorPair& rotors, const PortSettings& se
   };
   ports.land_length_at_largest_m = segment_distance(edge(ports.outlet_open_rad), edge(ports.inlet_close_rad));
   ports.land_length_at_smallest_m = segment_distance(edge(ports.outlet_close_rad), edge(ports.inlet_open_rad));
-  const double outside_radius = 0.5 * g.outer_diameter_m, bore_radius = 0.5 * g.bore_diameter_m;
+  const double outside_radius = 0.5 * g.outer_diameter_m;
   ports.film_width_at_largest_m = g.eccentricity_m + outside_radius - bore_radius;
   ports.film_width_at_smallest_m = outside_radius - g.eccentricity_m - bore_radius;
+  const double figures[] = {ports.inlet_area_m2, ports.outlet_area_m2, ports.land_length_at_largest_m,
+                            ports.land_length_at_smallest_m};
+  if (!std::all_of(std::begin(figures), std::end(figures), [](double v) { return std::isfinite(v) && v > 0; })) {
+    return Result<PortGeometry>::failure(rule::port_geometry, "the port geometry degenerates (an empty port or land)");
+  }
   return ports;
 }
 

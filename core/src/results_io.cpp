@@ -77,6 +77,8 @@ std::vector<Quantity> summary_quantities(const Design& design, const PumpAnalysi
       {"theoretical_flow_real_ports_L_min", v.theoretical_flow_real_ports_m3_s / units::litre_per_min, "L/min",
        "mean theoretical flow with the real ports (Eq. 3)"},
       {"flow_irregularity_real_ports", v.irregularity_real_ports, "1", "(Q_max-Q_min)/Q_mean, real ports, table angles"},
+      {"trapped_volume_cm3_per_rev", pump.flow.trapped_volume_per_rev_m3 / units::cm3, "cm3/rev",
+       "volume change of sealed chambers per revolution (trapped volume)"},
       {"leak_paths", v.mean_leak_paths, "1", "transition contacts between chambers of different pressure, per angle"},
       {"leak_path_equivalent_radius_mm", v.mean_equivalent_radius_m / units::mm, "mm",
        "mean equivalent radius 1/(1/S + curvature of the flank) at the leak paths"},
@@ -277,6 +279,13 @@ std::string analysis_report_text(const Design& design, const PumpAnalysis& pump)
                  p.film_width_at_largest_m / units::mm, p.film_width_at_smallest_m / units::mm);
   r += strprintf("  theoretical flow, real ports   %10.4f L/min, irregularity %.4f %%\n",
                  v.theoretical_flow_real_ports_m3_s / units::litre_per_min, 100 * v.irregularity_real_ports);
+  const double displacement = a.summary.displacement_m3_per_rev;
+  const double trapped = pump.flow.trapped_volume_per_rev_m3;
+  if (trapped > 0.01 * displacement) {
+    r += strprintf("  WARNING: sealed chambers change volume by %.3g cm3 per revolution (%.1f %% of the displacement):\n"
+                   "           trapped volume - expect pressure peaks and cavitation; narrow the lands or move the edges\n",
+                   trapped / units::cm3, 100 * trapped / displacement);
+  }
   const double dp_bar = (design.operating.outlet_pressure_Pa - design.operating.inlet_pressure_Pa) / units::bar;
   r += strprintf("\nLeakage and volumetric efficiency at dP = %.4g bar, jp = %.4g um, jc = %.4g um, mu = %.4g mPa*s\n",
                  dp_bar, g.profile_clearance_m / units::um, g.axial_clearance_m / units::um,

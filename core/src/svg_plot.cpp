@@ -78,9 +78,7 @@ std::string viridis(double t) {
 
 std::string heat_map_svg(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& values,
                          const PlotLabels& labels) {
-  Range xr, yr, vr;
-  for (double v : x) xr.add(v);
-  for (double v : y) yr.add(v);
+  Range vr;
   for (double v : values) vr.add(v);
   std::string svg = frame(labels, left + plot_width + 150);
   svg += "<defs><pattern id=\"invalid\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\"><rect width=\"6\" "
@@ -100,14 +98,24 @@ std::string heat_map_svg(const std::vector<double>& x, const std::vector<double>
                        valid ? strprintf("%.6g", v).c_str() : "invalid design");
     }
   }
-  // Axes: the cells are centred on the values, so the axes run half a cell beyond them.
-  auto widened = [](Range r, std::size_t n) {
-    const double half = n > 1 ? 0.5 * (r.high - r.low) / static_cast<double>(n - 1) : 0.5;
-    r.low -= half;
-    r.high += half;
-    return r;
+  // Axes: cells by index (value lists may be uneven), labelled at up to six cell centres.
+  auto labels_at = [&](const std::vector<double>& axis, bool horizontal) {
+    std::string text;
+    const std::size_t n = axis.size(), every = std::max<std::size_t>(1, (n + 5) / 6);
+    for (std::size_t i = 0; i < n; i += every) {
+      if (horizontal) {
+        text += strprintf("<text x=\"%.1f\" y=\"%.1f\" %s font-size=\"11\" text-anchor=\"middle\">%.4g</text>\n",
+                          left + (static_cast<double>(i) + 0.5) * cell_w, top + plot_height + 18, font, axis[i]);
+      } else {
+        text += strprintf("<text x=\"%.1f\" y=\"%.1f\" %s font-size=\"11\" text-anchor=\"end\">%.4g</text>\n", left - 6,
+                          top + plot_height - (static_cast<double>(i) + 0.5) * cell_h + 4, font, axis[i]);
+      }
+    }
+    return text;
   };
-  svg += ticks(widened(xr, x.size()), widened(yr, y.size()));
+  svg += labels_at(x, true) + labels_at(y, false);
+  svg += strprintf("<rect x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"none\" stroke=\"#222\"/>\n", left,
+                   top, plot_width, plot_height);
   // Colour bar.
   const double bar_x = left + plot_width + 30;
   for (int i = 0; i < 40; ++i) {

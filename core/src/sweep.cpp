@@ -6,7 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <mutex>
+#include <optional>
+#include <system_error>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -135,6 +136,10 @@ Result<SweepAxis> parse_sweep_axis(const std::string& text) {
       unit = &u;
     }
   }
+  auto ends_in_letter = [](const std::string& t) {
+    return !t.empty() && (std::isalpha(static_cast<unsigned char>(t.back())) || t.back() == '_');
+  };
+  if (unit != nullptr && ends_in_letter(body.substr(0, body.size() - std::string(unit->unit).size()))) unit = nullptr;
   if (unit != nullptr) {
     body.resize(body.size() - std::string(unit->unit).size());
   } else if (!body.empty() && (std::isalpha(static_cast<unsigned char>(body.back())) || body.back() == '_')) {
@@ -173,6 +178,13 @@ Result<SweepAxis> parse_sweep_axis(const std::string& text) {
       if (comma == std::string::npos) break;
       from = comma + 1;
     }
+    std::sort(axis.values.begin(), axis.values.end());
+    axis.values.erase(std::unique(axis.values.begin(), axis.values.end()), axis.values.end());
+  }
+  if (axis.parameter == "Z") {
+    for (double v : axis.values) {
+      if (v != std::round(v)) return Result<SweepAxis>::failure("sweep_axis", strprintf("tooth count Z = %g is not a whole number", v));
+    }
   }
   return axis;
 }
@@ -182,7 +194,24 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   SweepResult sweep;
   sweep.axes = axes;
   std::size_t total = 1;
-  for (const auto& axis : axes) total *= axis.values.size();
+  for (const auto& axis : axes) {
+    if (axis.values.empty()) return Result<SweepResult>::failure("sweep_axis", "axis '" + axis.parameter + "' has no values");
+    total *= axis.values.size();
+    if (total > max_sweep_points) {
+      return Result<SweepResult>::failure("sweep_axis", strprintf("the sweep would have more than %zu points", max_sweep_points));
+    }
+  }
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    for (std::size_t b = a + 1; b < axes.size(); ++b) {
+      const bool same = axes[a].parameter == axes[b].parameter;
+      const bool conflict = (axes[a].parameter == "dp" && axes[b].parameter == "outlet_pressure") ||
+                            (axes[a].parameter == "outlet_pressure" && axes[b].parameter == "dp");
+      if (same || conflict) {
+        return Result<SweepResult>::failure("sweep_axis", "axes '" + axes[a].parameter + "' and '" + axes[b].parameter +
+                                                              "' set the same quantity");
+      }
+    }
+  }
   bool geometry_changes = false;
   for (const auto& axis : axes) {
     for (const auto& p : sweep_parameters()) {
@@ -190,18 +219,25 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
     }
   }
   sweep.shared_geometry = !geometry_changes;
-  // Shared geometry: built once from the base design (whose clearances and operating point do not
-  // enter it). The base must be valid for this.
+  // Shared geometry: built once. It does not depend on the clearances, the operating point or the
+  // leakage settings, so it is built from the base with those reset to valid defaults: a base whose
+  // swept value is out of range still sweeps, and every point is validated with its own values.
   std::optional<RotorPair> rotors;
   std::optional<FlowGeometry> flow;
   std::optional<FaceGeometry> faces;
   double displacement = 0, irregularity = 0;
   if (sweep.shared_geometry) {
-    auto built = RotorPair::build(base);
+    Design geometry_base = base;
+    geometry_base.operating = OperatingPoint{};
+    geometry_base.leakage = LeakageSettings{};
+    geometry_base.geometry.profile_clearance_m = 0;
+    geometry_base.geometry.axial_clearance_m = 1e-3 * base.geometry.lobe_centre_radius_m;
+    geometry_base.geometry.outer_diameter_clearance_m = 0;
+    auto built = RotorPair::build(geometry_base);
     if (!built) return built.diagnostics();
     auto flow_built = build_flow_geometry(*built, base.ports);
     if (!flow_built) return flow_built.diagnostics();
-    const GeometricAnalysis geometric = analyze_geometry(*built, base.operating);
+    const GeometricAnalysis geometric = analyze_geometry(*built, geometry_base.operating);
     displacement = geometric.summary.displacement_m3_per_rev;
     irregularity = geometric.summary.flow_irregularity;
     faces = build_face_geometry(*built, *flow_built);
@@ -209,8 +245,10 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
     flow = std::move(flow_built).value();
   }
   sweep.points.resize(total);
+  for (auto& point : sweep.points) point.rule = "not_evaluated";
   auto evaluate = [&](std::size_t index) {
     SweepPoint& point = sweep.points[index];
+    point.rule.clear();
     Design d = base;
     std::size_t rest = index;
     point.axis_values.resize(axes.size());
@@ -218,53 +256,81 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
       const std::size_t i = rest % axes[a].values.size();
       rest /= axes[a].values.size();
       point.axis_values[a] = axes[a].values[i];
-      apply(d, axes[a].parameter, axes[a].values[i] * axes[a].unit_factor);
     }
-    if (sweep.shared_geometry) {
-      Diagnostics problems = validate_geometry(d.geometry);
-      for (auto& p : validate_operating_point(d.operating)) problems.push_back(std::move(p));
-      if (!problems.empty()) {
-        point.rule = problems.front().rule;
-        point.message = problems.front().message;
+    // dp is relative to the inlet pressure: set it after every other axis.
+    for (int pass = 0; pass < 2; ++pass) {
+      for (std::size_t a = 0; a < axes.size(); ++a) {
+        if ((axes[a].parameter == "dp") == (pass == 1)) apply(d, axes[a].parameter, point.axis_values[a] * axes[a].unit_factor);
+      }
+    }
+    try {
+      if (sweep.shared_geometry) {
+        Diagnostics problems = validate_geometry(d.geometry);
+        for (auto& p : validate_operating_point(d.operating)) problems.push_back(std::move(p));
+        for (auto& p : validate_leakage(d.leakage)) problems.push_back(std::move(p));
+        if (!problems.empty()) {
+          point.rule = problems.front().rule;
+          point.message = problems.front().message;
+          return;
+        }
+        const VolumetricResult v = evaluate_volumetric(*flow, d.geometry, d.operating, d.leakage, false);
+        const MechanicalResult m = evaluate_mechanical(*faces, d.geometry, d.operating, v, displacement, false);
+        point.metrics = metrics_of(v, m, displacement, irregularity);
+        point.valid = true;
         return;
       }
-      const VolumetricResult v = evaluate_volumetric(*flow, d.geometry, d.operating, d.leakage, false);
-      const MechanicalResult m = evaluate_mechanical(*faces, d.geometry, d.operating, v, displacement, false);
-      point.metrics = metrics_of(v, m, displacement, irregularity);
+      auto pump = analyze_pump(d);
+      if (!pump) {
+        point.rule = pump.diagnostics().front().rule;
+        point.message = pump.diagnostics().front().message;
+        return;
+      }
+      point.metrics = metrics_of(pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
+                                 pump->geometry.summary.flow_irregularity);
       point.valid = true;
-      return;
+    } catch (const std::exception& error) {  // never lose the sweep to one point
+      point.valid = false;
+      point.metrics.clear();
+      point.rule = "internal_error";
+      point.message = error.what();
     }
-    auto pump = analyze_pump(d);
-    if (!pump) {
-      point.rule = pump.diagnostics().front().rule;
-      point.message = pump.diagnostics().front().message;
-      return;
-    }
-    point.metrics = metrics_of(pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
-                               pump->geometry.summary.flow_irregularity);
-    point.valid = true;
   };
   std::atomic<std::size_t> next{0}, done{0};
   const unsigned hardware = std::max(1U, std::thread::hardware_concurrency());
-  const unsigned threads = std::min<unsigned>(options.threads > 0 ? static_cast<unsigned>(options.threads) : hardware,
-                                              static_cast<unsigned>(std::max<std::size_t>(1, total)));
+  const unsigned wanted = options.threads > 0 ? static_cast<unsigned>(std::min(options.threads, max_sweep_threads)) : hardware;
+  const unsigned threads = std::min<unsigned>(wanted, static_cast<unsigned>(std::max<std::size_t>(1, total)));
+  auto cancelled = [&] { return options.cancel != nullptr && options.cancel->load(); };
   auto worker = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < total;) {
-      if (options.cancel != nullptr && options.cancel->load()) break;
+    for (std::size_t i; !cancelled() && (i = next.fetch_add(1)) < total;) {
       evaluate(i);
       done.fetch_add(1);
     }
   };
   std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  if (options.progress && total > 1) {
-    // Progress from this thread; the workers do the work.
-    std::thread last(worker);
-    while (done.load() < total && !(options.cancel != nullptr && options.cancel->load())) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-      options.progress(done.load(), total);
+  for (unsigned t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // fewer threads than asked: the others share the work
     }
-    last.join();
+  }
+  if (options.progress && total > 1) {
+    // Progress from this thread while one more worker runs beside it.
+    std::thread last;
+    try {
+      last = std::thread(worker);
+    } catch (const std::system_error&) {
+      worker();
+    }
+    auto reported = std::chrono::steady_clock::now();
+    while (done.load() < total && !cancelled()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (std::chrono::steady_clock::now() - reported > std::chrono::milliseconds(100)) {
+        options.progress(done.load(), total);
+        reported = std::chrono::steady_clock::now();
+      }
+    }
+    if (last.joinable()) last.join();
   } else {
     worker();
   }

@@ -236,6 +236,22 @@ Diagnostics validate_resolution(const Resolution& r) {
   return out;
 }
 
+Diagnostics validate_leakage(const LeakageSettings& l) {
+  Diagnostics out;
+  if (!(l.contraction_coefficient > 0 && l.contraction_coefficient <= 1)) {
+    add(out, rule::leakage_settings,
+        strprintf("contraction coefficient Cc = %g must be in (0, 1] (a jet is never wider than its gap)", l.contraction_coefficient));
+  }
+  if (!(l.tip_inertial_loss >= 0 && l.tip_inertial_loss <= 10)) {
+    add(out, rule::leakage_settings, strprintf("tip inertial loss K = %g must be between 0 and 10", l.tip_inertial_loss));
+  }
+  if (!(l.tip_transition_reynolds >= 0 && l.tip_transition_reynolds <= 1000)) {
+    add(out, rule::leakage_settings,
+        strprintf("tip transition Reynolds number c = %g must be between 0 and 1000", l.tip_transition_reynolds));
+  }
+  return out;
+}
+
 Diagnostics validate(const Design& design) {
   Diagnostics out = validate_geometry(design.geometry);
   for (auto& d : validate_operating_point(design.operating)) out.push_back(std::move(d));
@@ -250,6 +266,7 @@ Diagnostics validate(const Design& design) {
                                      work, max_envelope_work)});
   }
   for (auto& d : resolution_problems) out.push_back(std::move(d));
+  for (auto& d : validate_leakage(design.leakage)) out.push_back(std::move(d));
   return out;
 }
 

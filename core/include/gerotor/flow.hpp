@@ -53,6 +53,9 @@ struct FlowGeometry {
   std::vector<std::vector<std::size_t>> leak_path_radius_index;
   PortGeometry ports;
   PortTable port_table;
+  /// Σ over sealed chambers and angles of |dV| per shaft revolution (m³): volume squeezed or expanded
+  /// while a chamber is open to neither port (trapped volume; pressure peaks or cavitation in reality).
+  double trapped_volume_per_rev_m3 = 0;
   /// Mean polar radius of the inner profile about its centre and of the outer profile about its own.
   double inner_profile_mean_radius_m = 0, outer_profile_mean_radius_m = 0;
 };

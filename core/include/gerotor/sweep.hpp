@@ -13,6 +13,9 @@
 
 namespace gerotor {
 
+inline constexpr std::size_t max_sweep_points = 1000000;
+inline constexpr int max_sweep_threads = 256;
+
 struct SweepParameter {
   const char* name;         ///< as typed on the command line, e.g. "jp"
   const char* description;  ///< e.g. "inter-profile clearance"
@@ -43,7 +46,7 @@ const std::vector<SweepMetric>& sweep_metrics();
 struct SweepPoint {
   std::vector<double> axis_values;  ///< in the axis units
   bool valid = false;
-  std::string rule;                 ///< first violated rule when invalid
+  std::string rule;                 ///< first violated rule when invalid ("not_evaluated" after a cancel)
   std::string message;
   std::vector<double> metrics;      ///< in sweep_metrics() order (empty when invalid)
 };

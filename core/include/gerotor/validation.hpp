@@ -22,6 +22,7 @@ inline constexpr const char* clearance_range = "clearance_range";
 inline constexpr const char* operating_point = "operating_point";
 inline constexpr const char* resolution = "resolution";
 inline constexpr const char* outer_profile = "outer_profile";
+inline constexpr const char* leakage_settings = "leakage_settings";
 }  // namespace rule
 
 /// Largest allowed clearance (jp and jc) as a fraction of R2: "far below the rotor size".
@@ -48,6 +49,8 @@ double minimum_convex_curvature_radius_m(const RotorGeometry& geometry);
 Diagnostics validate_geometry(const RotorGeometry& geometry);
 Diagnostics validate_operating_point(const OperatingPoint& operating);
 Diagnostics validate_resolution(const Resolution& resolution);
+/// 0 < Cc ≤ 1, 0 ≤ K ≤ 10, 0 ≤ c ≤ 1000, all finite.
+Diagnostics validate_leakage(const LeakageSettings& leakage);
 /// All rules; empty when the design is valid.
 Diagnostics validate(const Design& design);
 
