@@ -72,7 +72,21 @@ void profile_svg(benchmark::State& state) {
 }
 BENCHMARK(profile_svg)->Unit(benchmark::kMicrosecond);
 
-/// Issue 3 budget: the full analysis with ports, flows and both leakage models ≤ 2 ms.
+/// Issue 3 budget: geometry, ports, flows and both leakage models ≤ 2 ms (no torques).
+void flow_analysis(benchmark::State& state, const char* file) {
+  const gerotor::Design design = load(file);
+  for (auto _ : state) {
+    auto rotors = gerotor::RotorPair::build(design).value();
+    auto geometric = gerotor::analyze_geometry(rotors, design.operating);
+    auto flow = gerotor::build_flow_geometry(rotors, design.ports, geometric.revolution).value();
+    auto volumetric = gerotor::evaluate_volumetric(flow, design.geometry, design.operating, design.leakage);
+    benchmark::DoNotOptimize(geometric);
+    benchmark::DoNotOptimize(volumetric);
+  }
+}
+BENCHMARK_CAPTURE(flow_analysis, aerospace_fuel_pump_Z9_arcs, "aerospace-fuel-pump.json")->Unit(benchmark::kMicrosecond);
+
+/// Issue 4 budget: the whole analysis, with torques and mechanical efficiencies, ≤ 3 ms.
 void full_pump_analysis(benchmark::State& state, const char* file) {
   const gerotor::Design design = load(file);
   for (auto _ : state) {
@@ -103,7 +117,8 @@ BENCHMARK(clearance_map_41x41)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->U
 void volumetric_evaluation(benchmark::State& state) {
   const gerotor::Design design = load("aerospace-fuel-pump.json");
   const auto rotors = gerotor::RotorPair::build(design).value();
-  const auto flow = gerotor::build_flow_geometry(rotors, design.ports).value();
+  const auto flow =
+      gerotor::build_flow_geometry(rotors, design.ports, gerotor::analyze_geometry(rotors, design.operating).revolution).value();
   for (auto _ : state) {
     auto v = gerotor::evaluate_volumetric(flow, design.geometry, design.operating, design.leakage, false);
     benchmark::DoNotOptimize(v);

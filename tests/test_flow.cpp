@@ -84,7 +84,7 @@ class Volumetric : public ::testing::Test {
  protected:
   Design design = testing::example_design("aerospace-fuel-pump.json");
   RotorPair rotors = RotorPair::build(design).value();
-  FlowGeometry flow = build_flow_geometry(rotors, design.ports).value();
+  FlowGeometry flow = build_flow_geometry(rotors, design.ports, analyze_geometry(rotors, design.operating).revolution).value();
   VolumetricResult at(double jp, double jc, double dp_factor = 1, double mu_factor = 1) const {
     RotorGeometry g = design.geometry;
     g.profile_clearance_m = jp;

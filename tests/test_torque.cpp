@@ -127,6 +127,21 @@ TEST(ViscousTorque, EquivalentRingIsExactForTheCouetteTorqueOnAnAnnulus) {
   EXPECT_NEAR(polar_moment_m4(ring, {0, 0}) / (pi * std::pow(r_o, 4) / 2), 1.0, 1e-7);
 }
 
+TEST(ViscousTorque, ExactPolarMomentsMatchDensePolygons) {
+  for (auto d : testing::all_test_designs()) {
+    d.resolution.profile_samples_per_tooth = 4096;  // dense root-circle polyline for the reference
+    const auto rotors = RotorPair::build(d).value();
+    // Chord polygons converge at second order: Richardson from two resolutions.
+    const double coarse = polar_moment_m4(rotors.inner().polyline(1024), {0, 0});
+    const double fine = polar_moment_m4(rotors.inner().polyline(2048), {0, 0});
+    const double inner = fine + (fine - coarse) / 3;
+    const double outer = polar_moment_m4(rotors.outer().polyline(4096), {0, 0});
+    EXPECT_NEAR(rotors.inner().polar_moment_m4() / inner, 1.0, 1e-9) << testing::label(d);
+    // The conjugate root polyline is the same in both; the arcs' chords converge at second order.
+    EXPECT_NEAR(rotors.outer().polar_moment_m4() / outer, 1.0, 1e-7) << testing::label(d);
+  }
+}
+
 TEST(ViscousTorque, RealFacesLieBetweenTheirBoundingAnnuli) {
   for (const auto& d : testing::all_test_designs()) {
     auto design = d;

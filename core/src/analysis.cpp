@@ -155,6 +155,7 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   table.shaft_angle_rad.resize(count);
   table.chamber_volume_m3.resize(count * static_cast<std::size_t>(Z));
   table.ideal_flow_m3_s.resize(count);
+  table.chamber_area_rate_m2_per_rad.resize(count * static_cast<std::size_t>(Z));
   std::vector<double> areas, rates;
   std::size_t min_index = 0, max_index = 0;
   for (std::size_t j = 0; j < count; ++j) {
@@ -164,6 +165,7 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
     for (int k = 0; k < Z; ++k) {
       const std::size_t index = j * static_cast<std::size_t>(Z) + static_cast<std::size_t>(k);
       table.chamber_volume_m3[index] = g.width_m * areas[static_cast<std::size_t>(k)];
+      table.chamber_area_rate_m2_per_rad[index] = rates[static_cast<std::size_t>(k)];
       // Extremes recur by symmetry (every chamber, every 360°/(Z−1)); ties within rounding keep the
       // first, so the reported shaft angle is the smallest one in [0, 2π) and the chamber the lowest.
       const double tie = 1e-12 * table.chamber_volume_m3[max_index];

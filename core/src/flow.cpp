@@ -73,7 +73,8 @@ double poiseuille_film_flow_m3_s(double film_width_m, double gap_m, double press
   return film_width_m * gap_m * gap_m * gap_m * pressure_drop_Pa / (12 * viscosity_Pa_s * length_m);
 }
 
-Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSettings& settings) {
+Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSettings& settings,
+                                         const RevolutionTable& revolution) {
   auto ports = build_ports(rotors, settings);
   if (!ports) return ports.diagnostics();
   auto table = port_table(rotors, *ports);
@@ -89,14 +90,16 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
   flow.shaft_angle_rad = t.shaft_angle_rad;
   const double S = g.lobe_radius_m;
   const double radius_cap = 100 * g.lobe_centre_radius_m;  // conformal contact: a long, flat gap
-  std::vector<double> areas, rates;
+  if (revolution.angle_count() != t.angle_count() || revolution.chamber_count != Z) {
+    return Result<FlowGeometry>::failure("internal", "revolution table and port table differ in size");
+  }
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     const double phi = t.shaft_angle_rad[j];
-    rotors.chamber_areas_and_rates(phi, areas, rates);
+    const double* rates = &revolution.chamber_area_rate_m2_per_rad[j * static_cast<std::size_t>(Z)];
     double real = 0, ideal = 0;
     const double step = 2 * pi / static_cast<double>(t.angle_count());
     for (int k = 0; k < Z; ++k) {
-      const double shrinking = -rates[static_cast<std::size_t>(k)];
+      const double shrinking = -rates[k];
       ideal += std::max(0.0, shrinking);
       if (t.connection[t.index(j, k)] == PortSide::outlet) real += shrinking;
       if (t.connection[t.index(j, k)] == PortSide::none) flow.trapped_volume_per_rev_m3 += std::abs(shrinking) * step * g.width_m;

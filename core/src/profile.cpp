@@ -46,6 +46,27 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
     path_length_table_[static_cast<std::size_t>(i) + 1] = path_length_table_[static_cast<std::size_t>(i)] + 0.5 * h * cell_integral;
   }
   enclosed_area_ = area_primitive(2 * pi);
+  // Polar moment: ¼∮|P|²·(P × P') dθ, 5-point Gauss–Legendre on 32 panels per tooth (m has a sharp
+  // minimum when k² → 1).
+  {
+    const int panels = 32 * (Z_ - 1);
+    const double width = 2 * pi / panels;
+    double sum = 0;
+    for (int p = 0; p < panels; ++p) {
+      for (int q = 0; q < 5; ++q) {
+        const double theta = width * (p + 0.5 * (1 + gauss_nodes[q]));
+        const double u = (Z_ - 1) * theta;
+        const Vec2 N = polar(R2_, theta) + polar(r2_, Z_ * theta);
+        const double m = norm(N);
+        const Vec2 n = (1.0 / m) * N;
+        const double psi_rate = 1.0 + (Z_ - 1) * r2_ * (r2_ + R2_ * std::cos(u)) / (m * m);
+        const Vec2 P = polar(R2_, theta) + polar(e_, Z_ * theta) - S_ * n;
+        const Vec2 dP = (m - S_ * psi_rate) * Vec2{-n.y, n.x};  // P' = i·n·(m − S·ψ')
+        sum += gauss_weights[q] * norm_squared(P) * cross(P, dP);
+      }
+    }
+    polar_moment_ = 0.25 * 0.5 * width * sum;
+  }
   // Tabulate the sampling weight over one tooth: |P'| = |m − S·ψ'| (offset curves share the tangent
   // direction ψ of C), profile curvature κ = ψ'/|P'|; density sqrt(|κ| + 1/R2)·|P'| per unit θ.
   constexpr int table_size = 512;
@@ -292,6 +313,26 @@ Result<OuterProfile> OuterProfile::build(const RotorGeometry& g, const InnerProf
     OuterProfile profile = std::move(result).value();
     profile.chamber_outer_constant_ = profile.root_integral_ + profile.S_ * profile.R2_ * std::sin(profile.junction_t_) +
                                       profile.S_ * profile.S_ * (profile.junction_t_ - pi);
+    // Polar moment: Z × (lobe arc from 2π − t_J to t_J + root piece), each ¼∫|q|²·(q × dq).
+    // Lobe (A on the x axis): |q|² = a0 + a1·cos t, q × q' = b0 + b1·cos t.
+    const double R2 = profile.R2_, S = profile.S_;
+    const double a0 = R2 * R2 + S * S, a1 = 2 * R2 * S, b0 = S * S, b1 = S * R2;
+    auto lobe = [&](double ta, double tb) {
+      const double cos2 = 0.5 * (tb - ta) + 0.25 * (std::sin(2 * tb) - std::sin(2 * ta));
+      return 0.25 * (a0 * b0 * (tb - ta) + (a0 * b1 + a1 * b0) * (std::sin(tb) - std::sin(ta)) + a1 * b1 * cos2);
+    };
+    double root = 0;
+    if (g.outer_kind == OuterRotorKind::circular_arc) {
+      const Vec2 junction = profile.lobe_point(0, profile.junction_t_);
+      const double span = 2 * pi / g.tooth_count - 2 * std::atan2(junction.y, junction.x);
+      root = 0.25 * std::pow(g.root_radius_m, 4) * span;
+    } else {
+      for (std::size_t i = 0; i + 1 < profile.root_piece_.size(); ++i) {
+        const Vec2 a = profile.root_piece_[i], b = profile.root_piece_[i + 1];
+        root += cross(a, b) * (a.x * a.x + a.x * b.x + b.x * b.x + a.y * a.y + a.y * b.y + b.y * b.y) / 12.0;
+      }
+    }
+    profile.polar_moment_ = g.tooth_count * (lobe(2 * pi - profile.junction_t_, profile.junction_t_) + root);
     return profile;
   }
   return result;

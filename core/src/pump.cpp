@@ -4,10 +4,10 @@
 namespace gerotor {
 
 Result<PumpAnalysis> analyze_pump(const RotorPair& rotors, const Design& design) {
-  auto flow = build_flow_geometry(rotors, design.ports);
-  if (!flow) return flow.diagnostics();
   PumpAnalysis analysis;
   analysis.geometry = analyze_geometry(rotors, design.operating);
+  auto flow = build_flow_geometry(rotors, design.ports, analysis.geometry.revolution);
+  if (!flow) return flow.diagnostics();
   analysis.flow = std::move(flow).value();
   analysis.volumetric = evaluate_volumetric(analysis.flow, design.geometry, design.operating, design.leakage);
   analysis.faces = build_face_geometry(rotors, analysis.flow);

@@ -235,9 +235,9 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
     geometry_base.geometry.outer_diameter_clearance_m = 0;
     auto built = RotorPair::build(geometry_base);
     if (!built) return built.diagnostics();
-    auto flow_built = build_flow_geometry(*built, base.ports);
-    if (!flow_built) return flow_built.diagnostics();
     const GeometricAnalysis geometric = analyze_geometry(*built, geometry_base.operating);
+    auto flow_built = build_flow_geometry(*built, base.ports, geometric.revolution);
+    if (!flow_built) return flow_built.diagnostics();
     displacement = geometric.summary.displacement_m3_per_rev;
     irregularity = geometric.summary.flow_irregularity;
     faces = build_face_geometry(*built, *flow_built);

@@ -85,30 +85,34 @@ FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& fl
   const double r_bore = 0.5 * g.bore_diameter_m;
   faces.outside_radius_m = 0.5 * g.outer_diameter_m;
   const double R_o = faces.outside_radius_m;
-  const auto inner = rotors.inner().polyline(std::max(256, rotors.resolution().profile_samples_per_tooth));
-  const auto outer = rotors.outer().polyline(std::max(256, rotors.resolution().profile_samples_per_tooth));
   faces.face_area_inner_m2 = rotors.inner().enclosed_area_m2() - pi * r_bore * r_bore;
   faces.face_area_outer_m2 = pi * R_o * R_o - rotors.outer().enclosed_area_m2();
-  faces.polar_moment_inner_m4 = polar_moment_m4(inner, {0, 0}) - 0.5 * pi * std::pow(r_bore, 4);
-  faces.polar_moment_outer_m4 = 0.5 * pi * std::pow(R_o, 4) - polar_moment_m4(outer, {0, 0});
+  faces.polar_moment_inner_m4 = rotors.inner().polar_moment_m4() - 0.5 * pi * std::pow(r_bore, 4);
+  faces.polar_moment_outer_m4 = 0.5 * pi * std::pow(R_o, 4) - rotors.outer().polar_moment_m4();
   // Equivalent rings (Sect. 3.3.1): half the face area, inner radius fixed for the inner rotor, outer
   // radius fixed for the outer rotor.
   faces.ring_radius_inner_m = equivalent_ring_radius_from_inside_m(r_bore, faces.face_area_inner_m2);
   faces.ring_radius_outer_m = equivalent_ring_radius_from_outside_m(R_o, faces.face_area_outer_m2);
   faces.gradient_length_m = 0.5 * (flow.ports.land_length_at_largest_m + flow.ports.land_length_at_smallest_m);
-  // Outlet-side wall moments per angle, from the contact points only.
+  // Outlet-side wall moments per angle, from the contact points only, in the inner frame (distances
+  // do not depend on the frame): |Q_k|² about the inner centre, |Q_k − c|² about the outer one.
   const PortTable& t = flow.port_table;
   const int Z = rotors.tooth_count();
-  const Vec2 o_ext = rotors.outer_centre();
+  std::vector<double> to_inner(static_cast<std::size_t>(Z) + 1), to_outer(static_cast<std::size_t>(Z) + 1);
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
-    const MeshState state = rotors.mesh_state(t.shaft_angle_rad[j]);
+    const double phi = t.shaft_angle_rad[j];
+    const Vec2 c = rotate(rotors.outer_centre(), -phi);
+    for (int k = 0; k <= Z; ++k) {
+      const Vec2 q = k < Z ? rotors.inner().point(rotors.contact_parameter_rad(k, phi)) : Vec2{};
+      to_inner[static_cast<std::size_t>(k)] = k < Z ? norm_squared(q) : to_inner[0];
+      to_outer[static_cast<std::size_t>(k)] = k < Z ? norm_squared(q - c) : to_outer[0];
+    }
     double inner_moment = 0, outer_moment = 0;
     for (int k = 0; k < Z; ++k) {
       if (t.pressure_side[t.index(j, k)] != PortSide::outlet) continue;
-      const Vec2 a = state.contact_points[static_cast<std::size_t>(k)];
-      const Vec2 b = state.contact_points[static_cast<std::size_t>((k + 1) % Z)];
-      inner_moment += 0.5 * (norm_squared(b) - norm_squared(a));
-      outer_moment -= 0.5 * (norm_squared(b - o_ext) - norm_squared(a - o_ext));
+      const auto a = static_cast<std::size_t>(k), b = a + 1;
+      inner_moment += 0.5 * (to_inner[b] - to_inner[a]);
+      outer_moment -= 0.5 * (to_outer[b] - to_outer[a]);
     }
     faces.inner_outlet_moment_m2.push_back(inner_moment);
     faces.outer_outlet_moment_m2.push_back(outer_moment);

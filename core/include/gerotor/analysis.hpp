@@ -30,6 +30,7 @@ struct RevolutionTable {
   std::vector<double> shaft_angle_rad;           ///< φ_j = j·Δφ, j = 0 … N−1
   std::vector<double> chamber_volume_m3;         ///< row-major [j][k], V_k(φ_j) = H·A_k(φ_j)
   std::vector<double> ideal_flow_m3_s;           ///< theoretical flow with ideal ports at φ_j
+  std::vector<double> chamber_area_rate_m2_per_rad;  ///< row-major [j][k], dA_k/dφ at φ_j (rate formula)
   [[nodiscard]] double volume(std::size_t angle_index, int chamber) const {
     return chamber_volume_m3[angle_index * static_cast<std::size_t>(chamber_count) + static_cast<std::size_t>(chamber)];
   }

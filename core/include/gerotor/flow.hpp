@@ -17,6 +17,7 @@
 
 #include <vector>
 
+#include "gerotor/analysis.hpp"
 #include "gerotor/design.hpp"
 #include "gerotor/ports.hpp"
 #include "gerotor/result.hpp"
@@ -60,7 +61,8 @@ struct FlowGeometry {
   double inner_profile_mean_radius_m = 0, outer_profile_mean_radius_m = 0;
 };
 
-Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSettings& ports);
+/// `revolution` is the geometric analysis' table of the same rotors (its chamber rates are reused).
+Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSettings& ports, const RevolutionTable& revolution);
 
 struct LeakageBreakdown {
   double inter_profile_m3_s = 0;   ///< mean over the revolution

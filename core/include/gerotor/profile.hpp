@@ -54,6 +54,9 @@ class InnerProfile {
   [[nodiscard]] double curvature(double theta) const;
   /// Area enclosed by the inner profile (no bore subtracted), F(2π).
   [[nodiscard]] double enclosed_area_m2() const { return enclosed_area_; }
+  /// ∫ r² dA over the region inside the profile, about the inner centre (m⁴): ¼∮|P|²·(P × P')dθ by
+  /// Gauss–Legendre on the analytic curve, P' = i·n·(m − S·ψ').
+  [[nodiscard]] double polar_moment_m4() const { return polar_moment_; }
   [[nodiscard]] double tip_radius_m() const;   ///< R2 + e − S
   [[nodiscard]] double root_radius_m() const;  ///< R2 − e − S
 
@@ -69,6 +72,7 @@ class InnerProfile {
   int Z_;
   double R2_, e_, S_, r2_;
   double enclosed_area_;
+  double polar_moment_ = 0;
   // ∫m dθ over one period 2π/(Z−1) of m: value, m and m' at equally spaced nodes (quintic Hermite).
   std::vector<double> path_length_table_;
   std::vector<double> speed_table_;
@@ -105,6 +109,9 @@ class OuterProfile {
   [[nodiscard]] Vec2 lobe_point(int lobe, double t) const;
   /// Area enclosed by the outer profile (the pump's working space plus the inner rotor), m².
   [[nodiscard]] double enclosed_area_m2() const;
+  /// ∫ r² dA over the region inside the outer profile, about the outer centre (m⁴): closed forms on
+  /// the lobe arcs and the root circle, the polyline for a conjugate root.
+  [[nodiscard]] double polar_moment_m4() const { return polar_moment_; }
   /// Largest distance of the profile from the outer centre (root radius), m.
   [[nodiscard]] double root_radius_m() const { return root_radius_; }
   /// Closed polyline of the whole profile, counterclockwise, `samples_per_arc` points per lobe arc.
@@ -123,6 +130,7 @@ class OuterProfile {
   double contact_start_t_ = 0;
   double root_integral_ = 0;
   double chamber_outer_constant_ = 0;  // root piece + both lobe arcs' junction terms
+  double polar_moment_ = 0;
   double root_radius_ = 0;
   std::vector<Vec2> root_piece_;
 };
