@@ -53,6 +53,14 @@ double half_width(const std::vector<Vec2>& polygon, Vec2 centre, double centre_a
   return widest;
 }
 
+/// Where the ray from `origin` in direction `angle` leaves the circle of radius r about (0, 0); the
+/// origin must lie inside that circle.
+Vec2 ray_exit_from_circle(Vec2 origin, double angle, double r) {
+  const Vec2 u = polar(1, angle);
+  const double ou = dot(origin, u);
+  return origin + (-ou + std::sqrt(ou * ou - norm_squared(origin) + r * r)) * u;
+}
+
 /// Kidney between the circle of radius r_inner about the origin and that of radius r_outer about
 /// `outer_centre`, from ray angle a to b about `outer_centre` (a < b), counterclockwise.
 std::vector<Vec2> kidney(Vec2 outer_centre, double r_inner, double r_outer, double a, double b) {
@@ -64,14 +72,7 @@ std::vector<Vec2> kidney(Vec2 outer_centre, double r_inner, double r_outer, doub
   polygon.push_back(outer_centre + polar(r_outer, a));
   for (int i = 1; i < n_outer; ++i) polygon.push_back(outer_centre + polar(circumscribed, a + step * i));
   polygon.push_back(outer_centre + polar(r_outer, b));
-  // Where the edge rays leave the inner circle: |c + t·u| = r_inner, t > 0.
-  auto on_inner = [&](double angle) {
-    const Vec2 u = polar(1, angle);
-    const double cu = dot(outer_centre, u);
-    const double t = -cu + std::sqrt(cu * cu - norm_squared(outer_centre) + r_inner * r_inner);
-    return outer_centre + t * u;
-  };
-  const Vec2 inner_b = on_inner(b), inner_a = on_inner(a);
+  const Vec2 inner_b = ray_exit_from_circle(outer_centre, b, r_inner), inner_a = ray_exit_from_circle(outer_centre, a, r_inner);
   double start = std::atan2(inner_b.y, inner_b.x), end = std::atan2(inner_a.y, inner_a.x);
   while (end > start) end -= 2 * pi;  // clockwise about the origin, from b's end back to a's
   while (start - end > 2 * pi) end += 2 * pi;
@@ -209,10 +210,8 @@ Result<PortGeometry> build_ports(const RotorPair& rotors, const PortSettings& se
   // The ports face each other across each land with their radial edges: the least distance between
   // the two edge segments (they do not cross: the ports do not overlap).
   auto edge = [&](double angle) {
-    const Vec2 u = polar(1, angle);
-    const double cu = dot(outer_centre, u);
-    const double t = -cu + std::sqrt(cu * cu - norm_squared(outer_centre) + ports.inner_radius_m * ports.inner_radius_m);
-    return std::pair{outer_centre + t * u, outer_centre + polar(ports.outer_radius_m, angle)};
+    return std::pair{ray_exit_from_circle(outer_centre, angle, ports.inner_radius_m),
+                     outer_centre + polar(ports.outer_radius_m, angle)};
   };
   auto segment_distance = [](std::pair<Vec2, Vec2> a, std::pair<Vec2, Vec2> b) {
     return std::min({point_segment_distance(a.first, b.first, b.second), point_segment_distance(a.second, b.first, b.second),

@@ -14,19 +14,6 @@ namespace gerotor {
 namespace {
 
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string path_of(const std::vector<Vec2>& points) {
   std::string d;
@@ -125,7 +112,7 @@ std::string render_profile_svg(const Design& design, const RotorPair& rotors, co
                                       phi / units::degree);
   svg += strprintf("<text x=\"%.4f\" y=\"%.4f\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"%.4f\" "
                    "font-weight=\"bold\" fill=\"#111\">%s</text>\n",
-                   left + 0.5 * margin, top + 2.2 * font, 1.25 * font, escape(title).c_str());
+                   left + 0.5 * margin, top + 2.2 * font, 1.25 * font, xml_escape(title).c_str());
   // Legend: colour bar of chamber volume.
   const double bar_x = left + width - 0.3 * outer_radius_mm;
   const double bar_top = -0.7 * outer_radius_mm, bar_height = 1.4 * outer_radius_mm, bar_width = 0.06 * outer_radius_mm;

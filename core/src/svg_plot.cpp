@@ -11,16 +11,6 @@
 namespace gerotor {
 namespace {
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else out += c;
-  }
-  return out;
-}
 
 struct Range {
   double low = std::numeric_limits<double>::infinity();
@@ -40,11 +30,11 @@ std::string frame(const PlotLabels& labels, double total_width) {
                               top + plot_height + 70);
   svg += strprintf("<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n");
   svg += strprintf("<text x=\"%.1f\" y=\"28\" %s font-size=\"16\" font-weight=\"bold\">%s</text>\n", left, font,
-                   escape(labels.title).c_str());
+                   xml_escape(labels.title).c_str());
   svg += strprintf("<text x=\"%.1f\" y=\"%.1f\" %s font-size=\"13\" text-anchor=\"middle\">%s</text>\n",
-                   left + plot_width / 2, top + plot_height + 50, font, escape(labels.x_label).c_str());
+                   left + plot_width / 2, top + plot_height + 50, font, xml_escape(labels.x_label).c_str());
   svg += strprintf("<text x=\"20\" y=\"%.1f\" %s font-size=\"13\" text-anchor=\"middle\" transform=\"rotate(-90 20 %.1f)\">%s</text>\n",
-                   top + plot_height / 2, font, top + plot_height / 2, escape(labels.y_label).c_str());
+                   top + plot_height / 2, font, top + plot_height / 2, xml_escape(labels.y_label).c_str());
   return svg;
 }
 
@@ -127,7 +117,7 @@ std::string heat_map_svg(const std::vector<double>& x, const std::vector<double>
     svg += strprintf("<text x=\"%.1f\" y=\"%.1f\" %s font-size=\"11\">%.5g</text>\n", bar_x + 24, top + plot_height, font, vr.low);
   }
   svg += strprintf("<text x=\"%.1f\" y=\"%.1f\" %s font-size=\"12\" transform=\"rotate(-90 %.1f %.1f)\" text-anchor=\"middle\">%s</text>\n",
-                   bar_x + 70, top + plot_height / 2, font, bar_x + 70, top + plot_height / 2, escape(labels.value_label).c_str());
+                   bar_x + 70, top + plot_height / 2, font, bar_x + 70, top + plot_height / 2, xml_escape(labels.value_label).c_str());
   if (any_invalid) {
     svg += strprintf("<rect x=\"%.1f\" y=\"%.1f\" width=\"14\" height=\"14\" fill=\"url(#invalid)\" stroke=\"#999\"/>"
                      "<text x=\"%.1f\" y=\"%.1f\" %s font-size=\"11\">invalid design</text>\n",
