@@ -10,6 +10,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GEROTOR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GEROTOR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(GEROTOR_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GEROTOR_BUILD_FUZZ "Build the libFuzzer target (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -20,11 +22,21 @@ find_package(CLI11 REQUIRED)
 
 set(GEROTOR_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+if(GEROTOR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(GEROTOR_BUILD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library
+endif()
+
+enable_testing()
+
 add_subdirectory(core)
 add_subdirectory(cli)
 
 if(GEROTOR_BUILD_TESTS)
-  enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
@@ -32,4 +44,11 @@ endif()
 if(GEROTOR_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(GEROTOR_BUILD_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GEROTOR_BUILD_FUZZ needs clang (libFuzzer); use the 'fuzz' preset")
+  endif()
+  add_subdirectory(fuzz)
 endif()

@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libeigen3-dev libpolyclipping-dev
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev
   libocct-data-exchange-dev libtbb-dev libfontconfig-dev
+  clang-14 clang libclang-rt-14-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick librsvg2-bin
 )
 

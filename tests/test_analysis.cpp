@@ -128,13 +128,14 @@ TEST(Convergence, ConjugateDeadVolumeConvergesWithEnvelopeResolution) {
 }
 
 TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
-  // Seeded random parameter sets across and beyond the valid region (a quick version of the property
-  // tests of the hardening issue): no NaN/inf anywhere in a valid result, no negative chamber, the
-  // displacement equal to the closed form; an invalid one always names a rule.
+  // 3000 seeded random parameter sets across and beyond the valid region, through the whole pipeline
+  // (geometry, ports, flows, leakages, torques). Valid: every summary figure finite, no negative
+  // chamber, D equal to the closed form, leakages ≥ 0, 0 ≤ η ≤ 1 with η_total ≤ η_vol, the paper's
+  // η_mec below ½, the mean shaft torque ΔP·D/(2π). Invalid: at least one named rule.
   std::mt19937_64 random(42);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   int valid = 0, invalid = 0;
-  for (int i = 0; i < 400; ++i) {
+  for (int i = 0; i < 3000; ++i) {
     Design d;
     RotorGeometry& g = d.geometry;
     g.tooth_count = 3 + static_cast<int>(unit(random) * 12);
@@ -146,20 +147,30 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
     g.width_m = g.lobe_centre_radius_m * unit(random);
     g.bore_diameter_m = g.lobe_centre_radius_m * unit(random);
     g.outer_diameter_m = g.lobe_centre_radius_m * (1.5 + 2 * unit(random));
-    g.profile_clearance_m = 50e-6 * unit(random);
-    g.axial_clearance_m = 50e-6 * unit(random);
+    g.profile_clearance_m = 60e-6 * unit(random);
+    g.axial_clearance_m = 60e-6 * unit(random) - 2e-6;  // sometimes zero or negative
+    g.outer_diameter_clearance_m = 100e-6 * unit(random);
+    d.operating.speed_rad_s = (100 + 20000 * unit(random)) * units::rpm;
+    d.operating.outlet_pressure_Pa = d.operating.inlet_pressure_Pa + 20e5 * (unit(random) - 0.05);
+    d.operating.viscosity_Pa_s = std::pow(10.0, -3.5 + 3 * unit(random));
+    d.leakage.model = unit(random) < 0.5 ? LeakageModel::paper : LeakageModel::refined;
+    d.ports.extra_land_rad = (unit(random) < 0.3 ? 10 * unit(random) : 0.0) * units::degree;
+    d.resolution.angular_step_rad = 2 * units::degree;
     d.resolution.envelope_positions = 60;
     d.resolution.envelope_samples_per_tooth = 128;
     const auto result = analyze_pump(d);
     if (!result) {
       ++invalid;
       ASSERT_FALSE(result.diagnostics().empty());
-      for (const auto& diagnostic : result.diagnostics()) ASSERT_FALSE(diagnostic.rule.empty());
+      for (const auto& diagnostic : result.diagnostics()) {
+        ASSERT_FALSE(diagnostic.rule.empty());
+        ASSERT_FALSE(diagnostic.message.empty());
+      }
       continue;
     }
     ++valid;
     const auto json = nlohmann::json::parse(analysis_to_json(d, *result));
-    for (const auto& [key, value] : json["summary"].items()) ASSERT_TRUE(std::isfinite(value.get<double>())) << key;
+    for (const auto& [key, value] : json["summary"].items()) ASSERT_TRUE(std::isfinite(value.get<double>())) << key << " design " << i;
     for (const auto& row : json["revolution"]["chamber_volume_mm3"]) {
       for (const auto& v : row) ASSERT_GE(v.get<double>(), -1e-9 * result->geometry.summary.maximum.volume_m3 / units::mm3);
     }
@@ -169,11 +180,19 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
     for (const auto* b : {&v.paper, &v.refined}) {
       ASSERT_GE(b->inter_profile_m3_s, 0.0);
       ASSERT_GE(b->inter_face_m3_s, 0.0);
-      ASSERT_LE(b->volumetric_efficiency, 1.0);
+      ASSERT_LE(b->volumetric_efficiency, 1.0 + 1e-12);
     }
+    const auto& m = result->mechanical;
+    ASSERT_GE(m.hydromechanical_efficiency_refined_viscous, 0.0);
+    ASSERT_LE(m.hydromechanical_efficiency_refined_viscous, 1.0);
+    ASSERT_LT(m.paper_mechanical_efficiency, 0.5 + 1e-12);
+    ASSERT_LE(m.total_efficiency, std::max(0.0, v.headline_breakdown().volumetric_efficiency) + 1e-12);
+    ASSERT_NEAR(m.mean_shaft_pressure_torque_Nm, m.ideal_shaft_pressure_torque_Nm,
+                0.05 * std::abs(m.ideal_shaft_pressure_torque_Nm) + 1e-12)
+        << "design " << i;
   }
-  EXPECT_GT(valid, 40);
-  EXPECT_GT(invalid, 40);
+  EXPECT_GT(valid, 300);
+  EXPECT_GT(invalid, 300);
 }
 
 TEST(RevolutionTable, HasOneRowPerStepAndZColumns) {

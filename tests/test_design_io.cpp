@@ -153,6 +153,20 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
+TEST(DesignFile, HugeFilesAreRefusedWithoutReadingThem) {
+  const auto path = std::filesystem::temp_directory_path() / ("gerotor-huge-" + std::to_string(::getpid()) + ".json");
+  {
+    std::ofstream out(path, std::ios::binary);
+    out.seekp(static_cast<std::streamoff>(max_design_file_bytes) + 10);
+    out.put(' ');  // a sparse file: large, nothing written
+  }
+  const auto result = read_design_file(path);
+  std::filesystem::remove(path);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.diagnostics().front().rule, rule::file_too_large);
+  EXPECT_EQ(parse_design_json(std::string(max_design_file_bytes + 1, ' ')).diagnostics().front().rule, rule::file_too_large);
+}
+
 TEST(DesignFile, NonUtf8TextIsASyntaxErrorNotACrash) {
   std::string text = read_text(std::string(GEROTOR_EXAMPLES_DIR) + "/aerospace-fuel-pump.json");
   text.replace(text.find("Aerospace"), 1, "\xff\xfe");

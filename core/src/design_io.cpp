@@ -2,6 +2,7 @@
 #include "gerotor/design_io.hpp"
 
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -132,6 +133,10 @@ double to_file_units(double value_in_si, double factor) {
 }
 
 Result<Design> parse_design_json(std::string_view text) {
+  if (text.size() > max_design_file_bytes) {
+    return Result<Design>::failure(rule::file_too_large, strprintf("%zu bytes is not a design file (at most %zu bytes)",
+                                                                   text.size(), max_design_file_bytes));
+  }
   json root;
   try {
     root = json::parse(text);
@@ -332,6 +337,12 @@ Result<Design> read_design_file(const std::filesystem::path& path) {
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open design file '" + path.string() + "'");
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > max_design_file_bytes) {
+    return Result<Design>::failure(rule::file_too_large, strprintf("'%s' has %ju bytes; a design file has at most %zu",
+                                                                   path.string().c_str(), static_cast<std::uintmax_t>(size),
+                                                                   max_design_file_bytes));
+  }
   std::ostringstream buffer;
   buffer << in.rdbuf();
   if (in.bad()) throw std::runtime_error("cannot read design file '" + path.string() + "'");

@@ -24,7 +24,11 @@ inline constexpr const char* file_version = "file_version";
 inline constexpr const char* unknown_key = "unknown_key";
 inline constexpr const char* missing_key = "missing_key";
 inline constexpr const char* wrong_type = "wrong_type";
+inline constexpr const char* file_too_large = "file_too_large";
 }  // namespace rule
+
+/// Largest design file accepted (a design is a few kB; anything this big is not one).
+inline constexpr std::size_t max_design_file_bytes = 16u << 20;
 
 /// Parses a design from JSON text. Does not check validity (see validate()).
 Result<Design> parse_design_json(std::string_view text);

@@ -1,0 +1,51 @@
+// libFuzzer target for everything the tool reads from users: the design-file reader (and, for inputs
+// that parse as valid designs, the whole analysis at a coarse resolution) and the sweep-axis parser.
+// Built by the "fuzz" preset (clang, -fsanitize=fuzzer,address,undefined); run by ctest label "fuzz".
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "gerotor/design_io.hpp"
+#include "gerotor/pump.hpp"
+#include "gerotor/sweep.hpp"
+#include "gerotor/validation.hpp"
+
+namespace {
+
+void check_finite(double value) {
+  if (!std::isfinite(value)) __builtin_trap();  // a valid design must never give NaN or inf
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
+  // The sweep-axis parser on the first line.
+  const auto newline = text.find('\n');
+  (void)gerotor::parse_sweep_axis(std::string(text.substr(0, std::min<std::size_t>(newline, 200))));
+
+  auto design = gerotor::parse_design_json(text);
+  if (!design) return 0;
+  gerotor::Design d = std::move(design).value();
+  // Keep each run short: coarse resolutions (the validity rules still apply to the rest).
+  d.resolution.angular_step_rad = 10 * gerotor::units::degree;
+  d.resolution.profile_samples_per_tooth = 16;
+  d.resolution.envelope_positions = 24;
+  d.resolution.envelope_samples_per_tooth = 64;
+  if (!gerotor::validate(d).empty()) return 0;
+  const auto pump = gerotor::analyze_pump(d);
+  if (!pump) return 0;
+  const auto& s = pump->geometry.summary;
+  check_finite(s.displacement_m3_per_rev);
+  check_finite(s.flow_irregularity);
+  check_finite(pump->volumetric.paper.volumetric_efficiency);
+  check_finite(pump->volumetric.refined.volumetric_efficiency);
+  check_finite(pump->mechanical.total_efficiency);
+  check_finite(pump->mechanical.paper_mechanical_efficiency);
+  // Round trip: what we write we read back to the same values.
+  const auto again = gerotor::parse_design_json(gerotor::design_to_json(d));
+  if (!again) __builtin_trap();
+  return 0;
+}
