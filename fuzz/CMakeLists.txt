@@ -10,4 +10,5 @@ add_test(NAME fuzz_inputs
          COMMAND fuzz_inputs -max_total_time=${GEROTOR_FUZZ_SECONDS} -max_len=8192 -timeout=20 -rss_limit_mb=2048
                  -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/corpus ${PROJECT_SOURCE_DIR}/examples
                  ${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
-set_tests_properties(fuzz_inputs PROPERTIES LABELS fuzz TIMEOUT 600)
+math(EXPR GEROTOR_FUZZ_TIMEOUT "${GEROTOR_FUZZ_SECONDS} + 300")
+set_tests_properties(fuzz_inputs PROPERTIES LABELS fuzz TIMEOUT ${GEROTOR_FUZZ_TIMEOUT})

@@ -44,6 +44,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   check_finite(pump->volumetric.refined.volumetric_efficiency);
   check_finite(pump->mechanical.total_efficiency);
   check_finite(pump->mechanical.paper_mechanical_efficiency);
+  check_finite(pump->mechanical.shaft_power_W);
+  check_finite(pump->mechanical.viscous.paper_power_W);
+  check_finite(pump->mechanical.viscous.refined_power_W);
+  for (double t : pump->mechanical.shaft_pressure_torque_Nm_per_angle) check_finite(t);
+  const auto table = gerotor::torque_table(*gerotor::RotorPair::build(d), pump->flow.ports, d.operating, 0.3);
+  check_finite(table.shaft_pressure_torque_Nm);
   // Round trip: what we write we read back to the same values.
   const auto again = gerotor::parse_design_json(gerotor::design_to_json(d));
   if (!again) __builtin_trap();

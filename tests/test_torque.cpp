@@ -11,6 +11,7 @@
 
 #include "commands.hpp"
 #include "gerotor/pump.hpp"
+#include "gerotor/results_io.hpp"
 #include "gerotor/torque.hpp"
 #include "test_designs.hpp"
 
@@ -114,6 +115,75 @@ TEST(PressureTorque, MeanShaftTorqueWithIdealPortsIsDeltaPTimesDisplacementOverT
   }
 }
 
+TEST(PressureTorque, TableAtAnAngleAgreesWithTheRevolutionIncludingSealedChambers) {
+  // The table decides ports and sealed pressures by itself (clipping, walking back); the revolution
+  // uses the port table. They must agree, also with asymmetric timing that seals chambers.
+  std::vector<Design> designs;
+  for (const auto& name : testing::example_file_names()) designs.push_back(testing::example_design(name));
+  Design late = testing::example_design("automotive-lube-pump.json");
+  late.ports.outlet_open_advance_rad = -30 * units::degree;  // the outlet opens 30° late
+  late.ports.extra_land_rad = 6 * units::degree;
+  designs.push_back(late);
+  for (const auto& d : designs) {
+    const auto rotors = RotorPair::build(d).value();
+    const auto pump = analyze_pump(rotors, d).value();
+    int sealed_seen = 0;
+    for (std::size_t j = 0; j < pump.flow.port_table.angle_count(); j += 7) {
+      const double phi = pump.flow.port_table.shaft_angle_rad[j];
+      const TorqueTable table = torque_table(rotors, pump.flow.ports, d.operating, phi);
+      for (const auto& c : table.chambers) sealed_seen += c.port == PortSide::none ? 1 : 0;
+      EXPECT_NEAR(table.shaft_pressure_torque_Nm, pump.mechanical.shaft_pressure_torque_Nm_per_angle[j],
+                  1e-9 * std::abs(pump.mechanical.ideal_shaft_pressure_torque_Nm))
+          << d.name << " at " << phi / units::degree << " deg";
+    }
+    if (&d == &designs.back()) {
+      EXPECT_GT(sealed_seen, 0);
+    }
+  }
+}
+
+TEST(ViscousTorque, FacePolarMomentMatchesAnIndependentGridIntegral) {
+  // ∫ r² dA over the inner rotor's face (inside the profile, outside the bore) on a fine polar grid
+  // with a point-in-polygon test: a check independent of both the quadrature and the polygon formula.
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto outline = rotors.inner().polyline(512);
+  auto inside = [&](Vec2 p) {  // crossing number
+    bool in = false;
+    for (std::size_t i = 0, k = outline.size() - 1; i < outline.size(); k = i++) {
+      const Vec2 a = outline[i], b = outline[k];
+      if ((a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x) in = !in;
+    }
+    return in;
+  };
+  const double r_bore = 0.5 * d.geometry.bore_diameter_m, r_tip = rotors.inner().tip_radius_m();
+  const int nr = 600, nt = 1440;
+  double J = 0;
+  for (int i = 0; i < nr; ++i) {
+    const double r = r_bore + (r_tip - r_bore) * (i + 0.5) / nr, dr = (r_tip - r_bore) / nr;
+    for (int k = 0; k < nt; ++k) {
+      if (inside(polar(r, 2 * pi * (k + 0.5) / nt))) J += r * r * r * dr * (2 * pi / nt);
+    }
+  }
+  const auto pump = analyze_pump(d).value();
+  EXPECT_NEAR(pump.faces.polar_moment_inner_m4 / J, 1.0, 2e-3);
+  // And the refined inner viscous torque is the Couette shear on both faces: 2·μ·ω·J/jc.
+  EXPECT_NEAR(pump.mechanical.viscous.refined_torque_inner_Nm / (2 * d.operating.viscosity_Pa_s * d.operating.speed_rad_s * J / d.geometry.axial_clearance_m),
+              1.0, 2e-3);
+}
+
+TEST(Efficiency, APumpThatDeliversNothingReportsZeroEfficienciesNotNegativeOnes) {
+  Design d = testing::example_design("automotive-lube-pump.json");
+  d.operating.speed_rad_s = 100 * units::rpm;
+  d.operating.viscosity_Pa_s = 1e-3;
+  const auto pump = analyze_pump(d).value();
+  EXPECT_LT(pump.volumetric.paper.real_flow_m3_s, 0.0);  // the leakage exceeds the delivery
+  EXPECT_EQ(pump.volumetric.paper.volumetric_efficiency, 0.0);
+  EXPECT_EQ(pump.mechanical.total_efficiency, 0.0);
+  EXPECT_EQ(pump.mechanical.paper_mechanical_efficiency, 0.0);
+  EXPECT_NE(analysis_report_text(d, pump).find("delivers nothing"), std::string::npos);
+}
+
 TEST(ViscousTorque, EquivalentRingIsExactForTheCouetteTorqueOnAnAnnulus) {
   // The ring of half the area gives μω·r_er²·A/jc; the exact Couette torque is μω/jc·π(r_o⁴ − r_i⁴)/2.
   const double r_i = 0.005, r_o = 0.02, area = pi * (r_o * r_o - r_i * r_i);
@@ -142,7 +212,7 @@ TEST(ViscousTorque, ExactPolarMomentsMatchDensePolygons) {
   }
 }
 
-TEST(ViscousTorque, RealFacesLieBetweenTheirBoundingAnnuli) {
+TEST(ViscousTorque, RealFacesLieBetweenTheirBoundingAnnuli) {  // the faces' J between their annuli
   for (const auto& d : testing::all_test_designs()) {
     auto design = d;
     const auto analysis = analyze_pump(design).value();

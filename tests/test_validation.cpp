@@ -129,6 +129,8 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{rule::operating_point, [](Design& d) { d.operating.viscosity_Pa_s = 1e-9; }, "viscosity"},
         RuleCase{rule::operating_point, [](Design& d) { d.operating.density_kg_m3 = 1e9; }, "density"},
         RuleCase{rule::clearance_range, [](Design& d) { d.geometry.axial_clearance_m = 0; }, "run dry"},
+        RuleCase{rule::clearance_range, [](Design& d) { d.geometry.axial_clearance_m = 1e-312; }, "run dry"},
+        RuleCase{rule::clearance_range, [](Design& d) { d.geometry.outer_diameter_clearance_m = 1e-9; }, "outer diameter clearance"},
         RuleCase{rule::leakage_settings, [](Design& d) { d.leakage.contraction_coefficient = -0.5; }, "Cc = -0.5"},
         RuleCase{rule::leakage_settings, [](Design& d) { d.leakage.contraction_coefficient = 1.5; }, "Cc = 1.5"},
         RuleCase{rule::leakage_settings, [](Design& d) { d.leakage.tip_inertial_loss = -1; }, "K = -1"},

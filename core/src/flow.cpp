@@ -219,7 +219,8 @@ VolumetricResult evaluate_volumetric(const FlowGeometry& flow, const RotorGeomet
   const double q_th = result.theoretical_flow_real_ports_m3_s;
   for (LeakageBreakdown* b : {&result.paper, &result.refined}) {
     b->real_flow_m3_s = q_th - b->inter_profile_m3_s - b->inter_face_m3_s;
-    b->volumetric_efficiency = q_th > 0 ? b->real_flow_m3_s / q_th : 0.0;
+    // Q_r itself may be negative (leakage above delivery, reported with a warning); η_vol stays in [0, 1].
+    b->volumetric_efficiency = q_th > 0 ? std::clamp(b->real_flow_m3_s / q_th, 0.0, 1.0) : 0.0;
     b->inter_profile_share = q_th > 0 ? b->inter_profile_m3_s / q_th : 0.0;
     b->inter_face_share = q_th > 0 ? b->inter_face_m3_s / q_th : 0.0;
   }

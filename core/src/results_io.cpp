@@ -305,8 +305,9 @@ std::string analysis_report_text(const Design& design, const PumpAnalysis& pump)
                  "%.4g L/min across each land, cancelling)\n",
                  to_string(design.leakage.model), v.mean_leak_paths, v.mean_equivalent_radius_m / units::mm,
                  v.refined.couette_at_smallest_m3_s / lpm);
-  if (v.headline_breakdown().real_flow_m3_s <= 0) {
-    r += "  WARNING: the leakage exceeds the theoretical flow: this pump delivers nothing at this point.\n";
+  if (v.paper.real_flow_m3_s <= 0 || v.refined.real_flow_m3_s <= 0) {
+    r += "  WARNING: the leakage exceeds the theoretical flow (negative Q_r): this pump delivers nothing at this point;\n"
+         "           its volumetric efficiency is reported as 0.\n";
   }
   const MechanicalResult& m = pump.mechanical;
   r += "\nTorques and mechanical efficiency (torques oppose the rotation; means over the revolution)\n";
@@ -318,12 +319,22 @@ std::string analysis_report_text(const Design& design, const PumpAnalysis& pump)
                  m.viscous.face_area_inner_m2 / units::mm2, m.viscous.face_area_outer_m2 / units::mm2,
                  m.viscous.gradient_length_m / units::mm);
   r += "                                     paper model    refined model\n";
-  row("viscous torque inner", m.viscous.paper_torque_inner_Nm * 1e3, m.viscous.refined_torque_inner_Nm * 1e3, "N.mm");
-  row("viscous torque outer", m.viscous.paper_torque_outer_Nm * 1e3,
-      (m.viscous.refined_torque_outer_faces_Nm + m.viscous.refined_torque_outer_diameter_Nm) * 1e3, "N.mm");
+  row("viscous torque inner (faces)", m.viscous.paper_torque_inner_Nm * 1e3, m.viscous.refined_torque_inner_Nm * 1e3, "N.mm");
+  row("viscous torque outer (faces)", m.viscous.paper_torque_outer_Nm * 1e3, m.viscous.refined_torque_outer_faces_Nm * 1e3, "N.mm");
+  row("outside-diameter film", 0.0, m.viscous.refined_torque_outer_diameter_Nm * 1e3, "N.mm");
   row("viscous power W_vt", m.viscous.paper_power_W, m.viscous.refined_power_W, "W");
   row("hydromechanical efficiency", 100 * m.hydromechanical_efficiency_paper_viscous,
       100 * m.hydromechanical_efficiency_refined_viscous, "%");
+  {
+    // Share of the paper model's face shear that comes from its pressure term ΔP·jc/(2L) (it grows
+    // with jc and does not depend on μ; the refined model leaves it out: it cancels between the lands).
+    const double couette = 2 * (m.viscous.face_area_inner_m2 * design.operating.viscosity_Pa_s * design.operating.speed_rad_s *
+                                m.viscous.ring_radius_inner_m / g.axial_clearance_m);
+    const double pressure_share = m.viscous.paper_force_inner_N > 0 ? 1 - couette / m.viscous.paper_force_inner_N : 0.0;
+    r += strprintf("  (paper model: %.0f %% of its face shear is the pressure term dP*jc/(2L); refined: exact Couette\n"
+                   "   integrals over both faces of each rotor, the ports not subtracted, plus the outside-diameter film)\n",
+                   100 * pressure_share);
+  }
   r += strprintf("  pressure power W_pt %.2f W, hydraulic power W_hyd = Q_r*dP %.2f W, shaft power %.2f W\n", m.pressure_power_W,
                  m.hydraulic_power_W, m.shaft_power_W);
   r += strprintf("  mechanical efficiency, paper definition   %7.3f %%  W_hyd/(W_hyd + W_vt + W_pt): counts the pressure\n"
@@ -332,7 +343,10 @@ std::string analysis_report_text(const Design& design, const PumpAnalysis& pump)
   r += strprintf("  hydromechanical efficiency (energy)       %7.3f %%  W_pt/(W_pt + W_vt): the pressure torque is the\n"
                  "                                                      useful load, only dissipation is lost\n",
                  100 * m.hydromechanical_efficiency_refined_viscous);
-  r += strprintf("  total efficiency eta_vol * eta_hm         %7.3f %%  = Q_r*dP / shaft power\n", 100 * m.total_efficiency);
+  r += strprintf("  total efficiency eta_vol * eta_hm         %7.3f %%  = %.3f %% (eta_vol, %s leakage) x %.3f %% (eta_hm,\n"
+                 "                                                      refined viscous) = Q_r*dP / shaft power\n",
+                 100 * m.total_efficiency, 100 * std::max(0.0, v.headline_breakdown().volumetric_efficiency),
+                 to_string(design.leakage.model), 100 * m.hydromechanical_efficiency_refined_viscous);
   return r;
 }
 
@@ -344,15 +358,21 @@ std::string torque_table_text(const TorqueTable& t) {
   std::string r = strprintf("Pressure forces and torques per chamber at shaft angle %.3f deg (torques oppose the rotation;\n"
                             "projected areas of the walls, Eqs. 16-18)\n",
                             t.shaft_angle_rad / units::degree);
-  r += "  chamber  port     p [bar]  A_yz,int   A_xz,int [mm2]  F_int x, y [N]        M_int [N.mm]  M_ext [N.mm]\n";
+  r += "  chamber  port             p [bar]  A_yz,int  A_xz,int [mm2]  F_int x, y [N]     F_ext x, y [N]     M_int [N.mm]  M_ext [N.mm]\n";
   for (const ChamberTorque& c : t.chambers) {
-    const char* port = c.port == PortSide::inlet ? "inlet" : (c.port == PortSide::outlet ? "outlet" : "sealed");
-    r += strprintf("  %5d    %-7s %8.3f  %9.3f %9.3f      %9.3f %9.3f   %11.3f  %11.3f\n", c.chamber + 1, port,
+    const char* port = c.port == PortSide::inlet    ? "inlet"
+                       : c.port == PortSide::outlet ? "outlet"
+                       : c.assumed_side == PortSide::outlet ? "sealed (outlet)*"
+                                                            : "sealed (inlet)*";
+    r += strprintf("  %5d    %-16s %8.3f  %8.3f %8.3f      %8.3f %8.3f  %8.3f %8.3f   %11.3f  %11.3f\n", c.chamber + 1, port,
                    c.pressure_Pa / units::bar, c.inner.area_yz_m2 / units::mm2, c.inner.area_xz_m2 / units::mm2,
-                   c.inner.force_N.x, c.inner.force_N.y, c.inner_torque_Nm * 1e3, c.outer_torque_Nm * 1e3);
+                   c.inner.force_N.x, c.inner.force_N.y, c.outer.force_N.x, c.outer.force_N.y, c.inner_torque_Nm * 1e3,
+                   c.outer_torque_Nm * 1e3);
   }
-  r += strprintf("  sum                                                %9.3f %9.3f   %11.3f  %11.3f\n", t.inner_force_N.x,
-                 t.inner_force_N.y, t.inner_sum_Nm * 1e3, t.outer_sum_Nm * 1e3);
+  r += strprintf("  sum                                                         %8.3f %8.3f  %8.3f %8.3f   %11.3f  %11.3f\n",
+                 t.inner_force_N.x, t.inner_force_N.y, t.outer_force_N.x, t.outer_force_N.y, t.inner_sum_Nm * 1e3,
+                 t.outer_sum_Nm * 1e3);
+  r += "  * sealed: the chamber keeps the pressure of the port it last left (a model assumption)\n";
   r += strprintf("  shaft pressure torque inner + (Z-1)/Z outer: %.3f N.mm\n", t.shaft_pressure_torque_Nm * 1e3);
   return r;
 }
@@ -367,6 +387,7 @@ std::string torque_table_json(const TorqueTable& t) {
   for (const ChamberTorque& c : t.chambers) {
     chambers.push_back({{"chamber", c.chamber + 1},
                         {"port", c.port == PortSide::inlet ? "inlet" : (c.port == PortSide::outlet ? "outlet" : "sealed")},
+                        {"pressure_from", (c.port == PortSide::none ? c.assumed_side : c.port) == PortSide::outlet ? "outlet" : "inlet"},
                         {"pressure_bar", c.pressure_Pa / units::bar},
                         {"inner_area_yz_mm2", c.inner.area_yz_m2 / units::mm2},
                         {"inner_area_xz_mm2", c.inner.area_xz_m2 / units::mm2},

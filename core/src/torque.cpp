@@ -48,20 +48,24 @@ TorqueTable torque_table(const RotorPair& rotors, const PortGeometry& ports, con
   const MeshState state = rotors.mesh_state(phi);
   const double largest = rotors.chamber_area(0, -pi / (Z - 1));
   const double threshold = 1e-5 * largest;  // as in port_table
+  auto open_to = [&](int k, double angle) {
+    const auto polygon = rotors.chamber_polygon(k, angle);
+    if (intersection_area_m2(polygon, ports.outlet) > threshold) return PortSide::outlet;
+    if (intersection_area_m2(polygon, ports.inlet) > threshold) return PortSide::inlet;
+    return PortSide::none;
+  };
   for (int k = 0; k < Z; ++k) {
     ChamberTorque c;
     c.chamber = k;
-    const auto polygon = rotors.chamber_polygon(k, phi);
-    const bool to_inlet = intersection_area_m2(polygon, ports.inlet) > threshold;
-    const bool to_outlet = intersection_area_m2(polygon, ports.outlet) > threshold;
-    c.port = to_outlet ? PortSide::outlet : (to_inlet ? PortSide::inlet : PortSide::none);
+    c.port = open_to(k, phi);
     PortSide side = c.port;
-    if (side == PortSide::none) {
-      // Sealed: on the largest-chamber side it was filling from the inlet, on the other side it was
-      // delivering to the outlet.
-      const double gap_centre = rotors.outer_angle_rad(phi) + 2 * pi * (k + 0.5) / Z;
-      side = std::cos(gap_centre) > 0 ? PortSide::inlet : PortSide::outlet;
-    }
+    // Sealed: the pressure of the port it last left, as in the port table — walk chamber k back in
+    // time (it stays chamber k) until it was open; none in a whole cycle: the inlet.
+    const double step = rotors.resolution().angular_step_rad;
+    const auto steps = static_cast<int>(std::ceil(2 * pi * Z / (Z - 1) / step));
+    for (int s = 1; side == PortSide::none && s <= steps; ++s) side = open_to(k, phi - s * step);
+    if (side == PortSide::none) side = PortSide::inlet;
+    c.assumed_side = c.port == PortSide::none ? side : PortSide::none;
     c.pressure_Pa = side == PortSide::outlet ? op.outlet_pressure_Pa : op.inlet_pressure_Pa;
     const Vec2 a = state.contact_points[static_cast<std::size_t>(k)];
     const Vec2 b = state.contact_points[static_cast<std::size_t>((k + 1) % Z)];
@@ -173,12 +177,15 @@ MechanicalResult evaluate_mechanical(const FaceGeometry& faces, const RotorGeome
                       (v.refined_torque_outer_faces_Nm + v.refined_torque_outer_diameter_Nm) * omega_ext;
 
   // Efficiencies.
-  const double q_r = volumetric.headline_breakdown().real_flow_m3_s;
+  // A pump whose leakage exceeds its delivery delivers nothing: no hydraulic power, efficiencies 0
+  // (the negative Q_r itself is reported, with a warning, by the volumetric result).
+  const double q_r = std::max(0.0, volumetric.headline_breakdown().real_flow_m3_s);
   m.hydraulic_power_W = q_r * dp;  // Eq. 8
   m.paper_mechanical_efficiency = safe_ratio(m.hydraulic_power_W, m.hydraulic_power_W + v.paper_power_W + m.pressure_power_W);
   m.hydromechanical_efficiency_paper_viscous = safe_ratio(m.pressure_power_W, m.pressure_power_W + v.paper_power_W);
   m.hydromechanical_efficiency_refined_viscous = safe_ratio(m.pressure_power_W, m.pressure_power_W + v.refined_power_W);
-  m.total_efficiency = volumetric.headline_breakdown().volumetric_efficiency * m.hydromechanical_efficiency_refined_viscous;
+  m.total_efficiency = std::max(0.0, volumetric.headline_breakdown().volumetric_efficiency) *
+                       m.hydromechanical_efficiency_refined_viscous;
   m.shaft_power_W = m.pressure_power_W + v.refined_power_W;
   return m;
 }

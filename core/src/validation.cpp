@@ -168,9 +168,15 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
                       100 * max_clearance_fraction_of_R2));
     }
   }
-  if (g.axial_clearance_m == 0) {
-    add(out, rule::clearance_range, "axial clearance jc = 0 um: the rotor faces would run dry (infinite film shear); "
-                                    "it must be positive");
+  if (g.axial_clearance_m >= 0 && g.axial_clearance_m < min_film_clearance_m) {
+    add(out, rule::clearance_range,
+        strprintf("axial clearance jc = %g um: below %g um the rotor faces would run dry (no film, unbounded shear)",
+                  g.axial_clearance_m / units::um, min_film_clearance_m / units::um));
+  }
+  if (g.outer_diameter_clearance_m > 0 && g.outer_diameter_clearance_m < min_film_clearance_m) {
+    add(out, rule::clearance_range,
+        strprintf("outer diameter clearance %g um must be 0 (not modelled) or at least %g um",
+                  g.outer_diameter_clearance_m / units::um, min_film_clearance_m / units::um));
   }
   return out;
 }

@@ -68,7 +68,7 @@ struct LeakageBreakdown {
   double inter_profile_m3_s = 0;   ///< mean over the revolution
   double inter_face_m3_s = 0;
   double real_flow_m3_s = 0;       ///< Q_r = Q_th − Q_ip − Q_if
-  double volumetric_efficiency = 0;  ///< Q_r/Q_th (negative when the leakage exceeds the delivery)
+  double volumetric_efficiency = 0;  ///< Q_r/Q_th, clamped to [0, 1] (0: the leakage exceeds the delivery)
   double inter_profile_share = 0;  ///< Q_ip/Q_th
   double inter_face_share = 0;     ///< Q_if/Q_th
   /// Couette flux carried by the rotor faces across the land at the largest chamber (into the outlet,

@@ -28,8 +28,8 @@
 namespace gerotor {
 
 /// Torque about `centre` of pressure p on a wall of width H from A to B, by the projected-area method
-/// (Eqs. 16–18), counterclockwise positive, with the wall's wetted side on its left going from A to B
-/// (sign = +1) or on its right (sign = −1).
+/// (Eqs. 16–18), counterclockwise positive, with the fluid on the right of A→B (side = +1: the inner
+/// rotor's profile) or on its left (side = −1: the outer rotor's).
 struct ProjectedForce {
   double area_yz_m2 = 0, area_xz_m2 = 0;  ///< signed projections H·Δy, H·Δx
   Vec2 force_N;                           ///< on the rotor
@@ -41,6 +41,7 @@ ProjectedForce projected_pressure_force(Vec2 a, Vec2 b, Vec2 centre, double pres
 struct ChamberTorque {
   int chamber = 0;
   PortSide port = PortSide::none;          ///< what the chamber is open to (none: sealed)
+  PortSide assumed_side = PortSide::none;  ///< for a sealed chamber: the port it last left, whose pressure it keeps
   double pressure_Pa = 0;
   ProjectedForce inner;                    ///< on the inner rotor, about its centre
   ProjectedForce outer;                    ///< on the outer rotor, about its centre

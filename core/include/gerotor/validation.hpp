@@ -28,6 +28,9 @@ inline constexpr const char* leakage_settings = "leakage_settings";
 /// Largest allowed clearance (jp and jc) as a fraction of R2: "far below the rotor size".
 inline constexpr double max_clearance_fraction_of_R2 = 0.02;
 inline constexpr int max_tooth_count = 40;
+/// Least film clearance (jc, and the outside-diameter clearance when given): below surface roughness
+/// no film exists and the film models diverge.
+inline constexpr double min_film_clearance_m = 0.5e-6;
 /// Physical ranges that keep every result finite and meaningful (a gerotor between a watch and a ship).
 inline constexpr double min_lobe_centre_radius_m = 0.1e-3;
 inline constexpr double max_lobe_centre_radius_m = 10.0;
