@@ -12,6 +12,7 @@ option(GEROTOR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GEROTOR_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(GEROTOR_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GEROTOR_BUILD_FUZZ "Build the libFuzzer target (clang only)" OFF)
+option(GEROTOR_BUILD_CAD "Build the OpenCASCADE library and the export command" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -34,6 +35,9 @@ endif()
 enable_testing()
 
 add_subdirectory(core)
+if(GEROTOR_BUILD_CAD)
+  add_subdirectory(cad)
+endif()
 add_subdirectory(cli)
 
 if(GEROTOR_BUILD_TESTS)

@@ -12,6 +12,10 @@ add_library(gerotor_cli_lib STATIC
 target_include_directories(gerotor_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gerotor_cli_lib PUBLIC gerotor_core PRIVATE CLI11::CLI11)
 target_compile_options(gerotor_cli_lib PRIVATE ${GEROTOR_WARNINGS})
+if(TARGET gerotor_cad)
+  target_link_libraries(gerotor_cli_lib PRIVATE gerotor_cad)
+  target_compile_definitions(gerotor_cli_lib PRIVATE GEROTOR_HAVE_CAD=1)
+endif()
 
 add_executable(gerotor main.cpp)
 target_link_libraries(gerotor PRIVATE gerotor_cli_lib)

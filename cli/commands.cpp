@@ -21,6 +21,10 @@
 #include "gerotor/sweep.hpp"
 #include "gerotor/text.hpp"
 
+#ifdef GEROTOR_HAVE_CAD
+#include "gerotor_cad/rotor_solids.hpp"
+#endif
+
 namespace gerotor::cli {
 namespace {
 
@@ -139,11 +143,22 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   // A first word that is neither an option nor a command gets its own message (CLI11 would only say
   // that a subcommand is required).
   if (arguments.size() > 1 && !arguments[1].empty() && arguments[1][0] != '-' &&
-      arguments[1] != "analyze" && arguments[1] != "check" && arguments[1] != "profile" && arguments[1] != "sweep") {
-    err << "error: unknown command '" << arguments[1] << "' (commands: analyze, check, profile, sweep)\n"
+      arguments[1] != "analyze" && arguments[1] != "check" && arguments[1] != "profile" && arguments[1] != "sweep" &&
+      arguments[1] != "export") {
+    err << "error: unknown command '" << arguments[1] << "' (commands: analyze, check, profile, sweep, export)\n"
         << "Run 'gerotor --help' for usage.\n";
     return exit_invalid;
   }
+  std::string export_path, export_step, export_stl;
+  double export_angle_deg = 0, export_chordal_mm = 0.01;
+  auto* export_command = app.add_subcommand("export", "Export both rotors at a shaft angle as solids: STEP (exact arcs and "
+                                                      "B-splines) and STL (meshed to a chordal deviation).");
+  auto* export_design = export_command->add_option("design", export_path, "design file (JSON); default: the embedded example");
+  export_command->add_option("--step", export_step, "write the rotors to this STEP file (millimetres)");
+  export_command->add_option("--stl", export_stl, "write the rotors to this binary STL file (millimetres)");
+  export_command->add_option("--chordal", export_chordal_mm, "STL chordal deviation in mm (default 0.01)");
+  export_command->add_option("--angle", export_angle_deg, "shaft angle in degrees (default 0)");
+
   std::string sweep_path;
   std::vector<std::string> sweep_axes;
   std::string sweep_metric = "eta_vol";
@@ -193,7 +208,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
     return exit_invalid;
   }
 
-  for (const auto* option : {analyze_design, check_design, profile_design, sweep_design}) {
+  for (const auto* option : {analyze_design, check_design, profile_design, sweep_design, export_design}) {
     if (option->count() > 0 && option->as<std::string>().empty()) {
       err << "error: the design file name is empty\n";
       return exit_invalid;
@@ -261,6 +276,45 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       options.outlet_port = pump->flow.ports.outlet;
       write_text_file(svg_path, render_profile_svg(loaded->design, *rotors, options));
       return emit(out, err, "Wrote " + svg_path + " (shaft angle " + strprintf("%g", angle_deg) + " deg)\n");
+    }
+    if (export_command->parsed()) {
+      if (export_step.empty() && export_stl.empty()) {
+        err << "error: export needs --step FILE and/or --stl FILE\n";
+        return exit_invalid;
+      }
+      if (!std::isfinite(export_angle_deg) || !(export_chordal_mm > 0 && export_chordal_mm < 10)) {
+        err << "error: --angle must be finite and --chordal between 0 and 10 mm\n";
+        return exit_invalid;
+      }
+      auto loaded = load(export_path, err, exit_code);
+      if (!loaded) return exit_code;
+      auto rotors = build(*loaded, err, exit_code);
+      if (!rotors) return exit_code;
+#ifdef GEROTOR_HAVE_CAD
+      const double angle = std::fmod(std::fmod(export_angle_deg, 360.0) + 360.0, 360.0);
+      auto solids = cad::build_rotor_solids(*rotors, angle * units::degree);
+      if (!solids) {
+        for (const Diagnostic& d : solids.diagnostics()) err << "error: " << d.rule << ": " << d.message << '\n';
+        return exit_io_error;
+      }
+      std::string text;
+      if (!export_step.empty()) {
+        cad::write_step(export_step, {solids->inner, solids->outer});
+        text += "Wrote " + export_step + " (STEP, mm)\n";
+      }
+      if (!export_stl.empty()) {
+        cad::write_stl(export_stl, {solids->inner, solids->outer}, export_chordal_mm);
+        text += "Wrote " + export_stl + strprintf(" (binary STL, mm, chordal deviation %g mm)\n", export_chordal_mm);
+      }
+      text += strprintf("Shaft angle %g deg; inner profile: periodic B-spline, %d poles, largest deviation from the analytic "
+                        "curve %.3g um; outer rotor: true circular arcs%s\n",
+                        angle, solids->inner_spline_poles, solids->inner_spline_deviation_mm * 1e3,
+                        loaded->design.geometry.outer_kind == OuterRotorKind::conjugate ? " and B-spline roots" : "");
+      return emit(out, err, text);
+#else
+      err << "error: this gerotor was built without OpenCASCADE (GEROTOR_BUILD_CAD=OFF)\n";
+      return exit_io_error;
+#endif
     }
     if (sweep->parsed()) {
       std::vector<SweepAxis> axes;

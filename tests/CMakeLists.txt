@@ -20,6 +20,15 @@ target_compile_definitions(gerotor_tests PRIVATE
   GEROTOR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(gerotor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+if(TARGET gerotor_cad)
+  add_executable(gerotor_cad_tests test_cad.cpp)
+  target_link_libraries(gerotor_cad_tests PRIVATE gerotor_cad GTest::gtest_main)
+  target_compile_definitions(gerotor_cad_tests PRIVATE GEROTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  gtest_discover_tests(gerotor_cad_tests PROPERTIES LABELS cad DISCOVERY_TIMEOUT 60)
+  add_test(NAME cli_export_step COMMAND gerotor export --step ${CMAKE_CURRENT_BINARY_DIR}/export-test.step --angle 10)
+  set_tests_properties(cli_export_step PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "Wrote .*export-test.step")
+endif()
+
 # The CLI binary itself, as a user runs it: the exact exit code and what it prints.
 add_test(NAME cli_analyze_default COMMAND gerotor analyze)
 set_tests_properties(cli_analyze_default PROPERTIES PASS_REGULAR_EXPRESSION "displacement +[0-9.]+ cm3/rev")
