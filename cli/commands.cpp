@@ -149,7 +149,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         << "Run 'gerotor --help' for usage.\n";
     return exit_invalid;
   }
-  std::string export_path, export_step, export_stl;
+  std::string export_path, export_step, export_stl, export_iges, export_dxf, export_parts = "inner,outer";
   double export_angle_deg = 0, export_chordal_mm = 0.01;
   auto* export_command = app.add_subcommand("export", "Export both rotors at a shaft angle as solids: STEP (exact arcs and "
                                                       "B-splines) and STL (meshed to a chordal deviation).");
@@ -157,6 +157,10 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   export_command->add_option("--step", export_step, "write the rotors to this STEP file (millimetres)");
   export_command->add_option("--stl", export_stl, "write the rotors to this binary STL file (millimetres)");
   export_command->add_option("--chordal", export_chordal_mm, "STL chordal deviation in mm (default 0.01)");
+  export_command->add_option("--iges", export_iges, "write the parts to this IGES file (millimetres)");
+  export_command->add_option("--dxf", export_dxf, "write the rotors' 2-D profiles to this DXF file (true arcs and splines)");
+  export_command->add_option("--parts", export_parts, "comma-separated parts for STEP/IGES/STL: inner, outer, ports, housing "
+                                                      "(default inner,outer)");
   export_command->add_option("--angle", export_angle_deg, "shaft angle in degrees (default 0)");
 
   std::string sweep_path;
@@ -278,9 +282,23 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       return emit(out, err, "Wrote " + svg_path + " (shaft angle " + strprintf("%g", angle_deg) + " deg)\n");
     }
     if (export_command->parsed()) {
-      if (export_step.empty() && export_stl.empty()) {
-        err << "error: export needs --step FILE and/or --stl FILE\n";
+      if (export_step.empty() && export_stl.empty() && export_iges.empty() && export_dxf.empty()) {
+        err << "error: export needs at least one of --step, --iges, --stl, --dxf FILE\n";
         return exit_invalid;
+      }
+      bool want_inner = false, want_outer = false, want_ports = false, want_housing = false;
+      for (std::size_t from = 0; from <= export_parts.size();) {
+        const auto comma = std::min(export_parts.find(',', from), export_parts.size());
+        const std::string part = export_parts.substr(from, comma - from);
+        if (part == "inner") want_inner = true;
+        else if (part == "outer") want_outer = true;
+        else if (part == "ports") want_ports = true;
+        else if (part == "housing") want_housing = true;
+        else {
+          err << "error: unknown part '" << part << "' (parts: inner, outer, ports, housing)\n";
+          return exit_invalid;
+        }
+        from = comma + 1;
       }
       if (!std::isfinite(export_angle_deg) || !(export_chordal_mm > 0 && export_chordal_mm < 10)) {
         err << "error: --angle must be finite and --chordal between 0 and 10 mm\n";
@@ -297,14 +315,36 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         for (const Diagnostic& d : solids.diagnostics()) err << "error: " << d.rule << ": " << d.message << '\n';
         return exit_io_error;
       }
+      std::vector<TopoDS_Shape> shapes;
+      if (want_inner) shapes.push_back(solids->inner);
+      if (want_outer) shapes.push_back(solids->outer);
+      if (want_ports || want_housing) {
+        auto pump = analyze_loaded(*loaded, *rotors, err, exit_code);
+        if (!pump) return exit_code;
+        auto housing = cad::build_housing_parts(*rotors, pump->flow.ports);
+        if (!housing) {
+          for (const Diagnostic& d : housing.diagnostics()) err << "error: " << d.rule << ": " << d.message << '\n';
+          return exit_io_error;
+        }
+        if (want_ports) shapes.push_back(housing->port_plate);
+        if (want_housing) shapes.push_back(housing->housing);
+      }
       std::string text;
       if (!export_step.empty()) {
-        cad::write_step(export_step, {solids->inner, solids->outer});
-        text += "Wrote " + export_step + " (STEP, mm)\n";
+        cad::write_step(export_step, shapes);
+        text += "Wrote " + export_step + " (STEP, mm: " + export_parts + ")\n";
+      }
+      if (!export_iges.empty()) {
+        cad::write_iges(export_iges, shapes);
+        text += "Wrote " + export_iges + " (IGES, mm: " + export_parts + ")\n";
       }
       if (!export_stl.empty()) {
-        cad::write_stl(export_stl, {solids->inner, solids->outer}, export_chordal_mm);
-        text += "Wrote " + export_stl + strprintf(" (binary STL, mm, chordal deviation %g mm)\n", export_chordal_mm);
+        cad::write_stl(export_stl, shapes, export_chordal_mm);
+        text += "Wrote " + export_stl + strprintf(" (binary STL, mm, chordal deviation %g mm: %s)\n", export_chordal_mm, export_parts.c_str());
+      }
+      if (!export_dxf.empty()) {
+        write_text_file(export_dxf, cad::profiles_dxf(*rotors, angle * units::degree));
+        text += "Wrote " + export_dxf + " (DXF AC1015, mm: the rotors' profiles with true arcs and B-splines)\n";
       }
       text += strprintf("Shaft angle %g deg; inner profile: periodic B-spline, %d poles, largest deviation from the analytic "
                         "curve %.3g um; outer rotor: true circular arcs%s\n",

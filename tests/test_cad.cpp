@@ -5,7 +5,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
+#include <sstream>
 
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepBndLib.hxx>
@@ -93,6 +95,79 @@ TEST(Cad, StepAndStlReadBackWithTheSameGeometry) {
   }
   EXPECT_NEAR(volume / (inner + outer), 1.0, 2e-3);
   std::filesystem::remove_all(step.parent_path());
+}
+
+TEST(Cad, DxfHasTrueArcsSplinesAndClosedContours) {
+  for (const auto& name : testing::example_file_names()) {
+    const Design d = testing::example_design(name);
+    const auto rotors = RotorPair::build(d).value();
+    const std::string dxf = cad::profiles_dxf(rotors, 0.25);
+    // Re-read: group code / value pairs; collect entities.
+    std::istringstream in(dxf);
+    std::vector<std::pair<int, std::string>> pairs;
+    for (std::string code, value; std::getline(in, code) && std::getline(in, value);) pairs.emplace_back(std::stoi(code), value);
+    ASSERT_EQ(pairs.back().second, "EOF");
+    struct Arc { double cx, cy, r, a0, a1; };
+    std::vector<Arc> arcs;
+    int circles = 0, splines = 0, closed_splines = 0;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      if (pairs[i].first != 0) continue;
+      std::map<int, double> f;
+      std::vector<std::pair<double, double>> poles;
+      for (std::size_t j = i + 1; j < pairs.size() && pairs[j].first != 0; ++j) {
+        const int code = pairs[j].first;
+        if (code == 1 || code == 2 || code == 8 || code == 9) continue;  // text: version, section, layer, variable
+        const double v = std::stod(pairs[j].second);
+        if (pairs[j].first == 10) poles.emplace_back(v, 0.0);
+        if (pairs[j].first == 20 && !poles.empty()) poles.back().second = v;
+        f[pairs[j].first] = v;
+      }
+      if (pairs[i].second == "ARC") arcs.push_back({f[10], f[20], f[40], f[50] * pi / 180, f[51] * pi / 180});
+      if (pairs[i].second == "CIRCLE") ++circles;
+      if (pairs[i].second == "SPLINE") {
+        ++splines;
+        if ((static_cast<int>(f[70]) & 1) != 0) {
+          ++closed_splines;
+          EXPECT_NEAR(poles.front().first, poles.back().first, 1e-9);  // closed: first pole = last
+          EXPECT_NEAR(poles.front().second, poles.back().second, 1e-9);
+        }
+      }
+    }
+    const int Z = d.geometry.tooth_count;
+    const bool arcs_kind = d.geometry.outer_kind == OuterRotorKind::circular_arc;
+    EXPECT_EQ(circles, 2) << name;                                     // bore, outside diameter
+    EXPECT_EQ(closed_splines, 1) << name;                              // the inner profile
+    EXPECT_EQ(static_cast<int>(arcs.size()), arcs_kind ? 2 * Z : Z) << name;  // lobes (+ root circles)
+    EXPECT_EQ(splines, arcs_kind ? 1 : 1 + Z) << name;                 // + conjugate roots
+    if (arcs_kind) {
+      // Closed outer contour: every arc end point is another arc's end point.
+      std::vector<std::pair<double, double>> ends;
+      for (const auto& a : arcs) {
+        ends.emplace_back(a.cx + a.r * std::cos(a.a0), a.cy + a.r * std::sin(a.a0));
+        ends.emplace_back(a.cx + a.r * std::cos(a.a1), a.cy + a.r * std::sin(a.a1));
+      }
+      for (std::size_t i = 0; i < ends.size(); ++i) {
+        int matches = 0;
+        for (std::size_t j = 0; j < ends.size(); ++j) {
+          if (i != j && std::hypot(ends[i].first - ends[j].first, ends[i].second - ends[j].second) < 1e-6) ++matches;
+        }
+        EXPECT_EQ(matches, 1) << name << " end " << i;
+      }
+    }
+  }
+}
+
+TEST(Cad, PortPlateAndHousingHaveTheirVolumes) {
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto ports = build_ports(rotors, d.ports).value();
+  const auto parts = cad::build_housing_parts(rotors, ports).value();
+  const double R = parts.housing_outside_radius_mm, t = parts.plate_thickness_mm;
+  const double plate = t * (pi * R * R - (ports.inlet_area_m2 + ports.outlet_area_m2) * 1e6);
+  EXPECT_NEAR(cad::volume_of(parts.port_plate, 0.002).triangulation_mm3 / plate, 1.0, 2e-3);
+  const double r_in = (0.5 * d.geometry.outer_diameter_m + d.geometry.outer_diameter_clearance_m) * 1e3;
+  const double housing = d.geometry.width_m * 1e3 * pi * (R * R - r_in * r_in);
+  EXPECT_NEAR(cad::volume_of(parts.housing, 0.002).exact_integration_mm3 / housing, 1.0, 1e-9);
 }
 
 TEST(Cad, PlacedRotorsDoNotInterpenetrate) {

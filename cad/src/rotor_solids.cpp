@@ -5,6 +5,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "gerotor/text.hpp"
+
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
@@ -14,7 +16,12 @@
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
 #include <GC_MakeArcOfCircle.hxx>
+#include <GC_MakeSegment.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Writer.hxx>
 #include <GCE2d_MakeSegment.hxx>
 #include <GProp_GProps.hxx>
 #include <GeomAPI_Interpolate.hxx>
@@ -138,6 +145,145 @@ Result<RotorSolids> build_rotor_solids(const RotorPair& rotors, double shaft_ang
   } catch (const std::exception& error) {
     return Result<RotorSolids>::failure("cad", error.what());
   }
+}
+
+Result<HousingParts> build_housing_parts(const RotorPair& rotors, const PortGeometry& ports) {
+  silence_occt();
+  try {
+    const RotorGeometry& g = rotors.geometry();
+    HousingParts parts;
+    const double R_o = 0.5 * g.outer_diameter_m;
+    const double wall = 0.15 * R_o;  // housing wall: 15 % of the outer rotor's radius
+    parts.plate_thickness_mm = 0.5 * g.width_m * mm;
+    parts.housing_outside_radius_mm = (R_o + g.outer_diameter_clearance_m + wall) * mm;
+    const Vec2 c = rotors.outer_centre();
+    // Plate: a cylinder about the outer centre, then each kidney cut through it.
+    const gp_Ax2 plate_axis(gp_Pnt(c.x * mm, c.y * mm, -parts.plate_thickness_mm), gp::DZ());
+    TopoDS_Shape plate = BRepPrimAPI_MakeCylinder(plate_axis, parts.housing_outside_radius_mm, parts.plate_thickness_mm).Shape();
+    auto kidney = [&](double open, double close) {
+      // Outer arc about the outer centre, edge rays, inner arc about the inner centre: true curves.
+      auto on_inner = [&](double angle) {
+        const Vec2 u = polar(1, angle);
+        const double cu = dot(c, u);
+        return c + (-cu + std::sqrt(cu * cu - norm_squared(c) + ports.inner_radius_m * ports.inner_radius_m)) * u;
+      };
+      const Vec2 outer_open = c + polar(ports.outer_radius_m, open), outer_close = c + polar(ports.outer_radius_m, close);
+      const Vec2 outer_mid = c + polar(ports.outer_radius_m, 0.5 * (open + close));
+      const Vec2 inner_open = on_inner(open), inner_close = on_inner(close);
+      double a = std::atan2(inner_close.y, inner_close.x), b = std::atan2(inner_open.y, inner_open.x);
+      while (b > a) b -= 2 * pi;
+      const Vec2 inner_mid = polar(ports.inner_radius_m, 0.5 * (a + b));
+      BRepBuilderAPI_MakeWire wire;
+      wire.Add(BRepBuilderAPI_MakeEdge(GC_MakeArcOfCircle(to_point(outer_open), to_point(outer_mid), to_point(outer_close)).Value()).Edge());
+      wire.Add(BRepBuilderAPI_MakeEdge(GC_MakeSegment(to_point(outer_close), to_point(inner_close)).Value()).Edge());
+      wire.Add(BRepBuilderAPI_MakeEdge(GC_MakeArcOfCircle(to_point(inner_close), to_point(inner_mid), to_point(inner_open)).Value()).Edge());
+      wire.Add(BRepBuilderAPI_MakeEdge(GC_MakeSegment(to_point(inner_open), to_point(outer_open)).Value()).Edge());
+      BRepBuilderAPI_MakeFace face(wire.Wire(), Standard_True);
+      gp_Trsf down;
+      down.SetTranslation(gp_Vec(0, 0, -parts.plate_thickness_mm - 1.0));
+      const TopoDS_Shape cutter = BRepBuilderAPI_Transform(prism(face.Face(), (parts.plate_thickness_mm + 2.0) / mm), down, Standard_True).Shape();
+      return cutter;
+    };
+    plate = BRepAlgoAPI_Cut(plate, kidney(ports.outlet_open_rad, ports.outlet_close_rad)).Shape();
+    plate = BRepAlgoAPI_Cut(plate, kidney(ports.inlet_open_rad, ports.inlet_close_rad)).Shape();
+    parts.port_plate = plate;
+    // Housing ring.
+    BRepBuilderAPI_MakeFace ring(circle_wire(c, parts.housing_outside_radius_mm / mm), Standard_True);
+    ring.Add(TopoDS::Wire(circle_wire(c, R_o + g.outer_diameter_clearance_m).Reversed()));
+    parts.housing = prism(ring.Face(), g.width_m);
+    return parts;
+  } catch (const Standard_Failure& failure) {
+    return Result<HousingParts>::failure("cad", std::string("OpenCASCADE: ") + failure.GetMessageString());
+  } catch (const std::exception& error) {
+    return Result<HousingParts>::failure("cad", error.what());
+  }
+}
+
+void write_iges(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes) {
+  silence_occt();
+  IGESControl_Controller::Init();
+  IGESControl_Writer writer("MM", 1);  // BRep mode
+  for (const auto& shape : shapes) writer.AddShape(shape);
+  writer.ComputeModel();
+  if (!writer.Write(path.string().c_str())) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+namespace {
+
+std::string dxf_arc(const char* layer, Vec2 centre, double radius, double from_rad, double to_rad) {
+  // DXF arcs run counterclockwise from the start to the end angle (degrees).
+  return strprintf("0\nARC\n8\n%s\n10\n%.9f\n20\n%.9f\n30\n0.0\n40\n%.9f\n50\n%.9f\n51\n%.9f\n", layer, centre.x * mm,
+                   centre.y * mm, radius * mm, from_rad * 180 / pi, to_rad * 180 / pi);
+}
+
+std::string dxf_circle(const char* layer, Vec2 centre, double radius) {
+  return strprintf("0\nCIRCLE\n8\n%s\n10\n%.9f\n20\n%.9f\n30\n0.0\n40\n%.9f\n", layer, centre.x * mm, centre.y * mm,
+                   radius * mm);
+}
+
+std::string dxf_spline(const char* layer, const Handle(Geom_BSplineCurve) & curve) {
+  Handle(Geom_BSplineCurve) spline = Handle(Geom_BSplineCurve)::DownCast(curve->Copy());
+  const bool periodic = spline->IsPeriodic();
+  if (periodic) {
+    // DXF wants a clamped knot vector: SetNotPeriodic leaves the ends unclamped, Segment clamps them.
+    spline->SetNotPeriodic();
+    spline->Segment(spline->FirstParameter(), spline->LastParameter());
+  }
+  const int degree = spline->Degree();
+  std::vector<double> flat;
+  for (int i = 1; i <= spline->NbKnots(); ++i) {
+    for (int m = 0; m < spline->Multiplicity(i); ++m) flat.push_back(spline->Knot(i));
+  }
+  std::string text = strprintf("0\nSPLINE\n8\n%s\n70\n%d\n71\n%d\n72\n%zu\n73\n%d\n", layer, 8 | (periodic ? 1 : 0), degree,
+                               flat.size(), spline->NbPoles());
+  for (double k : flat) text += strprintf("40\n%.12g\n", k);
+  for (int i = 1; i <= spline->NbPoles(); ++i) {
+    const gp_Pnt p = spline->Pole(i);
+    text += strprintf("10\n%.9f\n20\n%.9f\n30\n0.0\n", p.X(), p.Y());
+  }
+  return text;
+}
+
+}  // namespace
+
+std::string profiles_dxf(const RotorPair& rotors, double phi, int points_per_tooth) {
+  const RotorGeometry& g = rotors.geometry();
+  const int Z = g.tooth_count;
+  std::string body;
+  // Inner rotor: the fitted periodic B-spline, placed at φ; its bore.
+  const InnerProfile& inner = rotors.inner();
+  const int count = points_per_tooth * (Z - 1);
+  const std::vector<double> theta = inner.sampling_parameters(0, 2 * pi, count);
+  std::vector<Vec2> points;
+  for (int i = 0; i < count; ++i) points.push_back(rotors.inner_to_fixed(inner.point(theta[static_cast<std::size_t>(i)]), phi));
+  body += dxf_spline("INNER_ROTOR", interpolate(points, true));
+  body += dxf_circle("INNER_ROTOR", {0, 0}, 0.5 * g.bore_diameter_m);
+  // Outer rotor: lobe arcs, root arcs or splines, outside circle.
+  const OuterProfile& outer = rotors.outer();
+  const double t_j = outer.junction_angle_rad();
+  const double phi_ext = rotors.outer_angle_rad(phi);
+  const Vec2 c = rotors.outer_centre();
+  for (int k = 0; k < Z; ++k) {
+    const double gamma = 2 * pi * k / Z + phi_ext;
+    const Vec2 lobe_centre = c + polar(g.lobe_centre_radius_m, gamma);
+    // The retained lobe arc is t ∈ [t_J, 2π − t_J] around the tip (t = π); counterclockwise about the
+    // lobe centre it runs from t_J to 2π − t_J.
+    body += dxf_arc("OUTER_ROTOR", lobe_centre, g.lobe_radius_m, gamma + t_j, gamma + 2 * pi - t_j);
+    if (g.outer_kind == OuterRotorKind::circular_arc) {
+      const Vec2 junction = rotors.outer().lobe_point(0, t_j);
+      const double beta = std::atan2(junction.y, junction.x);
+      body += dxf_arc("OUTER_ROTOR", c, g.root_radius_m, gamma + beta, gamma + 2 * pi / Z - beta);
+    } else {
+      std::vector<Vec2> root;
+      for (const Vec2 q : outer.root_piece()) root.push_back(rotors.outer_to_fixed(rotate(q, 2 * pi * k / Z), phi));
+      root.front() = rotors.outer_to_fixed(outer.lobe_point(k, t_j), phi);
+      root.back() = rotors.outer_to_fixed(outer.lobe_point(k + 1, 2 * pi - t_j), phi);
+      body += dxf_spline("OUTER_ROTOR", interpolate(root, false));
+    }
+  }
+  body += dxf_circle("OUTER_ROTOR", c, 0.5 * g.outer_diameter_m);
+  return "0\nSECTION\n2\nHEADER\n9\n$ACADVER\n1\nAC1015\n9\n$INSUNITS\n70\n4\n0\nENDSEC\n0\nSECTION\n2\nENTITIES\n" + body +
+         "0\nENDSEC\n0\nEOF\n";
 }
 
 void write_step(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes) {

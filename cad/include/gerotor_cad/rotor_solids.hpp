@@ -9,6 +9,7 @@
 
 #include <TopoDS_Shape.hxx>
 
+#include "gerotor/ports.hpp"
 #include "gerotor/result.hpp"
 #include "gerotor/rotor_pair.hpp"
 
@@ -24,6 +25,27 @@ struct RotorSolids {
 /// Builds both rotor solids at a shaft angle. `points_per_tooth` interpolation points of the inner
 /// profile (adaptive spacing); fails with rule "cad" if OpenCASCADE cannot make a face or solid.
 Result<RotorSolids> build_rotor_solids(const RotorPair& rotors, double shaft_angle_rad, int points_per_tooth = 64);
+
+/// The port plate under the rotors (z from −thickness to 0): a disc of the housing's outside radius,
+/// about the outer centre, with both kidney ports cut through — true arcs and straight edges.
+/// The housing: a ring around the outer rotor (its bore = outside diameter + radial clearance), as
+/// tall as the rotors. Wall and plate thickness are taken from the rotor size (documented choices).
+struct HousingParts {
+  TopoDS_Shape port_plate;
+  TopoDS_Shape housing;
+  double plate_thickness_mm = 0;
+  double housing_outside_radius_mm = 0;
+};
+Result<HousingParts> build_housing_parts(const RotorPair& rotors, const PortGeometry& ports);
+
+/// Writes the shapes to one IGES file (millimetres). Throws std::runtime_error on failure.
+void write_iges(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes);
+
+/// 2-D DXF (AC1015) of the rotors' profiles at the shaft angle, z = 0, millimetres: the lobe arcs and
+/// the root circle as ARC entities, the inner profile and conjugate roots as closed/open SPLINE
+/// entities (the fitted B-splines), the bore and the outside circle as CIRCLEs; one layer per part.
+/// Every contour is closed (consecutive entities share their end points exactly).
+std::string profiles_dxf(const RotorPair& rotors, double shaft_angle_rad, int points_per_tooth = 64);
 
 /// Writes the shapes to one STEP file (AP214, millimetres); OCCT's messages are kept off stdout.
 /// Throws std::runtime_error on a write failure.
