@@ -159,6 +159,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   export_command->add_option("--chordal", export_chordal_mm, "STL chordal deviation in mm (default 0.01)");
   export_command->add_option("--iges", export_iges, "write the parts to this IGES file (millimetres)");
   export_command->add_option("--dxf", export_dxf, "write the rotors' 2-D profiles to this DXF file (true arcs and splines)");
+  std::string export_svg;
+  export_command->add_option("--svg", export_svg, "write the rotors' 2-D profiles to this SVG file (true arcs, exact Béziers)");
   export_command->add_option("--parts", export_parts, "comma-separated parts for STEP/IGES/STL: inner, outer, ports, housing "
                                                       "(default inner,outer)");
   export_command->add_option("--angle", export_angle_deg, "shaft angle in degrees (default 0)");
@@ -282,8 +284,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       return emit(out, err, "Wrote " + svg_path + " (shaft angle " + strprintf("%g", angle_deg) + " deg)\n");
     }
     if (export_command->parsed()) {
-      if (export_step.empty() && export_stl.empty() && export_iges.empty() && export_dxf.empty()) {
-        err << "error: export needs at least one of --step, --iges, --stl, --dxf FILE\n";
+      if (export_step.empty() && export_stl.empty() && export_iges.empty() && export_dxf.empty() && export_svg.empty()) {
+        err << "error: export needs at least one of --step, --iges, --stl, --dxf, --svg FILE\n";
         return exit_invalid;
       }
       bool want_inner = false, want_outer = false, want_ports = false, want_housing = false;
@@ -345,6 +347,10 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       if (!export_dxf.empty()) {
         write_text_file(export_dxf, cad::profiles_dxf(*rotors, angle * units::degree));
         text += "Wrote " + export_dxf + " (DXF AC1015, mm: the rotors' profiles with true arcs and B-splines)\n";
+      }
+      if (!export_svg.empty()) {
+        write_text_file(export_svg, cad::profiles_svg(*rotors, angle * units::degree));
+        text += "Wrote " + export_svg + " (SVG, mm: the rotors' profiles with true arcs and Bezier pieces)\n";
       }
       text += strprintf("Shaft angle %g deg; inner profile: periodic B-spline, %d poles, largest deviation from the analytic "
                         "curve %.3g um; outer rotor: true circular arcs%s\n",

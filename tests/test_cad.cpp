@@ -12,12 +12,14 @@
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepBndLib.hxx>
 #include <Bnd_Box.hxx>
+#include <IGESControl_Reader.hxx>
 #include <STEPControl_Reader.hxx>
 #include <TopoDS_Iterator.hxx>
 
 #include <unistd.h>
 
 #include "gerotor_cad/rotor_solids.hpp"
+#include "gerotor/validation.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
@@ -168,6 +170,49 @@ TEST(Cad, PortPlateAndHousingHaveTheirVolumes) {
   const double r_in = (0.5 * d.geometry.outer_diameter_m + d.geometry.outer_diameter_clearance_m) * 1e3;
   const double housing = d.geometry.width_m * 1e3 * pi * (R * R - r_in * r_in);
   EXPECT_NEAR(cad::volume_of(parts.housing, 0.002).exact_integration_mm3 / housing, 1.0, 1e-9);
+}
+
+TEST(Cad, IgesReadsBackAndSvgUsesTrueCurves) {
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto solids = cad::build_rotor_solids(rotors, 0.2).value();
+  const auto iges = scratch("rotors.igs");
+  cad::write_iges(iges, {solids.inner, solids.outer});
+  IGESControl_Reader reader;
+  ASSERT_EQ(reader.ReadFile(iges.string().c_str()), IFSelect_RetDone);
+  reader.TransferRoots();
+  const auto [inner, outer] = analytic_volumes_mm3(d, rotors);
+  double volume = 0;
+  for (int i = 1; i <= reader.NbShapes(); ++i) volume += cad::volume_of(reader.Shape(i), 0.002).triangulation_mm3;
+  EXPECT_NEAR(volume / (inner + outer), 1.0, 2e-3);
+  std::filesystem::remove_all(iges.parent_path());
+  // SVG: the outer profile is 2Z arcs (lobes and root circle), the inner profile Bézier pieces only.
+  const std::string svg = cad::profiles_svg(rotors, 0.2);
+  std::size_t arcs = 0, beziers = 0, lines = 0;
+  for (char c : svg) {
+    arcs += c == 'A' ? 1 : 0;
+    beziers += c == 'C' ? 1 : 0;
+    lines += c == 'L' ? 1 : 0;
+  }
+  EXPECT_EQ(arcs, 2U * 9U + 4U);  // + two circles (bore, outside) of two half-arcs each
+  EXPECT_GT(beziers, 100U);
+  EXPECT_EQ(lines, 0U);
+}
+
+TEST(Cad, KeywayRemovesItsArea) {
+  Design d = testing::example_design("aerospace-fuel-pump.json");
+  d.geometry.keyway_width_m = 3e-3;
+  d.geometry.keyway_depth_m = 1.5e-3;
+  ASSERT_TRUE(validate(d).empty()) << format_diagnostics(validate(d));
+  const auto rotors = RotorPair::build(d).value();
+  const auto solids = cad::build_rotor_solids(rotors, 0.0).value();
+  // Removed beyond the bore: the box w·(r_b + depth) minus its part inside the bore circle.
+  const double w = 3.0, depth = 1.5, r = 0.5 * d.geometry.bore_diameter_m * 1e3, H = d.geometry.width_m * 1e3;
+  const double inside_bore = 0.5 * w * std::sqrt(r * r - 0.25 * w * w) + r * r * std::asin(0.5 * w / r);
+  const double removed = H * (w * (r + depth) - inside_bore);
+  EXPECT_NEAR(cad::volume_of(solids.inner, 0.002).triangulation_mm3, analytic_volumes_mm3(d, rotors).first - removed, 1e-3 * removed + 1.0);
+  d.geometry.keyway_depth_m = 5e-3;  // through the teeth
+  EXPECT_FALSE(validate(d).empty());
 }
 
 TEST(Cad, PlacedRotorsDoNotInterpenetrate) {

@@ -17,6 +17,7 @@
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <GC_MakeArcOfCircle.hxx>
 #include <GC_MakeSegment.hxx>
@@ -26,7 +27,9 @@
 #include <GProp_GProps.hxx>
 #include <GeomAPI_Interpolate.hxx>
 #include <GeomAPI_ProjectPointOnCurve.hxx>
+#include <GeomConvert_BSplineCurveToBezierCurve.hxx>
 #include <Geom_BSplineCurve.hxx>
+#include <Geom_BezierCurve.hxx>
 #include <Geom_Circle.hxx>
 #include <IFSelect_ReturnStatus.hxx>
 #include <Message.hxx>
@@ -113,7 +116,15 @@ Result<RotorSolids> build_rotor_solids(const RotorPair& rotors, double shaft_ang
     BRepBuilderAPI_MakeFace inner_face(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(spline).Edge()).Wire(), Standard_True);
     inner_face.Add(TopoDS::Wire(circle_wire({0, 0}, 0.5 * g.bore_diameter_m).Reversed()));
     if (!inner_face.IsDone()) return Result<RotorSolids>::failure("cad", "could not make the inner rotor's face");
-    solids.inner = placed(prism(inner_face.Face(), g.width_m), shaft_angle_rad, {0, 0});
+    TopoDS_Shape inner_solid = prism(inner_face.Face(), g.width_m);
+    if (g.keyway_width_m > 0 && g.keyway_depth_m > 0) {
+      // Keyway on the +x side of the bore: a box from the centre out to bore + depth, cut through.
+      const double r_b = 0.5 * g.bore_diameter_m;
+      const gp_Pnt corner(0, -0.5 * g.keyway_width_m * mm, -1.0);
+      const TopoDS_Shape box = BRepPrimAPI_MakeBox(corner, (r_b + g.keyway_depth_m) * mm, g.keyway_width_m * mm, g.width_m * mm + 2.0).Shape();
+      inner_solid = BRepAlgoAPI_Cut(inner_solid, box).Shape();
+    }
+    solids.inner = placed(inner_solid, shaft_angle_rad, {0, 0});
 
     // Outer rotor, in its own frame: lobe arcs (true circles) and root pieces (circle or B-spline).
     const OuterProfile& outer = rotors.outer();
@@ -284,6 +295,73 @@ std::string profiles_dxf(const RotorPair& rotors, double phi, int points_per_too
   body += dxf_circle("OUTER_ROTOR", c, 0.5 * g.outer_diameter_m);
   return "0\nSECTION\n2\nHEADER\n9\n$ACADVER\n1\nAC1015\n9\n$INSUNITS\n70\n4\n0\nENDSEC\n0\nSECTION\n2\nENTITIES\n" + body +
          "0\nENDSEC\n0\nEOF\n";
+}
+
+namespace {
+
+/// SVG path commands of a B-spline as exact Bézier pieces (cubic and lower degrees raised to cubic
+/// are written as C; higher degrees are not produced by the interpolation).
+std::string svg_bezier_path(const Handle(Geom_BSplineCurve) & curve, bool move_first) {
+  GeomConvert_BSplineCurveToBezierCurve converter(curve);
+  std::string d;
+  for (int i = 1; i <= converter.NbArcs(); ++i) {
+    Handle(Geom_BezierCurve) piece = converter.Arc(i);
+    if (piece->Degree() < 3) piece->Increase(3);
+    if (i == 1 && move_first) d += strprintf("M%.6f,%.6f ", piece->Pole(1).X(), piece->Pole(1).Y());
+    d += strprintf("C%.6f,%.6f %.6f,%.6f %.6f,%.6f ", piece->Pole(2).X(), piece->Pole(2).Y(), piece->Pole(3).X(),
+                   piece->Pole(3).Y(), piece->Pole(4).X(), piece->Pole(4).Y());
+  }
+  return d;
+}
+
+std::string svg_circle(Vec2 c, double r) {
+  return strprintf("M%.6f,%.6f A%.6f,%.6f 0 1 0 %.6f,%.6f A%.6f,%.6f 0 1 0 %.6f,%.6f Z ", (c.x + r) * mm, c.y * mm, r * mm, r * mm,
+                   (c.x - r) * mm, c.y * mm, r * mm, r * mm, (c.x + r) * mm, c.y * mm);
+}
+
+}  // namespace
+
+std::string profiles_svg(const RotorPair& rotors, double phi, int points_per_tooth) {
+  const RotorGeometry& g = rotors.geometry();
+  const int Z = g.tooth_count;
+  const InnerProfile& inner = rotors.inner();
+  const int count = points_per_tooth * (Z - 1);
+  const std::vector<double> theta = inner.sampling_parameters(0, 2 * pi, count);
+  std::vector<Vec2> points;
+  for (int i = 0; i < count; ++i) points.push_back(rotors.inner_to_fixed(inner.point(theta[static_cast<std::size_t>(i)]), phi));
+  const std::string inner_path = svg_bezier_path(interpolate(points, true), true) + "Z " + svg_circle({0, 0}, 0.5 * g.bore_diameter_m);
+  // Outer profile, counterclockwise: lobe arc (clockwise about its centre), root arc or spline.
+  const OuterProfile& outer = rotors.outer();
+  const double t_j = outer.junction_angle_rad();
+  std::string outer_path;
+  for (int k = 0; k < Z; ++k) {
+    const Vec2 start = rotors.outer_to_fixed(outer.lobe_point(k, 2 * pi - t_j), phi);
+    const Vec2 end = rotors.outer_to_fixed(outer.lobe_point(k, t_j), phi);
+    if (k == 0) outer_path += strprintf("M%.6f,%.6f ", start.x * mm, start.y * mm);
+    // In y-up coordinates the lobe arc turns clockwise: sweep flag 0; it spans more than half a turn
+    // when 2π − 2·t_J > π.
+    const int large = (2 * pi - 2 * t_j) > pi ? 1 : 0;
+    outer_path += strprintf("A%.6f,%.6f 0 %d 0 %.6f,%.6f ", g.lobe_radius_m * mm, g.lobe_radius_m * mm, large, end.x * mm, end.y * mm);
+    const Vec2 next = rotors.outer_to_fixed(outer.lobe_point(k + 1, 2 * pi - t_j), phi);
+    if (g.outer_kind == OuterRotorKind::circular_arc) {
+      outer_path += strprintf("A%.6f,%.6f 0 0 1 %.6f,%.6f ", g.root_radius_m * mm, g.root_radius_m * mm, next.x * mm, next.y * mm);
+    } else {
+      std::vector<Vec2> root;
+      for (const Vec2 q : outer.root_piece()) root.push_back(rotors.outer_to_fixed(rotate(q, 2 * pi * k / Z), phi));
+      root.front() = end;
+      root.back() = next;
+      outer_path += svg_bezier_path(interpolate(root, false), false);
+    }
+  }
+  outer_path += "Z " + svg_circle(rotors.outer_centre(), 0.5 * g.outer_diameter_m);
+  const double R = (0.5 * g.outer_diameter_m + g.eccentricity_m) * mm * 1.05;
+  std::string svg = strprintf("<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.3fmm\" height=\"%.3fmm\" viewBox=\"%.4f %.4f %.4f %.4f\">\n",
+                              2 * R, 2 * R, -R, -R, 2 * R, 2 * R);
+  svg += "<g transform=\"scale(1,-1)\" stroke=\"#222\" stroke-width=\"0.05\" fill-rule=\"evenodd\">\n";
+  svg += "<path id=\"outer-rotor\" fill=\"#c9d3de\" d=\"" + outer_path + "\"/>\n";
+  svg += "<path id=\"inner-rotor\" fill=\"#e9c46a\" d=\"" + inner_path + "\"/>\n";
+  svg += "</g>\n</svg>\n";
+  return svg;
 }
 
 void write_step(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes) {

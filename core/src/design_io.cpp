@@ -175,7 +175,7 @@ Result<Design> parse_design_json(std::string_view text) {
     reader.check_keys(*g, path, {"tooth_count", "lobe_centre_radius_mm", "eccentricity_mm", "lobe_radius_mm",
                                  "outer_rotor", "root_radius_mm", "width_mm", "bore_diameter_mm",
                                  "outer_diameter_mm", "profile_clearance_um", "axial_clearance_um",
-                                 "outer_diameter_clearance_um"});
+                                 "outer_diameter_clearance_um", "keyway_width_mm", "keyway_depth_mm"});
     RotorGeometry& geometry = design.geometry;
     reader.integer(*g, path, "tooth_count", geometry.tooth_count);
     reader.number(*g, path, "lobe_centre_radius_mm", units::mm, geometry.lobe_centre_radius_m);
@@ -199,6 +199,8 @@ Result<Design> parse_design_json(std::string_view text) {
     reader.number(*g, path, "profile_clearance_um", units::um, geometry.profile_clearance_m);
     reader.number(*g, path, "axial_clearance_um", units::um, geometry.axial_clearance_m);
     reader.number(*g, path, "outer_diameter_clearance_um", units::um, geometry.outer_diameter_clearance_m, false);
+    reader.number(*g, path, "keyway_width_mm", units::mm, geometry.keyway_width_m, false);
+    reader.number(*g, path, "keyway_depth_mm", units::mm, geometry.keyway_depth_m, false);
   }
   if (const json* op = reader.object(root, "", "operating_point", true)) {
     const std::string path = "operating_point.";
@@ -275,6 +277,10 @@ std::string design_to_json(const Design& design) {
   geometry["profile_clearance_um"] = to_file_units(g.profile_clearance_m, units::um);
   geometry["axial_clearance_um"] = to_file_units(g.axial_clearance_m, units::um);
   geometry["outer_diameter_clearance_um"] = to_file_units(g.outer_diameter_clearance_m, units::um);
+  if (g.keyway_width_m != 0 || g.keyway_depth_m != 0) {
+    geometry["keyway_width_mm"] = to_file_units(g.keyway_width_m, units::mm);
+    geometry["keyway_depth_mm"] = to_file_units(g.keyway_depth_m, units::mm);
+  }
 
   json operating = json::object();
   operating["inlet_pressure_bar"] = to_file_units(o.inlet_pressure_Pa, units::bar);
@@ -305,7 +311,7 @@ std::string design_to_json(const Design& design) {
   root["geometry"] = ordered(geometry, {"tooth_count", "lobe_centre_radius_mm", "eccentricity_mm", "lobe_radius_mm",
                                         "outer_rotor", "root_radius_mm", "width_mm", "bore_diameter_mm",
                                         "outer_diameter_mm", "profile_clearance_um", "axial_clearance_um",
-                                        "outer_diameter_clearance_um"});
+                                        "outer_diameter_clearance_um", "keyway_width_mm", "keyway_depth_mm"});
   root["operating_point"] = ordered(operating, {"inlet_pressure_bar", "outlet_pressure_bar", "speed_rpm",
                                                 "viscosity_mPa_s", "density_kg_m3"});
   root["resolution"] = ordered(resolution, {"angular_step_deg", "profile_samples_per_tooth", "envelope_positions",

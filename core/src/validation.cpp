@@ -46,7 +46,7 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
   Diagnostics out;
   const double values[] = {g.lobe_centre_radius_m, g.eccentricity_m, g.lobe_radius_m, g.root_radius_m,
                            g.width_m, g.bore_diameter_m, g.outer_diameter_m, g.profile_clearance_m,
-                           g.axial_clearance_m, g.outer_diameter_clearance_m};
+                           g.axial_clearance_m, g.outer_diameter_clearance_m, g.keyway_width_m, g.keyway_depth_m};
   if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) {
     add(out, rule::finite_numbers, "every geometric value must be a finite number (found NaN or infinity)");
     return out;
@@ -166,6 +166,15 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
           strprintf("%s = %g um must be between 0 and %.6g um (%g %% of R2)", clearance.name,
                       clearance.value / units::um, clearance_limit / units::um,
                       100 * max_clearance_fraction_of_R2));
+    }
+  }
+  if (g.keyway_width_m != 0 || g.keyway_depth_m != 0) {
+    const double room = 0.5 * (inner_root_radius - 0.5 * g.bore_diameter_m);
+    if (!(g.keyway_width_m > 0 && g.keyway_width_m < g.bore_diameter_m && g.keyway_depth_m > 0 && g.keyway_depth_m < room)) {
+      add(out, rule::keyway,
+          strprintf("keyway %g mm wide, %g mm deep: the width must be positive and below the bore diameter %g mm, the "
+                    "depth positive and below half the wall under the teeth, %.4g mm",
+                    in_mm(g.keyway_width_m), in_mm(g.keyway_depth_m), in_mm(g.bore_diameter_m), in_mm(room)));
     }
   }
   if (g.axial_clearance_m >= 0 && g.axial_clearance_m < min_film_clearance_m) {

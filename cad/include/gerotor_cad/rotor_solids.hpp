@@ -47,6 +47,10 @@ void write_iges(const std::filesystem::path& path, const std::vector<TopoDS_Shap
 /// Every contour is closed (consecutive entities share their end points exactly).
 std::string profiles_dxf(const RotorPair& rotors, double shaft_angle_rad, int points_per_tooth = 64);
 
+/// 2-D SVG (millimetres, y up) of the rotors' profiles with exact curves: lobe and root arcs as SVG
+/// arcs, the fitted B-splines (cubic) as their exact Bézier pieces; bore and outside circle.
+std::string profiles_svg(const RotorPair& rotors, double shaft_angle_rad, int points_per_tooth = 64);
+
 /// Writes the shapes to one STEP file (AP214, millimetres); OCCT's messages are kept off stdout.
 /// Throws std::runtime_error on a write failure.
 void write_step(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes);

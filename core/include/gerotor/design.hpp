@@ -30,6 +30,8 @@ struct RotorGeometry {
   double profile_clearance_m = 0;    ///< jp, inter-profile clearance
   double axial_clearance_m = 0;      ///< jc, axial clearance, rotor face to cover
   double outer_diameter_clearance_m = 0;  ///< radial clearance of the outer rotor in its housing (0: film not modelled)
+  double keyway_width_m = 0;         ///< keyway in the inner rotor's bore, on its +x side (0: none; CAD only)
+  double keyway_depth_m = 0;         ///< radial depth of the keyway beyond the bore
 
   /// r1 = (Z−1)e, inner (fixed) pitch circle.
   [[nodiscard]] double inner_pitch_radius_m() const { return (tooth_count - 1) * eccentricity_m; }

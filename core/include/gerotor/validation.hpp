@@ -23,6 +23,7 @@ inline constexpr const char* operating_point = "operating_point";
 inline constexpr const char* resolution = "resolution";
 inline constexpr const char* outer_profile = "outer_profile";
 inline constexpr const char* leakage_settings = "leakage_settings";
+inline constexpr const char* keyway = "keyway";
 }  // namespace rule
 
 /// Largest allowed clearance (jp and jc) as a fraction of R2: "far below the rotor size".
