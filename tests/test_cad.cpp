@@ -12,7 +12,13 @@
 #include <BRepAlgoAPI_Common.hxx>
 #include <BRepBndLib.hxx>
 #include <Bnd_Box.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
 #include <IGESControl_Reader.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
 #include <STEPControl_Reader.hxx>
 #include <TopoDS_Iterator.hxx>
 
@@ -78,6 +84,24 @@ TEST(Cad, StepAndStlReadBackWithTheSameGeometry) {
   EXPECT_NEAR(x1, e + Ro, 0.05);  // the outer rotor's outside circle, about (e, 0)
   EXPECT_NEAR(x0, e - Ro, 0.05);
   EXPECT_NEAR(z1 - z0, d.geometry.width_m * 1e3, 0.05);
+  // Face areas: the planar faces (normal ±z) of the read-back rotors, two per rotor, against the
+  // analytic face areas (inner: inside the profile minus the bore; outer: inside the outside circle
+  // minus the profile).
+  double planar = 0;
+  int planar_faces = 0;
+  for (TopExp_Explorer faces(shape, TopAbs_FACE); faces.More(); faces.Next()) {
+    const TopoDS_Face& face = TopoDS::Face(faces.Current());
+    BRepAdaptor_Surface surface(face);
+    if (surface.GetType() != GeomAbs_Plane || std::abs(surface.Plane().Axis().Direction().Z()) < 0.999) continue;
+    GProp_GProps properties;
+    BRepGProp::SurfaceProperties(face, properties, 1e-9);  // adaptive: the default is ~1 % off on B-spline edges
+    planar += properties.Mass();
+    ++planar_faces;
+  }
+  const double face_inner = (rotors.inner().enclosed_area_m2() - pi * std::pow(0.5 * d.geometry.bore_diameter_m, 2)) * 1e6;
+  const double face_outer = (pi * std::pow(0.5 * d.geometry.outer_diameter_m, 2) - rotors.outer().enclosed_area_m2()) * 1e6;
+  EXPECT_EQ(planar_faces, 4);
+  EXPECT_NEAR(planar / (2 * (face_inner + face_outer)), 1.0, 1e-4);
 
   // Binary STL: 80-byte header, count, 50 bytes a triangle; volume from the triangles.
   std::ifstream in(stl, std::ios::binary);

@@ -388,7 +388,7 @@ void write_stl(const std::filesystem::path& path, const std::vector<TopoDS_Shape
 VolumeCheck volume_of(const TopoDS_Shape& shape, double chordal_deviation_mm) {
   VolumeCheck check;
   GProp_GProps properties;
-  BRepGProp::VolumeProperties(shape, properties);
+  BRepGProp::VolumeProperties(shape, properties);  // ~1.5 % off on B-spline prisms (its adaptive variant is worse)
   check.exact_integration_mm3 = properties.Mass();
   BRepMesh_IncrementalMesh mesh(shape, chordal_deviation_mm, Standard_False, 0.5, Standard_True);
   double volume = 0;
