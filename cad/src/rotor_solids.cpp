@@ -173,14 +173,10 @@ Result<HousingParts> build_housing_parts(const RotorPair& rotors, const PortGeom
     TopoDS_Shape plate = BRepPrimAPI_MakeCylinder(plate_axis, parts.housing_outside_radius_mm, parts.plate_thickness_mm).Shape();
     auto kidney = [&](double open, double close) {
       // Outer arc about the outer centre, edge rays, inner arc about the inner centre: true curves.
-      auto on_inner = [&](double angle) {
-        const Vec2 u = polar(1, angle);
-        const double cu = dot(c, u);
-        return c + (-cu + std::sqrt(cu * cu - norm_squared(c) + ports.inner_radius_m * ports.inner_radius_m)) * u;
-      };
       const Vec2 outer_open = c + polar(ports.outer_radius_m, open), outer_close = c + polar(ports.outer_radius_m, close);
       const Vec2 outer_mid = c + polar(ports.outer_radius_m, 0.5 * (open + close));
-      const Vec2 inner_open = on_inner(open), inner_close = on_inner(close);
+      const Vec2 inner_open = ray_exit_from_circle(c, open, ports.inner_radius_m);
+      const Vec2 inner_close = ray_exit_from_circle(c, close, ports.inner_radius_m);
       double a = std::atan2(inner_close.y, inner_close.x), b = std::atan2(inner_open.y, inner_open.x);
       while (b > a) b -= 2 * pi;
       const Vec2 inner_mid = polar(ports.inner_radius_m, 0.5 * (a + b));

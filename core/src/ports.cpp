@@ -53,14 +53,6 @@ double half_width(const std::vector<Vec2>& polygon, Vec2 centre, double centre_a
   return widest;
 }
 
-/// Where the ray from `origin` in direction `angle` leaves the circle of radius r about (0, 0); the
-/// origin must lie inside that circle.
-Vec2 ray_exit_from_circle(Vec2 origin, double angle, double r) {
-  const Vec2 u = polar(1, angle);
-  const double ou = dot(origin, u);
-  return origin + (-ou + std::sqrt(ou * ou - norm_squared(origin) + r * r)) * u;
-}
-
 /// Kidney between the circle of radius r_inner about the origin and that of radius r_outer about
 /// `outer_centre`, from ray angle a to b about `outer_centre` (a < b), counterclockwise.
 std::vector<Vec2> kidney(Vec2 outer_centre, double r_inner, double r_outer, double a, double b) {
@@ -108,6 +100,12 @@ double wedge_intersection_area(const std::vector<Vec2>& polygon, Vec2 c, Vec2 u_
 }
 
 }  // namespace
+
+Vec2 ray_exit_from_circle(Vec2 origin, double angle, double r) {
+  const Vec2 u = polar(1, angle);
+  const double ou = dot(origin, u);
+  return origin + (-ou + std::sqrt(ou * ou - norm_squared(origin) + r * r)) * u;
+}
 
 double intersection_area_m2(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
   if (a.size() < 3 || b.size() < 3 || disjoint(bounds(a), bounds(b))) return 0.0;

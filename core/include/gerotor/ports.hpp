@@ -42,6 +42,10 @@ struct PortGeometry {
   double film_width_at_largest_m = 0, film_width_at_smallest_m = 0;
 };
 
+/// Where the ray from `origin` at `angle` leaves the circle of radius r about (0, 0) (origin inside):
+/// the inner end of a port edge, with origin = the outer centre and r = the ports' inner radius.
+Vec2 ray_exit_from_circle(Vec2 origin, double angle, double radius);
+
 /// Builds the ports; fails (port_geometry, ports_overlap) on a port that is empty, inverted, wider than
 /// half a turn, or overlapping the other.
 Result<PortGeometry> build_ports(const RotorPair& rotors, const PortSettings& settings);
