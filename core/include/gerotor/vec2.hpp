@@ -19,7 +19,9 @@ struct Vec2 {
 constexpr double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 /// z-component of the 3-D cross product: positive when b is counterclockwise of a.
 constexpr double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
-inline double norm(Vec2 a) { return std::hypot(a.x, a.y); }
+/// Euclidean length. sqrt(x²+y²) rather than std::hypot (3x slower): validated sizes (1e-7 m to 10 m)
+/// can neither overflow nor underflow the squares.
+inline double norm(Vec2 a) { return std::sqrt(a.x * a.x + a.y * a.y); }
 constexpr double norm_squared(Vec2 a) { return a.x * a.x + a.y * a.y; }
 inline Vec2 polar(double radius, double angle_rad) {
   return {radius * std::cos(angle_rad), radius * std::sin(angle_rad)};
