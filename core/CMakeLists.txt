@@ -9,6 +9,8 @@ add_library(gerotor_core
   src/pump.cpp
   src/result.cpp
   src/svg_plot.cpp
+  src/parameters.cpp
+  src/study.cpp
   src/sweep.cpp
   src/results_io.cpp
   src/rotor_pair.cpp

@@ -12,105 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gerotor/flow.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/design_io.hpp"
 #include "gerotor/svg_plot.hpp"
 #include "gerotor/text.hpp"
-#include "gerotor/torque.hpp"
-#include "gerotor/validation.hpp"
 
 namespace gerotor {
-namespace {
-
-struct UnitFactor {
-  const char* unit;
-  double factor;
-};
-
-/// The units accepted for a parameter, by its default unit's family.
-std::vector<UnitFactor> units_like(const std::string& default_unit) {
-  if (default_unit == "um" || default_unit == "mm") return {{"um", units::um}, {"mm", units::mm}, {"m", 1.0}};
-  if (default_unit == "bar") return {{"bar", units::bar}, {"kPa", 1e3}, {"MPa", 1e6}, {"Pa", 1.0}};
-  if (default_unit == "rpm") return {{"rpm", units::rpm}, {"rad_s", 1.0}};
-  if (default_unit == "mPa_s") return {{"mPa_s", units::mPa_s}, {"cP", units::mPa_s}, {"Pa_s", 1.0}};
-  if (default_unit == "deg") return {{"deg", units::degree}, {"rad", 1.0}};
-  if (default_unit == "kg_m3") return {{"kg_m3", 1.0}};
-  return {{"", 1.0}};
-}
-
-/// Sets parameter `name` of the design to `si` (SI units).
-void apply(Design& d, const std::string& name, double si) {
-  RotorGeometry& g = d.geometry;
-  OperatingPoint& o = d.operating;
-  if (name == "jp") g.profile_clearance_m = si;
-  else if (name == "jc") g.axial_clearance_m = si;
-  else if (name == "speed") o.speed_rad_s = si;
-  else if (name == "inlet_pressure") o.inlet_pressure_Pa = si;
-  else if (name == "outlet_pressure") o.outlet_pressure_Pa = si;
-  else if (name == "dp") o.outlet_pressure_Pa = o.inlet_pressure_Pa + si;
-  else if (name == "viscosity") o.viscosity_Pa_s = si;
-  else if (name == "density") o.density_kg_m3 = si;
-  else if (name == "cc") d.leakage.contraction_coefficient = si;
-  else if (name == "Z") g.tooth_count = static_cast<int>(std::lround(si));
-  else if (name == "R2") g.lobe_centre_radius_m = si;
-  else if (name == "e") g.eccentricity_m = si;
-  else if (name == "S") g.lobe_radius_m = si;
-  else if (name == "G") g.root_radius_m = si;
-  else if (name == "H") g.width_m = si;
-  else if (name == "bore") g.bore_diameter_m = si;
-  else if (name == "od") g.outer_diameter_m = si;
-  else if (name == "extra_land") d.ports.extra_land_rad = si;
-}
-
-std::vector<double> metrics_of(const VolumetricResult& v, const MechanicalResult& m, double displacement, double irregularity) {
-  const auto& h = v.headline_breakdown();
-  const double lpm = units::litre_per_min;
-  return {h.volumetric_efficiency,       v.paper.volumetric_efficiency, v.refined.volumetric_efficiency,
-          h.real_flow_m3_s / lpm,        v.theoretical_flow_real_ports_m3_s / lpm, h.inter_profile_m3_s / lpm,
-          h.inter_face_m3_s / lpm,       displacement / units::cm3,     irregularity,
-          m.paper_mechanical_efficiency, m.hydromechanical_efficiency_paper_viscous,
-          m.hydromechanical_efficiency_refined_viscous, m.total_efficiency, m.shaft_power_W,
-          m.mean_shaft_pressure_torque_Nm * 1e3};
-}
-
-}  // namespace
-
-const std::vector<SweepParameter>& sweep_parameters() {
-  static const std::vector<SweepParameter> parameters = {
-      {"jp", "inter-profile clearance", "um", false},   {"jc", "axial clearance", "um", false},
-      {"speed", "shaft speed", "rpm", false},           {"inlet_pressure", "inlet pressure", "bar", false},
-      {"outlet_pressure", "outlet pressure", "bar", false}, {"dp", "pressure rise over the inlet", "bar", false},
-      {"viscosity", "dynamic viscosity", "mPa_s", false}, {"density", "fluid density", "kg_m3", false},
-      {"cc", "contraction coefficient (paper model)", "", false}, {"Z", "tooth count", "", true},
-      {"R2", "lobe centre radius", "mm", true},         {"e", "eccentricity", "mm", true},
-      {"S", "lobe radius", "mm", true},                 {"G", "root circle radius", "mm", true},
-      {"H", "rotor width", "mm", true},                 {"bore", "bore diameter", "mm", true},
-      {"od", "outer diameter", "mm", true},             {"extra_land", "extra sealing land", "deg", true},
-  };
-  return parameters;
-}
-
-const std::vector<SweepMetric>& sweep_metrics() {
-  static const std::vector<SweepMetric> metrics = {
-      {"eta_vol", "1", "volumetric efficiency, headline leakage model"},
-      {"eta_vol_paper", "1", "volumetric efficiency, paper model"},
-      {"eta_vol_refined", "1", "volumetric efficiency, refined model"},
-      {"real_flow", "L/min", "real flow Q_r, headline model"},
-      {"theoretical_flow", "L/min", "theoretical flow with the real ports"},
-      {"leak_inter_profile", "L/min", "inter-profile leakage, headline model"},
-      {"leak_inter_face", "L/min", "inter-face leakage, headline model"},
-      {"displacement", "cm3/rev", "displacement per shaft revolution"},
-      {"irregularity", "1", "flow irregularity with ideal ports"},
-      {"eta_mec_paper", "1", "mechanical efficiency as the paper defines it"},
-      {"eta_hm_paper_viscous", "1", "hydromechanical efficiency, energy-consistent, paper viscous model"},
-      {"eta_hm", "1", "hydromechanical efficiency, energy-consistent, refined viscous model"},
-      {"eta_total", "1", "total efficiency eta_vol x eta_hm"},
-      {"shaft_power", "W", "shaft power (pressure + refined viscous)"},
-      {"shaft_torque", "N.mm", "mean pressure torque at the shaft"},
-  };
-  return metrics;
-}
-
 Result<SweepAxis> parse_sweep_axis(const std::string& text) {
   const auto equals = text.find('=');
   if (equals == std::string::npos || equals == 0) {
@@ -193,6 +99,7 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   const auto start_time = std::chrono::steady_clock::now();
   SweepResult sweep;
   sweep.axes = axes;
+  sweep.shard = options.shard;
   std::size_t total = 1;
   for (const auto& axis : axes) {
     if (axis.values.empty()) return Result<SweepResult>::failure("sweep_axis", "axis '" + axis.parameter + "' has no values");
@@ -201,7 +108,12 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
       return Result<SweepResult>::failure("sweep_axis", strprintf("the sweep would have more than %zu points", max_sweep_points));
     }
   }
+  if (options.shard.count == 0 || options.shard.index >= options.shard.count) {
+    return Result<SweepResult>::failure("shard", strprintf("shard %zu/%zu does not exist (0 <= I < N)", options.shard.index, options.shard.count));
+  }
+  std::vector<std::string> names;
   for (std::size_t a = 0; a < axes.size(); ++a) {
+    names.push_back(axes[a].parameter);
     for (std::size_t b = a + 1; b < axes.size(); ++b) {
       const bool same = axes[a].parameter == axes[b].parameter;
       const bool conflict = (axes[a].parameter == "dp" && axes[b].parameter == "outlet_pressure") ||
@@ -212,130 +124,40 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
       }
     }
   }
-  bool geometry_changes = false;
-  for (const auto& axis : axes) {
-    for (const auto& p : sweep_parameters()) {
-      if (axis.parameter == p.name && p.changes_geometry) geometry_changes = true;
-    }
-  }
-  sweep.shared_geometry = !geometry_changes;
-  // Shared geometry: built once. It does not depend on the clearances, the operating point or the
-  // leakage settings, so it is built from the base with those reset to valid defaults: a base whose
-  // swept value is out of range still sweeps, and every point is validated with its own values.
-  std::optional<RotorPair> rotors;
-  std::optional<FlowGeometry> flow;
-  std::optional<FaceGeometry> faces;
-  double displacement = 0, irregularity = 0;
-  if (sweep.shared_geometry) {
-    Design geometry_base = base;
-    geometry_base.operating = OperatingPoint{};
-    geometry_base.leakage = LeakageSettings{};
-    geometry_base.geometry.profile_clearance_m = 0;
-    geometry_base.geometry.axial_clearance_m = 1e-3 * base.geometry.lobe_centre_radius_m;
-    geometry_base.geometry.outer_diameter_clearance_m = 0;
-    auto built = RotorPair::build(geometry_base);
-    if (!built) return built.diagnostics();
-    const GeometricAnalysis geometric = analyze_geometry(*built, geometry_base.operating);
-    auto flow_built = build_flow_geometry(*built, base.ports, geometric.revolution);
-    if (!flow_built) return flow_built.diagnostics();
-    displacement = geometric.summary.displacement_m3_per_rev;
-    irregularity = geometric.summary.flow_irregularity;
-    faces = build_face_geometry(*built, *flow_built);
-    rotors = std::move(built).value();
-    flow = std::move(flow_built).value();
-  }
-  sweep.points.resize(total);
-  for (auto& point : sweep.points) point.rule = "not_evaluated";
-  auto evaluate = [&](std::size_t index) {
-    SweepPoint& point = sweep.points[index];
-    point.rule.clear();
-    Design d = base;
-    std::size_t rest = index;
+  sweep.design_json = design_to_json(base);
+  sweep.total_points = total;
+  sweep.first_point = options.shard.begin(total);
+  const std::size_t count = options.shard.end(total) - sweep.first_point;
+  sweep.points.resize(count);
+  std::vector<double> values_si(count * axes.size());
+  for (std::size_t n = 0; n < count; ++n) {
+    SweepPoint& point = sweep.points[n];
     point.axis_values.resize(axes.size());
+    std::size_t rest = sweep.first_point + n;
     for (std::size_t a = axes.size(); a-- > 0;) {
       const std::size_t i = rest % axes[a].values.size();
       rest /= axes[a].values.size();
       point.axis_values[a] = axes[a].values[i];
-    }
-    // dp is relative to the inlet pressure: set it after every other axis.
-    for (int pass = 0; pass < 2; ++pass) {
-      for (std::size_t a = 0; a < axes.size(); ++a) {
-        if ((axes[a].parameter == "dp") == (pass == 1)) apply(d, axes[a].parameter, point.axis_values[a] * axes[a].unit_factor);
-      }
-    }
-    try {
-      if (sweep.shared_geometry) {
-        Diagnostics problems = validate_geometry(d.geometry);
-        for (auto& p : validate_operating_point(d.operating)) problems.push_back(std::move(p));
-        for (auto& p : validate_leakage(d.leakage)) problems.push_back(std::move(p));
-        if (!problems.empty()) {
-          point.rule = problems.front().rule;
-          point.message = problems.front().message;
-          return;
-        }
-        const VolumetricResult v = evaluate_volumetric(*flow, d.geometry, d.operating, d.leakage, false);
-        const MechanicalResult m = evaluate_mechanical(*faces, d.geometry, d.operating, v, displacement, false);
-        point.metrics = metrics_of(v, m, displacement, irregularity);
-        point.valid = true;
-        return;
-      }
-      auto pump = analyze_pump(d);
-      if (!pump) {
-        point.rule = pump.diagnostics().front().rule;
-        point.message = pump.diagnostics().front().message;
-        return;
-      }
-      point.metrics = metrics_of(pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
-                                 pump->geometry.summary.flow_irregularity);
-      point.valid = true;
-    } catch (const std::exception& error) {  // never lose the sweep to one point
-      point.valid = false;
-      point.metrics.clear();
-      point.rule = "internal_error";
-      point.message = error.what();
-    }
-  };
-  std::atomic<std::size_t> next{0}, done{0};
-  const unsigned hardware = std::max(1U, std::thread::hardware_concurrency());
-  const unsigned wanted = options.threads > 0 ? static_cast<unsigned>(std::min(options.threads, max_sweep_threads)) : hardware;
-  const unsigned threads = std::min<unsigned>(wanted, static_cast<unsigned>(std::max<std::size_t>(1, total)));
-  auto cancelled = [&] { return options.cancel != nullptr && options.cancel->load(); };
-  auto worker = [&] {
-    for (std::size_t i; !cancelled() && (i = next.fetch_add(1)) < total;) {
-      evaluate(i);
-      done.fetch_add(1);
-    }
-  };
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) {
-    try {
-      pool.emplace_back(worker);
-    } catch (const std::system_error&) {
-      break;  // fewer threads than asked: the others share the work
+      values_si[n * axes.size() + a] = axes[a].values[i] * axes[a].unit_factor;
     }
   }
-  if (options.progress && total > 1) {
-    // Progress from this thread while one more worker runs beside it.
-    std::thread last;
-    try {
-      last = std::thread(worker);
-    } catch (const std::system_error&) {
-      worker();
-    }
-    auto reported = std::chrono::steady_clock::now();
-    while (done.load() < total && !cancelled()) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-      if (std::chrono::steady_clock::now() - reported > std::chrono::milliseconds(100)) {
-        options.progress(done.load(), total);
-        reported = std::chrono::steady_clock::now();
-      }
-    }
-    if (last.joinable()) last.join();
-  } else {
-    worker();
+  StudyOptions study;
+  study.threads = options.threads;
+  study.progress = options.progress;
+  study.cancel = options.cancel;
+  auto evaluated = evaluate_variants(base, names, values_si, study, &sweep.shared_geometry);
+  if (!evaluated) return evaluated.diagnostics();
+  std::vector<Evaluation> evaluations = std::move(evaluated).value();
+  for (std::size_t n = 0; n < count; ++n) {
+    Evaluation& e = evaluations[n];
+    SweepPoint& point = sweep.points[n];
+    point.valid = e.valid;
+    point.metrics = std::move(e.metrics);
+    point.rules = std::move(e.rules);
+    point.rule = point.rules.empty() ? std::string() : point.rules.front();
+    point.message = std::move(e.message);
+    if (point.rule == "not_evaluated") sweep.cancelled = true;
   }
-  for (auto& t : pool) t.join();
-  sweep.cancelled = done.load() < total;
   sweep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return sweep;
 }
@@ -369,8 +191,14 @@ std::string sweep_to_json(const SweepResult& sweep) {
   root["version"] = 1;
   root["shared_geometry"] = sweep.shared_geometry;
   root["cancelled"] = sweep.cancelled;
+  root["total_points"] = sweep.total_points;
+  root["first_point"] = sweep.first_point;
+  root["shard"] = {{"index", sweep.shard.index}, {"count", sweep.shard.count}};
+  root["design"] = nlohmann::ordered_json::parse(sweep.design_json.empty() ? "{}" : sweep.design_json);
   nlohmann::ordered_json axes = nlohmann::ordered_json::array();
-  for (const auto& a : sweep.axes) axes.push_back({{"parameter", a.parameter}, {"unit", a.unit}, {"values", a.values}});
+  for (const auto& a : sweep.axes) {
+    axes.push_back({{"parameter", a.parameter}, {"unit", a.unit}, {"unit_factor", a.unit_factor}, {"values", a.values}});
+  }
   root["axes"] = axes;
   nlohmann::ordered_json metrics = nlohmann::ordered_json::array();
   for (const auto& m : sweep_metrics()) metrics.push_back({{"name", m.name}, {"unit", m.unit}, {"description", m.description}});
@@ -384,6 +212,7 @@ std::string sweep_to_json(const SweepResult& sweep) {
       point["metrics"] = p.metrics;
     } else {
       point["rule"] = p.rule;
+      point["rules"] = p.rules;
       point["message"] = p.message;
     }
     points.push_back(point);
@@ -419,6 +248,92 @@ Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& me
     return heat_map_svg(sweep.axes[1].values, sweep.axes[0].values, values, labels);
   }
   return Result<std::string>::failure("sweep_axis", "an SVG plot needs one or two axes");
+}
+
+}  // namespace gerotor
+
+namespace gerotor {
+
+Result<SweepResult> sweep_from_json(const std::string& text) {
+  auto bad = [](const std::string& why) { return Result<SweepResult>::failure("sweep_file", why); };
+  try {
+    const auto root = nlohmann::json::parse(text);
+    if (!root.is_object() || root.value("format", "") != "gerotor-studio-sweep") return bad("not a gerotor-studio-sweep JSON file");
+    if (root.value("version", 0) != 1) return bad("unsupported sweep file version");
+    SweepResult sweep;
+    sweep.shared_geometry = root.at("shared_geometry").get<bool>();
+    sweep.cancelled = root.at("cancelled").get<bool>();
+    sweep.total_points = root.at("total_points").get<std::size_t>();
+    sweep.first_point = root.at("first_point").get<std::size_t>();
+    sweep.shard.index = root.at("shard").at("index").get<std::size_t>();
+    sweep.shard.count = root.at("shard").at("count").get<std::size_t>();
+    sweep.design_json = root.at("design").dump(2) + "\n";
+    for (const auto& a : root.at("axes")) {
+      SweepAxis axis;
+      axis.parameter = a.at("parameter").get<std::string>();
+      axis.unit = a.at("unit").get<std::string>();
+      axis.unit_factor = a.at("unit_factor").get<double>();
+      axis.values = a.at("values").get<std::vector<double>>();
+      sweep.axes.push_back(std::move(axis));
+    }
+    const std::size_t metric_count = sweep_metrics().size();
+    if (root.at("metrics").size() != metric_count) return bad("the file's metrics differ from this version's");
+    for (const auto& p : root.at("points")) {
+      SweepPoint point;
+      point.axis_values = p.at("axis_values").get<std::vector<double>>();
+      point.valid = p.at("valid").get<bool>();
+      if (point.valid) {
+        point.metrics = p.at("metrics").get<std::vector<double>>();
+        if (point.metrics.size() != metric_count) return bad("a point has the wrong number of metrics");
+      } else {
+        point.rule = p.at("rule").get<std::string>();
+        point.rules = p.at("rules").get<std::vector<std::string>>();
+        point.message = p.at("message").get<std::string>();
+      }
+      if (point.axis_values.size() != sweep.axes.size()) return bad("a point has the wrong number of axis values");
+      sweep.points.push_back(std::move(point));
+    }
+    if (sweep.shard.count == 0 || sweep.shard.index >= sweep.shard.count ||
+        sweep.first_point != sweep.shard.begin(sweep.total_points) ||
+        sweep.points.size() != sweep.shard.end(sweep.total_points) - sweep.first_point) {
+      return bad(strprintf("the shard %zu/%zu does not hold its points of the %zu", sweep.shard.index, sweep.shard.count, sweep.total_points));
+    }
+    return sweep;
+  } catch (const nlohmann::json::exception& error) {
+    return bad(std::string("malformed sweep file: ") + error.what());
+  }
+}
+
+Result<SweepResult> merge_sweeps(std::vector<SweepResult> shards) {
+  auto bad = [](const std::string& why) { return Result<SweepResult>::failure("merge", why); };
+  if (shards.empty()) return bad("nothing to merge");
+  std::sort(shards.begin(), shards.end(), [](const SweepResult& a, const SweepResult& b) { return a.shard.index < b.shard.index; });
+  const SweepResult& first = shards.front();
+  const std::size_t count = first.shard.count;
+  if (shards.size() != count) return bad(strprintf("%zu shard(s) given, the study has %zu", shards.size(), count));
+  SweepResult merged = first;
+  merged.points.clear();
+  merged.shard = Shard{};
+  merged.first_point = 0;
+  merged.seconds = 0;
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    SweepResult& s = shards[i];
+    if (s.shard.count != count || s.shard.index != i) return bad(strprintf("shard %zu/%zu is missing or given twice", i, count));
+    if (s.total_points != first.total_points || s.design_json != first.design_json || s.axes.size() != first.axes.size()) {
+      return bad(strprintf("shard %zu/%zu is from a different study (design or grid)", i, count));
+    }
+    for (std::size_t a = 0; a < s.axes.size(); ++a) {
+      if (s.axes[a].parameter != first.axes[a].parameter || s.axes[a].unit != first.axes[a].unit ||
+          s.axes[a].values != first.axes[a].values) {
+        return bad(strprintf("shard %zu/%zu is from a different study (axis %s)", i, count, s.axes[a].parameter.c_str()));
+      }
+    }
+    merged.cancelled = merged.cancelled || s.cancelled;
+    merged.shared_geometry = merged.shared_geometry && s.shared_geometry;
+    merged.seconds += s.seconds;
+    for (auto& p : s.points) merged.points.push_back(std::move(p));
+  }
+  return merged;
 }
 
 }  // namespace gerotor

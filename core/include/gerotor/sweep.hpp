@@ -9,21 +9,18 @@
 #include <vector>
 
 #include "gerotor/design.hpp"
+#include "gerotor/parameters.hpp"
 #include "gerotor/result.hpp"
+#include "gerotor/study.hpp"
 
 namespace gerotor {
 
 inline constexpr std::size_t max_sweep_points = 1000000;
 inline constexpr int max_sweep_threads = 256;
 
-struct SweepParameter {
-  const char* name;         ///< as typed on the command line, e.g. "jp"
-  const char* description;  ///< e.g. "inter-profile clearance"
-  const char* default_unit; ///< e.g. "um"
-  bool changes_geometry;    ///< false: evaluated on one shared geometry
-};
-/// Every parameter a sweep can vary.
-const std::vector<SweepParameter>& sweep_parameters();
+using SweepParameter = DesignParameter;
+/// Every parameter a sweep can vary (the study registry).
+inline const std::vector<SweepParameter>& sweep_parameters() { return design_parameters(); }
 
 struct SweepAxis {
   std::string parameter;
@@ -35,18 +32,15 @@ struct SweepAxis {
 /// Parses "jp=10:100:10um" (start:stop:step, unit suffix optional) or "jp=10,20,50um" (a list).
 Result<SweepAxis> parse_sweep_axis(const std::string& text);
 
-struct SweepMetric {
-  const char* name;
-  const char* unit;
-  const char* description;
-};
+using SweepMetric = StudyMetric;
 /// Metrics every sweep point reports, in order.
-const std::vector<SweepMetric>& sweep_metrics();
+inline const std::vector<SweepMetric>& sweep_metrics() { return study_metrics(); }
 
 struct SweepPoint {
   std::vector<double> axis_values;  ///< in the axis units
   bool valid = false;
   std::string rule;                 ///< first violated rule when invalid ("not_evaluated" after a cancel)
+  std::vector<std::string> rules;   ///< every violated rule when invalid
   std::string message;
   std::vector<double> metrics;      ///< in sweep_metrics() order (empty when invalid)
 };
@@ -56,11 +50,16 @@ struct SweepOptions {
   /// Called from the calling thread about ten times a second with (done, total).
   std::function<void(std::size_t, std::size_t)> progress;
   const std::atomic<bool>* cancel = nullptr;  ///< set by another thread to stop early
+  Shard shard;  ///< evaluate only this shard's points (see merge_sweeps)
 };
 
 struct SweepResult {
   std::vector<SweepAxis> axes;
-  std::vector<SweepPoint> points;  ///< row-major: the last axis varies fastest
+  std::vector<SweepPoint> points;  ///< row-major: the last axis varies fastest; only the shard's when sharded
+  std::size_t first_point = 0;     ///< index of points[0] in the whole grid
+  std::size_t total_points = 0;    ///< points in the whole grid
+  Shard shard;
+  std::string design_json;         ///< the base design (canonical text), so shards can be checked before merging
   bool shared_geometry = false;    ///< true when one geometry served every point
   bool cancelled = false;
   double seconds = 0;
@@ -69,6 +68,12 @@ struct SweepResult {
 /// Fails only when the base design itself cannot be analysed with a shared geometry (its rules are
 /// returned); invalid points are reported as invalid, never dropped.
 Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& axes, const SweepOptions& options);
+
+/// Joins the shards of one sweep (any order) into the whole sweep; fails unless they are shards of the
+/// same grid that cover it exactly once.
+Result<SweepResult> merge_sweeps(std::vector<SweepResult> shards);
+/// Reads a sweep back from sweep_to_json's text (for merging shards).
+Result<SweepResult> sweep_from_json(const std::string& text);
 
 std::string sweep_to_csv(const SweepResult& sweep);
 std::string sweep_to_json(const SweepResult& sweep);

@@ -1,0 +1,79 @@
+// The engine under every study (sweeps, feasible-region maps, tolerance analysis, optimisation):
+// evaluate many variants of a base design in parallel, each a set of parameter values, returning the
+// same metrics for each, or the rules it breaks. When only clearances, operating values or leakage
+// settings vary, the geometry (rotors, ports, chamber rates, face integrals) is built once and each
+// variant costs microseconds; otherwise each variant is a full analysis.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "gerotor/design.hpp"
+#include "gerotor/result.hpp"
+
+namespace gerotor {
+
+struct StudyMetric {
+  const char* name;
+  const char* unit;
+  const char* description;
+  bool higher_is_better;  ///< for "worst case" and optimisation directions
+};
+/// Metrics every evaluated variant reports, in this order.
+const std::vector<StudyMetric>& study_metrics();
+/// Index into study_metrics(), or -1.
+int find_study_metric(const std::string& name);
+std::string study_metric_names();
+
+/// One evaluated variant.
+struct Evaluation {
+  bool valid = false;
+  std::vector<std::string> rules;  ///< every violated rule when invalid ("not_evaluated" after a cancel)
+  std::string message;             ///< the first violated rule's message
+  std::vector<double> metrics;     ///< in study_metrics() order (empty when invalid)
+};
+
+struct StudyOptions {
+  int threads = 0;  ///< 0: all cores
+  /// Called from the calling thread about ten times a second with (done, total).
+  std::function<void(std::size_t, std::size_t)> progress;
+  const std::atomic<bool>* cancel = nullptr;  ///< set by another thread (or a signal handler) to stop early
+};
+
+inline constexpr int max_study_threads = 256;
+
+/// Variant i is `base` with parameters[p] set to values_si[i·P + p] (dp after the others); count =
+/// values_si.size()/P. `shared_geometry` (optional) tells whether one geometry served every variant.
+/// Fails only when a shared geometry cannot be built from the base (its rules are returned); each
+/// invalid variant is reported as such, never dropped; after a cancel the rest are "not_evaluated".
+Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std::vector<std::string>& parameters,
+                                                  const std::vector<double>& values_si, const StudyOptions& options,
+                                                  bool* shared_geometry = nullptr);
+
+/// Whether varying these parameters changes the geometry (then every variant is a full analysis).
+bool parameters_change_geometry(const std::vector<std::string>& parameters);
+
+/// The coarser resolution for studies that evaluate thousands of geometries (optimisation, large maps):
+/// an angular step of about 3° that divides the flow period 2π/(Z−1) (so one pass of one chamber serves
+/// all chambers), 32 profile samples per tooth, and 60 × 256 conjugate envelope samples. Extremes and
+/// ripple stay refined by root finding, so the error against the default resolution stays small
+/// (measured in tests/test_study.cpp and reported in docs/exploration.md).
+Resolution exploration_resolution(const RotorGeometry& geometry);
+
+/// A range of a study's items for one shard: items [begin, end) of `total` for shard `index` of `count`
+/// (index from 0): begin = ⌊total·index/count⌋. Shards of 0…count−1 cover every item exactly once.
+struct Shard {
+  std::size_t index = 0;
+  std::size_t count = 1;
+  [[nodiscard]] std::size_t begin(std::size_t total) const { return total * index / count; }
+  [[nodiscard]] std::size_t end(std::size_t total) const { return total * (index + 1) / count; }
+  [[nodiscard]] bool whole() const { return count == 1; }
+};
+/// Parses "i/N" with 0 ≤ i < N ≤ 100000 (studies hold at most 10⁹ items, so the products cannot overflow).
+Result<Shard> parse_shard(const std::string& text);
+
+}  // namespace gerotor

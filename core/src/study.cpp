@@ -1,0 +1,225 @@
+// Parallel evaluation of design variants, shared by sweeps, maps, tolerance studies and the optimiser.
+#include "gerotor/study.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+#include <optional>
+#include <system_error>
+#include <thread>
+
+#include "gerotor/analysis.hpp"
+#include "gerotor/flow.hpp"
+#include "gerotor/parameters.hpp"
+#include "gerotor/pump.hpp"
+#include "gerotor/text.hpp"
+#include "gerotor/torque.hpp"
+#include "gerotor/validation.hpp"
+
+namespace gerotor {
+namespace {
+
+std::vector<double> metrics_of(const VolumetricResult& v, const MechanicalResult& m, double displacement, double irregularity) {
+  const auto& h = v.headline_breakdown();
+  const double lpm = units::litre_per_min;
+  return {h.volumetric_efficiency,       v.paper.volumetric_efficiency, v.refined.volumetric_efficiency,
+          h.real_flow_m3_s / lpm,        v.theoretical_flow_real_ports_m3_s / lpm, h.inter_profile_m3_s / lpm,
+          h.inter_face_m3_s / lpm,       displacement / units::cm3,     irregularity,
+          m.paper_mechanical_efficiency, m.hydromechanical_efficiency_paper_viscous,
+          m.hydromechanical_efficiency_refined_viscous, m.total_efficiency, m.shaft_power_W,
+          m.mean_shaft_pressure_torque_Nm * 1e3};
+}
+
+void fail(Evaluation& e, const Diagnostics& problems) {
+  e.valid = false;
+  e.metrics.clear();
+  e.rules.clear();
+  for (const auto& p : problems) {
+    if (std::find(e.rules.begin(), e.rules.end(), p.rule) == e.rules.end()) e.rules.push_back(p.rule);
+  }
+  e.message = problems.empty() ? std::string() : problems.front().message;
+}
+
+}  // namespace
+
+const std::vector<StudyMetric>& study_metrics() {
+  static const std::vector<StudyMetric> metrics = {
+      {"eta_vol", "1", "volumetric efficiency, headline leakage model", true},
+      {"eta_vol_paper", "1", "volumetric efficiency, paper model", true},
+      {"eta_vol_refined", "1", "volumetric efficiency, refined model", true},
+      {"real_flow", "L/min", "real flow Q_r, headline model", true},
+      {"theoretical_flow", "L/min", "theoretical flow with the real ports", true},
+      {"leak_inter_profile", "L/min", "inter-profile leakage, headline model", false},
+      {"leak_inter_face", "L/min", "inter-face leakage, headline model", false},
+      {"displacement", "cm3/rev", "displacement per shaft revolution", true},
+      {"irregularity", "1", "flow irregularity with ideal ports", false},
+      {"eta_mec_paper", "1", "mechanical efficiency as the paper defines it", true},
+      {"eta_hm_paper_viscous", "1", "hydromechanical efficiency, energy-consistent, paper viscous model", true},
+      {"eta_hm", "1", "hydromechanical efficiency, energy-consistent, refined viscous model", true},
+      {"eta_total", "1", "total efficiency eta_vol x eta_hm", true},
+      {"shaft_power", "W", "shaft power (pressure + refined viscous)", false},
+      {"shaft_torque", "N.mm", "mean pressure torque at the shaft", false},
+  };
+  return metrics;
+}
+
+int find_study_metric(const std::string& name) {
+  const auto& all = study_metrics();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    if (name == all[i].name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+std::string study_metric_names() {
+  std::string names;
+  for (const auto& m : study_metrics()) names += (names.empty() ? "" : ", ") + std::string(m.name);
+  return names;
+}
+
+bool parameters_change_geometry(const std::vector<std::string>& parameters) {
+  return std::any_of(parameters.begin(), parameters.end(), [](const std::string& name) {
+    const DesignParameter* p = find_design_parameter(name);
+    return p == nullptr || p->changes_geometry;
+  });
+}
+
+Resolution exploration_resolution(const RotorGeometry& geometry) {
+  Resolution r;
+  const int Z = std::clamp(geometry.tooth_count, 2, max_tooth_count);
+  const double period = 2 * std::numbers::pi / (Z - 1);
+  const double steps_per_period = std::max(1.0, std::ceil(period / (3.0 * units::degree) - 1e-9));
+  r.angular_step_rad = period / steps_per_period;
+  r.profile_samples_per_tooth = 32;
+  r.envelope_positions = 60;
+  r.envelope_samples_per_tooth = 256;
+  return r;
+}
+
+Result<Shard> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  auto whole_number = [](const std::string& s, std::size_t& out) {
+    if (s.empty() || s.size() > 9 || !std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; })) return false;
+    out = static_cast<std::size_t>(std::strtoull(s.c_str(), nullptr, 10));
+    return true;
+  };
+  Shard shard;
+  if (slash == std::string::npos || !whole_number(text.substr(0, slash), shard.index) ||
+      !whole_number(text.substr(slash + 1), shard.count) || shard.count == 0 || shard.count > 100000 ||
+      shard.index >= shard.count) {
+    return Result<Shard>::failure("shard", "--shard must be I/N with whole numbers 0 <= I < N <= 100000 (shards count from 0), got '" +
+                                               text + "'");
+  }
+  return shard;
+}
+
+Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std::vector<std::string>& parameters,
+                                                  const std::vector<double>& values_si, const StudyOptions& options,
+                                                  bool* shared_geometry_out) {
+  const std::size_t width = parameters.size();
+  const std::size_t total = width == 0 ? 1 : values_si.size() / width;
+  for (const auto& name : parameters) {
+    if (find_design_parameter(name) == nullptr) {
+      return Result<std::vector<Evaluation>>::failure("study_parameter", "unknown parameter '" + name + "' (known: " +
+                                                                              design_parameter_names() + ")");
+    }
+  }
+  const bool shared = !parameters_change_geometry(parameters);
+  if (shared_geometry_out != nullptr) *shared_geometry_out = shared;
+  // Shared geometry: built once. It does not depend on the clearances, the operating point or the
+  // leakage settings, so it is built from the base with those reset to valid defaults: a base whose
+  // varied value is out of range still works, and every variant is validated with its own values.
+  std::optional<FlowGeometry> flow;
+  std::optional<FaceGeometry> faces;
+  double displacement = 0, irregularity = 0;
+  if (shared) {
+    Design geometry_base = base;
+    geometry_base.operating = OperatingPoint{};
+    geometry_base.leakage = LeakageSettings{};
+    geometry_base.geometry.profile_clearance_m = 0;
+    geometry_base.geometry.axial_clearance_m = 1e-3 * base.geometry.lobe_centre_radius_m;
+    geometry_base.geometry.outer_diameter_clearance_m = 0;
+    auto built = RotorPair::build(geometry_base);
+    if (!built) return built.diagnostics();
+    const GeometricAnalysis geometric = analyze_geometry(*built, geometry_base.operating);
+    auto flow_built = build_flow_geometry(*built, base.ports, geometric.revolution);
+    if (!flow_built) return flow_built.diagnostics();
+    displacement = geometric.summary.displacement_m3_per_rev;
+    irregularity = geometric.summary.flow_irregularity;
+    faces = build_face_geometry(*built, *flow_built);
+    flow = std::move(flow_built).value();
+  }
+  std::vector<Evaluation> results(total);
+  for (auto& r : results) r.rules = {"not_evaluated"};
+  auto evaluate = [&](std::size_t index) {
+    Evaluation& result = results[index];
+    result.rules.clear();
+    Design d = base;
+    if (width > 0) set_design_parameters(d, parameters, &values_si[index * width]);
+    try {
+      if (shared) {
+        Diagnostics problems = validate_geometry(d.geometry);
+        for (auto& p : validate_operating_point(d.operating)) problems.push_back(std::move(p));
+        for (auto& p : validate_leakage(d.leakage)) problems.push_back(std::move(p));
+        if (!problems.empty()) return fail(result, problems);
+        const VolumetricResult v = evaluate_volumetric(*flow, d.geometry, d.operating, d.leakage, false);
+        const MechanicalResult m = evaluate_mechanical(*faces, d.geometry, d.operating, v, displacement, false);
+        result.metrics = metrics_of(v, m, displacement, irregularity);
+        result.valid = true;
+        return;
+      }
+      auto pump = analyze_pump(d);
+      if (!pump) return fail(result, pump.diagnostics());
+      result.metrics = metrics_of(pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
+                                  pump->geometry.summary.flow_irregularity);
+      result.valid = true;
+    } catch (const std::exception& error) {  // never lose the study to one variant
+      fail(result, {{"internal_error", error.what()}});
+    }
+  };
+  std::atomic<std::size_t> next{0}, done{0};
+  const unsigned hardware = std::max(1U, std::thread::hardware_concurrency());
+  const unsigned wanted = options.threads > 0 ? static_cast<unsigned>(std::min(options.threads, max_study_threads)) : hardware;
+  const unsigned threads = std::min<unsigned>(wanted, static_cast<unsigned>(std::max<std::size_t>(1, total)));
+  auto cancelled = [&] { return options.cancel != nullptr && options.cancel->load(); };
+  auto worker = [&] {
+    for (std::size_t i; !cancelled() && (i = next.fetch_add(1)) < total;) {
+      evaluate(i);
+      done.fetch_add(1);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;  // fewer threads than asked: the others share the work
+    }
+  }
+  if (options.progress && total > 1) {
+    // Progress from this thread while one more worker runs beside it.
+    std::thread last;
+    try {
+      last = std::thread(worker);
+    } catch (const std::system_error&) {
+      worker();
+    }
+    auto reported = std::chrono::steady_clock::now();
+    while (done.load() < total && !cancelled()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      if (std::chrono::steady_clock::now() - reported > std::chrono::milliseconds(100)) {
+        options.progress(done.load(), total);
+        reported = std::chrono::steady_clock::now();
+      }
+    }
+    if (last.joinable()) last.join();
+  } else {
+    worker();
+  }
+  for (auto& t : pool) t.join();
+  return results;
+}
+
+}  // namespace gerotor
