@@ -9,6 +9,7 @@ add_library(gerotor_core
   src/pump.cpp
   src/result.cpp
   src/svg_plot.cpp
+  src/nsga2.cpp
   src/parameters.cpp
   src/study.cpp
   src/sweep.cpp

@@ -1,0 +1,69 @@
+// NSGA-II (Deb, Pratap, Agarwal, Meyarivan, IEEE TEC 6(2), 2002): elitist multi-objective evolution
+// with fast non-dominated sorting, crowding distance, binary tournaments, simulated binary crossover
+// (SBX) and polynomial mutation, both bounded (Deb & Agrawal 1995; Deb & Goyal 1996), and Deb's
+// constrained domination (feasible beats infeasible; of two infeasible, the smaller violation wins).
+// Generic: the gerotor problem is in optimize.hpp. Deterministic for a seed; the population is
+// evaluated in batches, so the caller may evaluate in parallel without changing the result.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+namespace gerotor {
+
+struct MultiObjectiveProblem {
+  std::vector<double> lower, upper;  ///< bounds of the decision variables
+  std::size_t objective_count = 2;   ///< all minimised
+  /// Evaluates a batch: objectives[i] (objective_count values) and violation[i] (0 when feasible,
+  /// > 0 the amount of constraint violation) for x[i]. Called once per generation.
+  std::function<void(const std::vector<std::vector<double>>& x, std::vector<std::vector<double>>& objectives,
+                     std::vector<double>& violation)>
+      evaluate;
+};
+
+struct Nsga2Settings {
+  std::size_t population = 100;       ///< rounded up to an even number ≥ 4
+  std::size_t generations = 100;
+  double crossover_probability = 0.9;
+  double crossover_eta = 15;          ///< SBX distribution index
+  double mutation_probability = -1;   ///< per variable; < 0: 1/(number of variables)
+  double mutation_eta = 20;           ///< polynomial mutation distribution index
+  std::uint64_t seed = 1;
+  const std::atomic<bool>* cancel = nullptr;
+  /// Called after each generation with (generation done, generations).
+  std::function<void(std::size_t, std::size_t)> progress;
+};
+
+struct Individual {
+  std::vector<double> x;
+  std::vector<double> objectives;
+  double violation = 0;
+  std::size_t rank = 0;     ///< 0: the first non-dominated front
+  double crowding = 0;      ///< crowding distance within its front (inf at the ends)
+};
+
+struct Nsga2Result {
+  std::vector<Individual> population;  ///< the final population, ranked
+  std::size_t generations_run = 0;
+  std::size_t evaluations = 0;
+  bool cancelled = false;
+};
+
+Nsga2Result run_nsga2(const MultiObjectiveProblem& problem, const Nsga2Settings& settings);
+
+/// a dominates b: a no worse in every objective and better in one.
+bool dominates(const std::vector<double>& a, const std::vector<double>& b);
+/// Deb's constrained domination.
+bool constrained_dominates(const Individual& a, const Individual& b);
+/// Fast non-dominated sort: the fronts as indices into `individuals`; sets each one's rank.
+std::vector<std::vector<std::size_t>> sort_into_fronts(std::vector<Individual>& individuals);
+/// Crowding distances of one front (objectives normalised by the front's range).
+void assign_crowding(std::vector<Individual>& individuals, const std::vector<std::size_t>& front);
+/// The feasible non-dominated members, without duplicates (same objectives), sorted by the first objective.
+std::vector<Individual> pareto_front(const std::vector<Individual>& individuals);
+/// Area dominated by a two-objective front up to the reference point (larger is better).
+double hypervolume_2d(const std::vector<Individual>& front, double reference_f1, double reference_f2);
+
+}  // namespace gerotor
