@@ -7,6 +7,8 @@ configure_file(default_design.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_design.
 
 add_library(gerotor_cli_lib STATIC
   commands.cpp
+  exploration_commands.cpp
+  support.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_design.cpp
 )
 target_include_directories(gerotor_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,5 +1,7 @@
 // Subcommands of `gerotor`. Thin: load a design, call the core, write what it returns.
 #include "commands.hpp"
+#include "exploration_commands.hpp"
+#include "support.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,27 +30,6 @@
 namespace gerotor::cli {
 namespace {
 
-/// A loaded design with the label used in messages.
-struct LoadedDesign {
-  Design design;
-  std::string label;
-};
-
-/// Loads `path` (or the embedded default when empty). Reports problems to err and returns nullopt,
-/// setting exit_code.
-std::optional<LoadedDesign> load(const std::string& path, std::ostream& err, int& exit_code) {
-  LoadedDesign loaded;
-  loaded.label = path.empty() ? default_design_name() : path;
-  Result<Design> parsed = path.empty() ? parse_design_json(default_design_json()) : read_design_file(path);
-  if (!parsed) {
-    for (const Diagnostic& d : parsed.diagnostics()) err << "error: " << loaded.label << ": " << d.rule << ": " << d.message << '\n';
-    exit_code = exit_invalid;
-    return std::nullopt;
-  }
-  loaded.design = std::move(parsed).value();
-  return loaded;
-}
-
 std::optional<RotorPair> build(const LoadedDesign& loaded, std::ostream& err, int& exit_code) {
   Result<RotorPair> rotors = RotorPair::build(loaded.design);
   if (!rotors) {
@@ -74,31 +55,12 @@ std::optional<PumpAnalysis> analyze_loaded(const LoadedDesign& loaded, const Rot
   return std::move(pump).value();
 }
 
-void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-  out << text;
-  if (!out.flush()) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
-
 /// volumes.csv → volumes-summary.csv; a name without an extension gets ".csv".
 std::filesystem::path summary_path_for(const std::filesystem::path& table_path) {
   std::filesystem::path summary = table_path;
   const std::string extension = table_path.has_extension() ? table_path.extension().string() : ".csv";
   summary.replace_filename(table_path.stem().string() + "-summary" + extension);
   return summary;
-}
-
-/// Writes the text to the command's standard output; a failed write (a full disk, a closed pipe) is an
-/// I/O error, not a success.
-int emit(std::ostream& out, std::ostream& err, const std::string& text) {
-  out << text;
-  out.flush();
-  if (!out) {
-    err << "error: cannot write the results to standard output\n";
-    return exit_io_error;
-  }
-  return exit_ok;
 }
 
 }  // namespace
@@ -144,8 +106,10 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   // that a subcommand is required).
   if (arguments.size() > 1 && !arguments[1].empty() && arguments[1][0] != '-' &&
       arguments[1] != "analyze" && arguments[1] != "check" && arguments[1] != "profile" && arguments[1] != "sweep" &&
-      arguments[1] != "export") {
-    err << "error: unknown command '" << arguments[1] << "' (commands: analyze, check, profile, sweep, export)\n"
+      arguments[1] != "export" && arguments[1] != "map" && arguments[1] != "tolerance" && arguments[1] != "optimize" &&
+      arguments[1] != "merge") {
+    err << "error: unknown command '" << arguments[1]
+        << "' (commands: analyze, check, profile, sweep, export, map, tolerance, optimize, merge)\n"
         << "Run 'gerotor --help' for usage.\n";
     return exit_invalid;
   }
@@ -191,6 +155,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   sweep->add_option("--svg", sweep_svg, "write a heat map (two axes) or line plot (one axis) of the metric");
   sweep->add_option("--threads", sweep_threads, "worker threads (default: all cores)");
 
+  ExplorationCommandsPtr exploration = add_exploration_commands(app);
+
   std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
   if (!reversed.empty()) reversed.pop_back();  // argv[0]
   try {
@@ -223,6 +189,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
 
   int exit_code = exit_ok;
   try {
+    if (auto explored = run_exploration_commands(*exploration, out, err)) return *explored;
     if (analyze->parsed()) {
       auto loaded = load(design_path, err, exit_code);
       if (!loaded) return exit_code;

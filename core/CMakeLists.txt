@@ -10,12 +10,14 @@ add_library(gerotor_core
   src/result.cpp
   src/svg_plot.cpp
   src/nsga2.cpp
+  src/optimize.cpp
   src/parameters.cpp
   src/study.cpp
   src/sweep.cpp
   src/results_io.cpp
   src/rotor_pair.cpp
   src/text.cpp
+  src/tolerance.cpp
   src/torque.cpp
   src/validation.cpp
 )

@@ -10,7 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gerotor/parameters.hpp"
 #include "gerotor/text.hpp"
+#include "gerotor/validation.hpp"
 
 namespace gerotor {
 namespace {
@@ -164,7 +166,7 @@ Result<Design> parse_design_json(std::string_view text) {
                                       version > design_file_version ? "; it was written by a newer Gerotor Studio" : ""));
   }
   reader.check_keys(root, "", {"format", "version", "name", "description", "geometry", "operating_point", "resolution",
-                               "ports", "leakage"});
+                               "ports", "leakage", "tolerances"});
 
   Design design;
   reader.text(root, "", "name", design.name, false);
@@ -254,6 +256,45 @@ Result<Design> parse_design_json(std::string_view text) {
     reader.number(*l, path, "tip_inertial_loss", 1.0, leakage.tip_inertial_loss, false);
     reader.number(*l, path, "tip_transition_reynolds", 1.0, leakage.tip_transition_reynolds, false);
   }
+  if (const json* list = reader.member(root, "", "tolerances", false)) {
+    if (!list->is_array()) {
+      problems.push_back({rule::wrong_type, strprintf("'tolerances' must be an array, found %s", list->type_name())});
+    } else {
+      for (std::size_t i = 0; i < list->size(); ++i) {
+        const json& entry = (*list)[i];
+        const std::string path = strprintf("tolerances[%zu].", i);
+        if (!entry.is_object()) {
+          problems.push_back({rule::wrong_type, strprintf("'tolerances[%zu]' must be an object, found %s", i, entry.type_name())});
+          continue;
+        }
+        Tolerance t;
+        reader.text(entry, path, "parameter", t.parameter, true);
+        const DesignParameter* parameter = find_design_parameter(t.parameter);
+        if (parameter == nullptr || t.parameter == "Z") {
+          if (!t.parameter.empty()) {
+            problems.push_back({rule::tolerances, strprintf("'%sparameter' is \"%s\": not a parameter that can vary continuously (use one of: %s; not Z)",
+                                                            path.c_str(), t.parameter.c_str(), design_parameter_names().c_str())});
+          }
+          continue;
+        }
+        const std::string unit = parameter->default_unit;
+        const std::string amount_key = unit.empty() ? "plus_minus" : "plus_minus_" + unit;
+        reader.check_keys(entry, path, {"parameter", "distribution", amount_key.c_str()});
+        std::string distribution = "normal";
+        reader.text(entry, path, "distribution", distribution, false);
+        if (distribution == "normal") {
+          t.distribution = ToleranceDistribution::normal;
+        } else if (distribution == "uniform") {
+          t.distribution = ToleranceDistribution::uniform;
+        } else {
+          problems.push_back({rule::wrong_type, strprintf("'%sdistribution' is \"%s\"; it must be \"normal\" or \"uniform\"",
+                                                          path.c_str(), distribution.c_str())});
+        }
+        reader.number(entry, path, amount_key.c_str(), default_unit_factor(*parameter), t.plus_minus_si, true);
+        design.tolerances.push_back(std::move(t));
+      }
+    }
+  }
   if (!problems.empty()) return problems;
   return design;
 }
@@ -333,6 +374,20 @@ std::string design_to_json(const Design& design) {
   leakage["tip_inertial_loss"] = l.tip_inertial_loss;
   leakage["tip_transition_reynolds"] = l.tip_transition_reynolds;
   root["leakage"] = leakage;
+  if (!design.tolerances.empty()) {
+    nlohmann::ordered_json tolerances = nlohmann::ordered_json::array();
+    for (const Tolerance& t : design.tolerances) {
+      const DesignParameter* parameter = find_design_parameter(t.parameter);
+      const std::string unit = parameter != nullptr ? parameter->default_unit : "";
+      nlohmann::ordered_json entry;
+      entry["parameter"] = t.parameter;
+      entry["distribution"] = to_string(t.distribution);
+      entry[unit.empty() ? "plus_minus" : "plus_minus_" + unit] =
+          to_file_units(t.plus_minus_si, parameter != nullptr ? default_unit_factor(*parameter) : 1.0);
+      tolerances.push_back(entry);
+    }
+    root["tolerances"] = tolerances;
+  }
   return root.dump(2) + "\n";
 }
 

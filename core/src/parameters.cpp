@@ -2,6 +2,7 @@
 #include "gerotor/parameters.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "gerotor/units.hpp"
@@ -50,6 +51,48 @@ double default_unit_factor(const DesignParameter& parameter) {
     if (std::string(u.unit) == parameter.default_unit) return u.factor;
   }
   return 1.0;
+}
+
+Result<ParameterText> parse_parameter_text(const std::string& text, const char* rule_name, const char* syntax) {
+  const auto equals = text.find('=');
+  if (equals == std::string::npos || equals == 0) {
+    return Result<ParameterText>::failure(rule_name, std::string("expected ") + syntax + ", got '" + text + "'");
+  }
+  ParameterText out;
+  const std::string name = text.substr(0, equals);
+  out.parameter = find_design_parameter(name);
+  if (out.parameter == nullptr) {
+    return Result<ParameterText>::failure(rule_name, "unknown parameter '" + name + "' (known: " + design_parameter_names() + ")");
+  }
+  std::string body = text.substr(equals + 1);
+  const auto accepted = units_like(out.parameter->default_unit);
+  const UnitFactor* unit = nullptr;
+  for (const auto& u : accepted) {
+    const std::string unit_name = u.unit;
+    if (!unit_name.empty() && body.size() > unit_name.size() &&
+        body.compare(body.size() - unit_name.size(), unit_name.size(), unit_name) == 0 &&
+        (unit == nullptr || unit_name.size() > std::string(unit->unit).size())) {
+      unit = &u;
+    }
+  }
+  auto ends_in_letter = [](const std::string& t) {
+    return !t.empty() && (std::isalpha(static_cast<unsigned char>(t.back())) || t.back() == '_');
+  };
+  if (unit != nullptr && ends_in_letter(body.substr(0, body.size() - std::string(unit->unit).size()))) unit = nullptr;
+  if (unit != nullptr) {
+    body.resize(body.size() - std::string(unit->unit).size());
+  } else if (ends_in_letter(body)) {
+    std::string names;
+    for (const auto& u : accepted) names += (names.empty() ? "" : ", ") + std::string(*u.unit ? u.unit : "(none)");
+    return Result<ParameterText>::failure(rule_name, "the unit of '" + text + "' does not fit " + name + " (use " + names + ")");
+  } else {
+    unit = &*std::find_if(accepted.begin(), accepted.end(),
+                          [&](const UnitFactor& u) { return std::string(u.unit) == out.parameter->default_unit; });
+  }
+  out.unit = unit->unit;
+  out.unit_factor = unit->factor;
+  out.body = body;
+  return out;
 }
 
 void set_design_parameter(Design& d, const std::string& name, double si) {

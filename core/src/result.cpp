@@ -24,6 +24,14 @@ const char* to_string(OuterRotorKind kind) {
   return "unknown";
 }
 
+const char* to_string(ToleranceDistribution distribution) {
+  switch (distribution) {
+    case ToleranceDistribution::normal: return "normal";
+    case ToleranceDistribution::uniform: return "uniform";
+  }
+  return "unknown";
+}
+
 const char* to_string(LeakageModel model) {
   switch (model) {
     case LeakageModel::paper: return "paper";

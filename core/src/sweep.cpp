@@ -18,45 +18,13 @@
 
 namespace gerotor {
 Result<SweepAxis> parse_sweep_axis(const std::string& text) {
-  const auto equals = text.find('=');
-  if (equals == std::string::npos || equals == 0) {
-    return Result<SweepAxis>::failure("sweep_axis", "expected NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT], got '" + text + "'");
-  }
+  auto parsed = parse_parameter_text(text, "sweep_axis", "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]");
+  if (!parsed) return parsed.diagnostics();
   SweepAxis axis;
-  axis.parameter = text.substr(0, equals);
-  const auto known = std::find_if(sweep_parameters().begin(), sweep_parameters().end(),
-                                  [&](const SweepParameter& p) { return axis.parameter == p.name; });
-  if (known == sweep_parameters().end()) {
-    std::string names;
-    for (const auto& p : sweep_parameters()) names += (names.empty() ? "" : ", ") + std::string(p.name);
-    return Result<SweepAxis>::failure("sweep_axis", "unknown parameter '" + axis.parameter + "' (known: " + names + ")");
-  }
-  std::string body = text.substr(equals + 1);
-  // Unit: the longest accepted unit name the text ends with (none: the parameter's default unit).
-  const auto accepted = units_like(known->default_unit);
-  const UnitFactor* unit = nullptr;
-  for (const auto& u : accepted) {
-    const std::string name = u.unit;
-    if (!name.empty() && body.size() > name.size() && body.compare(body.size() - name.size(), name.size(), name) == 0 &&
-        (unit == nullptr || name.size() > std::string(unit->unit).size())) {
-      unit = &u;
-    }
-  }
-  auto ends_in_letter = [](const std::string& t) {
-    return !t.empty() && (std::isalpha(static_cast<unsigned char>(t.back())) || t.back() == '_');
-  };
-  if (unit != nullptr && ends_in_letter(body.substr(0, body.size() - std::string(unit->unit).size()))) unit = nullptr;
-  if (unit != nullptr) {
-    body.resize(body.size() - std::string(unit->unit).size());
-  } else if (!body.empty() && (std::isalpha(static_cast<unsigned char>(body.back())) || body.back() == '_')) {
-    std::string names;
-    for (const auto& u : accepted) names += (names.empty() ? "" : ", ") + std::string(*u.unit ? u.unit : "(none)");
-    return Result<SweepAxis>::failure("sweep_axis", "the unit of '" + text + "' does not fit " + axis.parameter + " (use " + names + ")");
-  } else {
-    unit = &*std::find_if(accepted.begin(), accepted.end(), [&](const UnitFactor& u) { return std::string(u.unit) == known->default_unit; });
-  }
-  axis.unit = unit->unit;
-  axis.unit_factor = unit->factor;
+  axis.parameter = parsed->parameter->name;
+  axis.unit = parsed->unit;
+  axis.unit_factor = parsed->unit_factor;
+  const std::string body = parsed->body;
   auto number = [&](const std::string& s, double& out) {
     char* end = nullptr;
     out = std::strtod(s.c_str(), &end);
@@ -189,6 +157,7 @@ std::string sweep_to_json(const SweepResult& sweep) {
   nlohmann::ordered_json root;
   root["format"] = "gerotor-studio-sweep";
   root["version"] = 1;
+  root["study"] = sweep.study;
   root["shared_geometry"] = sweep.shared_geometry;
   root["cancelled"] = sweep.cancelled;
   root["total_points"] = sweep.total_points;
@@ -221,7 +190,32 @@ std::string sweep_to_json(const SweepResult& sweep) {
   return root.dump(1) + "\n";
 }
 
+Result<std::string> sweep_to_feasibility_svg(const SweepResult& sweep, const std::string& metric, const std::string& title) {
+  const int column = find_study_metric(metric);
+  if (column < 0) return Result<std::string>::failure("sweep_metric", "unknown metric '" + metric + "' (known: " + study_metric_names() + ")");
+  if (sweep.axes.size() != 2) return Result<std::string>::failure("sweep_axis", "a feasible-region map needs two axes");
+  if (sweep.points.size() != sweep.axes[0].values.size() * sweep.axes[1].values.size()) {
+    return Result<std::string>::failure("sweep_axis", "a map of one shard cannot be drawn: merge the shards first");
+  }
+  std::vector<double> values;
+  std::vector<std::string> rules;
+  for (const auto& p : sweep.points) {
+    values.push_back(p.valid ? p.metrics[static_cast<std::size_t>(column)] : std::numeric_limits<double>::quiet_NaN());
+    rules.push_back(p.valid ? std::string() : p.rule);
+  }
+  const StudyMetric& m = study_metrics()[static_cast<std::size_t>(column)];
+  PlotLabels labels;
+  labels.title = title;
+  labels.value_label = std::string(m.name) + (std::string(m.unit) == "1" ? "" : " [" + std::string(m.unit) + "]");
+  labels.x_label = sweep.axes[1].parameter + (sweep.axes[1].unit.empty() ? "" : " [" + sweep.axes[1].unit + "]");
+  labels.y_label = sweep.axes[0].parameter + (sweep.axes[0].unit.empty() ? "" : " [" + sweep.axes[0].unit + "]");
+  return feasibility_map_svg(sweep.axes[1].values, sweep.axes[0].values, values, rules, labels);
+}
+
 Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& metric, const std::string& title) {
+  if (sweep.points.size() != sweep.total_points && sweep.total_points != 0) {
+    return Result<std::string>::failure("sweep_axis", "a plot of one shard cannot be drawn: merge the shards first");
+  }
   const auto& metrics = sweep_metrics();
   const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const SweepMetric& m) { return metric == m.name; });
   if (it == metrics.end()) {
@@ -261,6 +255,7 @@ Result<SweepResult> sweep_from_json(const std::string& text) {
     if (!root.is_object() || root.value("format", "") != "gerotor-studio-sweep") return bad("not a gerotor-studio-sweep JSON file");
     if (root.value("version", 0) != 1) return bad("unsupported sweep file version");
     SweepResult sweep;
+    sweep.study = root.value("study", "sweep");
     sweep.shared_geometry = root.at("shared_geometry").get<bool>();
     sweep.cancelled = root.at("cancelled").get<bool>();
     sweep.total_points = root.at("total_points").get<std::size_t>();
@@ -319,7 +314,7 @@ Result<SweepResult> merge_sweeps(std::vector<SweepResult> shards) {
   for (std::size_t i = 0; i < shards.size(); ++i) {
     SweepResult& s = shards[i];
     if (s.shard.count != count || s.shard.index != i) return bad(strprintf("shard %zu/%zu is missing or given twice", i, count));
-    if (s.total_points != first.total_points || s.design_json != first.design_json || s.axes.size() != first.axes.size()) {
+    if (s.total_points != first.total_points || s.design_json != first.design_json || s.study != first.study || s.axes.size() != first.axes.size()) {
       return bad(strprintf("shard %zu/%zu is from a different study (design or grid)", i, count));
     }
     for (std::size_t a = 0; a < s.axes.size(); ++a) {

@@ -1,6 +1,7 @@
 // Validity rules of SPEC §3, each a named diagnostic with the values involved (lengths in mm).
 #include "gerotor/validation.hpp"
 
+#include "gerotor/parameters.hpp"
 #include "gerotor/text.hpp"
 
 #include <algorithm>
@@ -267,6 +268,31 @@ Diagnostics validate_leakage(const LeakageSettings& l) {
   return out;
 }
 
+Diagnostics validate_tolerances(const std::vector<Tolerance>& tolerances) {
+  Diagnostics out;
+  for (std::size_t i = 0; i < tolerances.size(); ++i) {
+    const Tolerance& t = tolerances[i];
+    const DesignParameter* parameter = find_design_parameter(t.parameter);
+    if (parameter == nullptr || t.parameter == "Z") {
+      add(out, rule::tolerances, strprintf("tolerance %zu: '%s' is not a parameter that can vary continuously (use one of: %s; not Z)",
+                                           i + 1, t.parameter.c_str(), design_parameter_names().c_str()));
+      continue;
+    }
+    if (!std::isfinite(t.plus_minus_si) || t.plus_minus_si < 0) {
+      add(out, rule::tolerances, strprintf("tolerance of %s: plus/minus %g %s must be finite and >= 0", t.parameter.c_str(),
+                                           t.plus_minus_si / default_unit_factor(*parameter), parameter->default_unit));
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      const bool pressure_conflict = (t.parameter == "dp" && tolerances[j].parameter == "outlet_pressure") ||
+                                     (t.parameter == "outlet_pressure" && tolerances[j].parameter == "dp");
+      if (tolerances[j].parameter == t.parameter || pressure_conflict) {
+        add(out, rule::tolerances, strprintf("tolerances %zu and %zu both set %s", j + 1, i + 1, t.parameter.c_str()));
+      }
+    }
+  }
+  return out;
+}
+
 Diagnostics validate(const Design& design) {
   Diagnostics out = validate_geometry(design.geometry);
   for (auto& d : validate_operating_point(design.operating)) out.push_back(std::move(d));
@@ -282,6 +308,7 @@ Diagnostics validate(const Design& design) {
   }
   for (auto& d : resolution_problems) out.push_back(std::move(d));
   for (auto& d : validate_leakage(design.leakage)) out.push_back(std::move(d));
+  for (auto& d : validate_tolerances(design.tolerances)) out.push_back(std::move(d));
   return out;
 }
 

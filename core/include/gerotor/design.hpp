@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "gerotor/units.hpp"
 
@@ -82,6 +83,18 @@ struct LeakageSettings {
   double tip_transition_reynolds = 3.0;      ///< c in the inertial weight Re*/(Re* + c) (refined tip gap)
 };
 
+enum class ToleranceDistribution {
+  normal,   ///< Gaussian with σ = t/3: ±t is the ±3σ process spread (99.73 % of parts inside)
+  uniform,  ///< uniform on [nominal − t, nominal + t]
+};
+
+/// A manufacturing (or operating) tolerance of one parameter, for Monte Carlo tolerance analysis.
+struct Tolerance {
+  std::string parameter;  ///< a study parameter (parameters.hpp), e.g. "e", "S", "jp", "jc"
+  ToleranceDistribution distribution = ToleranceDistribution::normal;
+  double plus_minus_si = 0;  ///< t, in SI (m, Pa, rad/s, …)
+};
+
 struct Design {
   std::string name;
   std::string description;
@@ -90,10 +103,13 @@ struct Design {
   Resolution resolution;
   PortSettings ports;
   LeakageSettings leakage;
+  std::vector<Tolerance> tolerances;  ///< used by the tolerance analysis only
 };
 
 const char* to_string(LeakageModel model);
 
 const char* to_string(OuterRotorKind kind);
+
+const char* to_string(ToleranceDistribution distribution);
 
 }  // namespace gerotor

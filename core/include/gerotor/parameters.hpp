@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gerotor/design.hpp"
+#include "gerotor/result.hpp"
 
 namespace gerotor {
 
@@ -30,6 +31,17 @@ struct UnitFactor {
 std::vector<UnitFactor> units_like(const std::string& default_unit);
 /// SI per default unit of the parameter (1 for pure numbers).
 double default_unit_factor(const DesignParameter& parameter);
+
+/// "NAME=BODYUNIT" split: the parameter, the unit (the longest accepted unit the text ends with, or
+/// the default unit), its factor and the body between. Failures carry `rule_name` and name the
+/// expected `syntax`.
+struct ParameterText {
+  const DesignParameter* parameter = nullptr;
+  std::string unit;
+  double unit_factor = 1;
+  std::string body;
+};
+Result<ParameterText> parse_parameter_text(const std::string& text, const char* rule_name, const char* syntax);
 
 /// Sets parameter `name` of the design to `value_si`. "dp" sets the outlet pressure to the inlet
 /// pressure plus the value (apply it after "inlet_pressure"; see set_design_parameters). Z is rounded.

@@ -59,6 +59,7 @@ struct SweepResult {
   std::size_t first_point = 0;     ///< index of points[0] in the whole grid
   std::size_t total_points = 0;    ///< points in the whole grid
   Shard shard;
+  std::string study = "sweep";     ///< "sweep" or "map" (a feasible-region map), for merging and drawing
   std::string design_json;         ///< the base design (canonical text), so shards can be checked before merging
   bool shared_geometry = false;    ///< true when one geometry served every point
   bool cancelled = false;
@@ -77,6 +78,8 @@ Result<SweepResult> sweep_from_json(const std::string& text);
 
 std::string sweep_to_csv(const SweepResult& sweep);
 std::string sweep_to_json(const SweepResult& sweep);
+/// Feasible-region map of the named metric over two axes: invalid cells coloured by the rule they break.
+Result<std::string> sweep_to_feasibility_svg(const SweepResult& sweep, const std::string& metric, const std::string& title);
 /// Heat map (two axes) or line plot (one axis) of the named metric.
 Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& metric, const std::string& title);
 

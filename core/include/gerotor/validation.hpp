@@ -24,6 +24,7 @@ inline constexpr const char* resolution = "resolution";
 inline constexpr const char* outer_profile = "outer_profile";
 inline constexpr const char* leakage_settings = "leakage_settings";
 inline constexpr const char* keyway = "keyway";
+inline constexpr const char* tolerances = "tolerances";
 }  // namespace rule
 
 /// Largest allowed clearance (jp and jc) as a fraction of R2: "far below the rotor size".
@@ -55,6 +56,8 @@ Diagnostics validate_operating_point(const OperatingPoint& operating);
 Diagnostics validate_resolution(const Resolution& resolution);
 /// 0 < Cc ≤ 1, 0 ≤ K ≤ 10, 0 ≤ c ≤ 1000, all finite.
 Diagnostics validate_leakage(const LeakageSettings& leakage);
+/// Each tolerance names a known parameter other than Z, once, with a finite t ≥ 0.
+Diagnostics validate_tolerances(const std::vector<Tolerance>& tolerances);
 /// All rules; empty when the design is valid.
 Diagnostics validate(const Design& design);
 

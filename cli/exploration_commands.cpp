@@ -1,0 +1,436 @@
+// gerotor map | tolerance | optimize | merge: thin faces over the core's studies.
+#include "exploration_commands.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "gerotor/design_io.hpp"
+#include "gerotor/optimize.hpp"
+#include "gerotor/sweep.hpp"
+#include "gerotor/text.hpp"
+#include "gerotor/tolerance.hpp"
+#include "support.hpp"
+
+namespace gerotor::cli {
+
+struct ExplorationCommands {
+  CLI::App* map = nullptr;
+  CLI::App* tolerance = nullptr;
+  CLI::App* optimize = nullptr;
+  CLI::App* merge = nullptr;
+  // shared
+  std::string design_path;
+  std::string shard_text;
+  int threads = 0;
+  bool fast = false;
+  std::string csv, json, svg, run_file;
+  // map
+  std::vector<std::string> axes;
+  std::string metric = "displacement";
+  // tolerance
+  std::size_t samples = 1000;
+  std::uint64_t seed = 1;
+  bool no_corners = false;
+  // optimize
+  std::vector<std::string> variables;
+  double target_displacement_cm3 = 0, max_od_mm = 0;
+  std::size_t population = 60, generations = 40, best = 5;
+  std::string resolution = "exploration";
+  std::string out_dir;
+  // merge
+  std::vector<std::string> files;
+};
+
+void ExplorationCommandsDeleter::operator()(ExplorationCommands* commands) const { delete commands; }
+
+namespace {
+
+void print_diagnostics(std::ostream& err, const std::string& label, const Diagnostics& diagnostics, const char* prefix = "invalid design") {
+  for (const Diagnostic& d : diagnostics) err << prefix << ": " << label << ": " << d.rule << ": " << d.message << '\n';
+}
+
+std::function<void(std::size_t, std::size_t)> progress_printer(std::ostream& err, const char* what) {
+  if (::isatty(2) == 0) return nullptr;
+  return [&err, what](std::size_t done, std::size_t total) {
+    err << strprintf("\r%s: %3.0f %% (%zu/%zu)", what, 100.0 * static_cast<double>(done) / static_cast<double>(total), done, total)
+        << std::flush;
+  };
+}
+
+void clear_progress(std::ostream& err, const std::function<void(std::size_t, std::size_t)>& progress) {
+  if (progress) err << "\r" << std::string(50, ' ') << "\r";
+}
+
+std::string title_of(const std::string& design_json, const std::string& what) {
+  const auto design = parse_design_json(design_json);
+  const std::string name = design && !design->name.empty() ? design->name : std::string("design");
+  return name + ": " + what;
+}
+
+/// Outputs and summary of a feasible-region map (whole or one shard).
+int finish_map(const SweepResult& s, const ExplorationCommands& c, std::ostream& out, std::ostream& err) {
+  const int column = find_study_metric(c.metric);
+  if (!c.csv.empty()) write_text_file(c.csv, sweep_to_csv(s));
+  if (!c.json.empty()) write_text_file(c.json, sweep_to_json(s));
+  const bool whole = s.points.size() == s.total_points;
+  if (!c.svg.empty()) {
+    if (!whole) {
+      err << "error: --svg needs the whole map: write each shard with --json and draw the merged map with 'gerotor merge'\n";
+      return exit_invalid;
+    }
+    write_text_file(c.svg, sweep_to_feasibility_svg(s, c.metric, title_of(s.design_json, "feasible region and " + c.metric)).value());
+  }
+  std::size_t valid = 0;
+  std::vector<std::pair<std::string, std::size_t>> rules;
+  const SweepPoint* best = nullptr;
+  const SweepPoint* worst = nullptr;
+  for (const auto& p : s.points) {
+    if (p.valid) {
+      ++valid;
+      const double v = p.metrics[static_cast<std::size_t>(column)];
+      if (best == nullptr || v > best->metrics[static_cast<std::size_t>(column)]) best = &p;
+      if (worst == nullptr || v < worst->metrics[static_cast<std::size_t>(column)]) worst = &p;
+      continue;
+    }
+    auto it = std::find_if(rules.begin(), rules.end(), [&](const auto& r) { return r.first == p.rule; });
+    if (it == rules.end()) {
+      rules.emplace_back(p.rule, 1);
+    } else {
+      ++it->second;
+    }
+  }
+  auto where = [&](const SweepPoint& p) {
+    std::string text;
+    for (std::size_t a = 0; a < s.axes.size(); ++a) {
+      text += strprintf("%s%s = %g %s", a ? ", " : "", s.axes[a].parameter.c_str(), p.axis_values[a], s.axes[a].unit.c_str());
+    }
+    return text;
+  };
+  std::string text = strprintf("map: %zu of %zu points%s, %zu valid (%.1f %%), %zu invalid; %.3f s\n", s.points.size(), s.total_points,
+                               whole ? "" : strprintf(" (shard %zu/%zu)", s.shard.index, s.shard.count).c_str(), valid,
+                               s.points.empty() ? 0.0 : 100.0 * static_cast<double>(valid) / static_cast<double>(s.points.size()),
+                               s.points.size() - valid, s.seconds);
+  if (!rules.empty()) {
+    text += "the valid region is bounded by (first rule broken, number of points):\n";
+    std::sort(rules.begin(), rules.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    for (const auto& [r, n] : rules) text += strprintf("  %-26s %zu\n", r.c_str(), n);
+  }
+  if (best != nullptr) {
+    const StudyMetric& m = study_metrics()[static_cast<std::size_t>(column)];
+    text += strprintf("%s [%s] inside the valid region: highest %.6g at %s; lowest %.6g at %s\n", m.name, m.unit,
+                      best->metrics[static_cast<std::size_t>(column)], where(*best).c_str(),
+                      worst->metrics[static_cast<std::size_t>(column)], where(*worst).c_str());
+  }
+  if (s.cancelled) text += "(cancelled before the end)\n";
+  return emit(out, err, text);
+}
+
+int finish_tolerance(const ToleranceRun& run, const ExplorationCommands& c, std::ostream& out, std::ostream& err) {
+  auto summary = summarise_tolerance_run(run);
+  if (!summary) {
+    print_diagnostics(err, "tolerance study", summary.diagnostics(), "error");
+    return exit_invalid;
+  }
+  if (!c.run_file.empty()) write_text_file(c.run_file, tolerance_run_to_json(run));
+  if (!c.json.empty()) write_text_file(c.json, tolerance_summary_json(run, *summary));
+  if (!c.csv.empty()) write_text_file(c.csv, tolerance_samples_csv(run, *summary));
+  if (!c.svg.empty()) {
+    write_text_file(c.svg, tolerance_histograms_svg(*summary, title_of(run.design_json, strprintf("%zu Monte Carlo samples", summary->samples))));
+  }
+  std::string text = tolerance_report(run, *summary);
+  if (!run.shard.whole()) {
+    text = strprintf("(shard %zu/%zu: samples %zu to %zu of %zu; merge the shards' --run files with 'gerotor merge')\n", run.shard.index,
+                     run.shard.count, run.shard.begin(run.total_samples), run.shard.end(run.total_samples), run.total_samples) +
+           text;
+  }
+  return emit(out, err, text);
+}
+
+int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c, std::ostream& out, std::ostream& err) {
+  const Design base = parse_design_json(run.design_json).value();
+  if (!c.run_file.empty()) write_text_file(c.run_file, optimization_run_to_json(run));
+  auto pareto = pareto_designs(base, run, c.best);
+  if (!pareto) {
+    print_diagnostics(err, "optimisation", pareto.diagnostics(), "error");
+    return exit_io_error;
+  }
+  if (!c.csv.empty()) write_text_file(c.csv, pareto_csv(run, *pareto));
+  if (!c.svg.empty()) write_text_file(c.svg, pareto_svg(run, *pareto, title_of(run.design_json, "Pareto front")));
+  std::string text = optimization_report(run, *pareto);
+  if (!run.settings.shard.whole()) {
+    text = strprintf("(island %zu/%zu: merge the islands' --run files with 'gerotor merge' for the joint front)\n",
+                     run.settings.shard.index, run.settings.shard.count) + text;
+  }
+  if (!c.out_dir.empty()) {
+    std::filesystem::create_directories(c.out_dir);
+    std::string stem;
+    for (char ch : base.name.empty() ? std::string("design") : base.name) {
+      stem += std::isalnum(static_cast<unsigned char>(ch)) != 0 ? static_cast<char>(std::tolower(static_cast<unsigned char>(ch))) : '-';
+    }
+    for (std::size_t p = 0; p < pareto->picked.size(); ++p) {
+      const auto path = std::filesystem::path(c.out_dir) / strprintf("%s-pareto-%zu.json", stem.c_str(), p + 1);
+      write_design_file(path, pareto->front[pareto->picked[p]].design);
+      text += "wrote " + path.string() + "\n";
+    }
+  }
+  return emit(out, err, text);
+}
+
+bool parse_shard_option(const ExplorationCommands& c, Shard& shard, std::ostream& err) {
+  if (c.shard_text.empty()) return true;
+  auto parsed = parse_shard(c.shard_text);
+  if (!parsed) {
+    err << "error: " << parsed.diagnostics().front().message << '\n';
+    return false;
+  }
+  shard = *parsed;
+  return true;
+}
+
+}  // namespace
+
+ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
+  ExplorationCommandsPtr c(new ExplorationCommands);
+  std::string parameter_help;
+  for (const auto& p : design_parameters()) {
+    if (p.changes_geometry) parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
+  }
+  std::string metric_help;
+  for (const auto& m : study_metrics()) metric_help += strprintf("\n  %-20s %s [%s]", m.name, m.description, m.unit);
+  const char* shard_help = "evaluate only shard I of N (I from 0 to N-1), e.g. --shard $SLURM_ARRAY_TASK_ID/16; join the shards' JSON "
+                           "files with 'gerotor merge'";
+
+  c->map = app.add_subcommand("map", "Feasible-region map over two design parameters: which designs are valid, which rule bounds the "
+                                     "region, and a metric inside it (CSV/JSON and SVG).");
+  c->map->add_option("design", c->design_path, "design file (JSON); default: the embedded example");
+  c->map->add_option("--vary", c->axes, "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT], exactly twice. Any sweep parameter; "
+                                        "the geometry ones:" + parameter_help)
+      ->required()
+      ->expected(2, 2);
+  c->map->add_option("--metric", c->metric, "metric coloured inside the valid region (default displacement):" + metric_help);
+  c->map->add_option("--csv", c->csv, "write every point (valid flag, metrics, rule) to this CSV file");
+  c->map->add_option("--json", c->json, "write every point to this JSON file (also the shard file to merge)");
+  c->map->add_option("--svg", c->svg, "write the feasible-region map as SVG");
+  c->map->add_option("--shard", c->shard_text, shard_help);
+  c->map->add_flag("--fast", c->fast, "evaluate at the exploration resolution (about 3 deg, 32 samples per tooth) instead of the design's");
+  c->map->add_option("--threads", c->threads, "worker threads (default: all cores)");
+
+  c->tolerance = app.add_subcommand("tolerance", "Monte Carlo tolerance analysis over the design file's \"tolerances\": distributions, "
+                                                 "percentiles, worst cases and what drives the spread.");
+  c->tolerance->add_option("design", c->design_path, "design file (JSON) with a \"tolerances\" list; default: the embedded example");
+  c->tolerance->add_option("--samples", c->samples, "Monte Carlo samples in the whole study (default 1000)");
+  c->tolerance->add_option("--seed", c->seed, "random seed (default 1): the same seed gives the same samples on any machine");
+  c->tolerance->add_option("--shard", c->shard_text, shard_help);
+  c->tolerance->add_flag("--fast", c->fast, "evaluate at the exploration resolution instead of the design's");
+  c->tolerance->add_flag("--no-corners", c->no_corners, "skip the corner study (every tolerance at -t or +t)");
+  c->tolerance->add_option("--json", c->json, "write the summary (distributions, percentiles, worst cases) as JSON");
+  c->tolerance->add_option("--csv", c->csv, "write every sample (deviations, metrics) as CSV");
+  c->tolerance->add_option("--svg", c->svg, "write histograms of displacement, real flow and the efficiencies as SVG");
+  c->tolerance->add_option("--run", c->run_file, "write the raw samples as JSON (needed to merge shards)");
+  c->tolerance->add_option("--threads", c->threads, "worker threads (default: all cores)");
+
+  c->optimize = app.add_subcommand("optimize", "Multi-objective optimisation (NSGA-II): meet a target displacement inside a largest "
+                                               "outer diameter, maximise total efficiency, minimise flow irregularity.");
+  c->optimize->add_option("design", c->design_path, "base design file (JSON); default: the embedded example");
+  c->optimize->add_option("--vary", c->variables, "NAME=LOW:HIGH[UNIT]: a design variable and its bounds, once per variable. The "
+                                                  "width H is solved for the displacement; G and od follow the base's root clearance "
+                                                  "and wall unless they vary. Variables:" + parameter_help)
+      ->required();
+  c->optimize->add_option("--target-displacement", c->target_displacement_cm3, "displacement to meet, cm3/rev (default: the base design's)");
+  c->optimize->add_option("--max-od", c->max_od_mm, "largest outer diameter, mm (default: the base design's)");
+  c->optimize->add_option("--population", c->population, "NSGA-II population (default 60)");
+  c->optimize->add_option("--generations", c->generations, "NSGA-II generations (default 40)");
+  c->optimize->add_option("--seed", c->seed, "random seed (default 1)");
+  c->optimize->add_option("--shard", c->shard_text, "run island I of N (its own seed); merge the islands' --run files with 'gerotor merge'");
+  c->optimize->add_option("--resolution", c->resolution, "exploration (default; the front is re-checked at the design's) or design");
+  c->optimize->add_option("--csv", c->csv, "write the Pareto front as CSV");
+  c->optimize->add_option("--svg", c->svg, "write the Pareto front over every feasible design evaluated as SVG");
+  c->optimize->add_option("--run", c->run_file, "write the final population as JSON (needed to merge islands)");
+  c->optimize->add_option("--out-dir", c->out_dir, "write the best designs (spread along the front) as design files into this folder");
+  c->optimize->add_option("--best", c->best, "how many designs to pick along the front (default 5)");
+  c->optimize->add_option("--threads", c->threads, "worker threads (default: all cores)");
+
+  c->merge = app.add_subcommand("merge", "Join the shards of a sweep, map, tolerance study or optimisation (their JSON files, any order) "
+                                         "and write the outputs of the whole study.");
+  c->merge->add_option("files", c->files, "the shards' JSON files (sweep/map --json, tolerance/optimize --run)")->required();
+  c->merge->add_option("--metric", c->metric, "metric of a merged sweep or map (default displacement)");
+  c->merge->add_option("--csv", c->csv, "CSV of the whole study (as the unsharded command writes it)");
+  c->merge->add_option("--json", c->json, "JSON of the whole study (sweep/map: points; tolerance: summary)");
+  c->merge->add_option("--svg", c->svg, "SVG of the whole study");
+  c->merge->add_option("--run", c->run_file, "tolerance/optimisation: write the merged raw run as JSON");
+  c->merge->add_option("--out-dir", c->out_dir, "optimisation: write the best designs into this folder");
+  c->merge->add_option("--best", c->best, "optimisation: designs to pick along the front (default 5)");
+  return c;
+}
+
+std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream& out, std::ostream& err) {
+  const bool any = c.map->parsed() || c.tolerance->parsed() || c.optimize->parsed() || c.merge->parsed();
+  if (!any) return std::nullopt;
+  if (find_study_metric(c.metric) < 0) {
+    err << "error: unknown metric '" << c.metric << "' (known: " << study_metric_names() << ")\n";
+    return exit_invalid;
+  }
+  Shard shard;
+  if (!parse_shard_option(c, shard, err)) return exit_invalid;
+  InterruptAsCancel interrupt;
+  StudyOptions study;
+  study.threads = c.threads;
+  study.cancel = interrupt.flag();
+  int exit_code = exit_ok;
+
+  if (c.map->parsed()) {
+    std::vector<SweepAxis> axes;
+    for (const auto& text : c.axes) {
+      auto axis = parse_sweep_axis(text);
+      if (!axis) {
+        err << "error: --vary " << text << ": " << axis.diagnostics().front().message << '\n';
+        return exit_invalid;
+      }
+      axes.push_back(std::move(axis).value());
+    }
+    auto loaded = load(c.design_path, err, exit_code);
+    if (!loaded) return exit_code;
+    if (c.fast) loaded->design.resolution = exploration_resolution(loaded->design.geometry);
+    SweepOptions options;
+    options.threads = c.threads;
+    options.cancel = interrupt.flag();
+    options.shard = shard;
+    options.progress = progress_printer(err, "map");
+    auto result = run_sweep(loaded->design, axes, options);
+    clear_progress(err, options.progress);
+    if (!result) {
+      print_diagnostics(err, loaded->label, result.diagnostics());
+      return exit_invalid;
+    }
+    SweepResult s = std::move(result).value();
+    s.study = "map";
+    return finish_map(s, c, out, err);
+  }
+
+  if (c.tolerance->parsed()) {
+    auto loaded = load(c.design_path, err, exit_code);
+    if (!loaded) return exit_code;
+    if (!shard.whole() && c.run_file.empty()) {
+      err << "error: a shard's samples must be saved with --run FILE so that 'gerotor merge' can join them\n";
+      return exit_invalid;
+    }
+    ToleranceOptions options;
+    options.samples = c.samples;
+    options.seed = c.seed;
+    options.shard = shard;
+    options.exploration_resolution = c.fast;
+    options.corners = !c.no_corners;
+    options.study = study;
+    options.study.progress = progress_printer(err, "tolerance");
+    auto run = run_tolerance_study(loaded->design, options);
+    clear_progress(err, options.study.progress);
+    if (!run) {
+      print_diagnostics(err, loaded->label, run.diagnostics());
+      return exit_invalid;
+    }
+    return finish_tolerance(*run, c, out, err);
+  }
+
+  if (c.optimize->parsed()) {
+    OptimizationSettings settings;
+    for (const auto& text : c.variables) {
+      auto variable = parse_optimization_variable(text);
+      if (!variable) {
+        err << "error: --vary " << text << ": " << variable.diagnostics().front().message << '\n';
+        return exit_invalid;
+      }
+      settings.variables.push_back(std::move(variable).value());
+    }
+    if (c.resolution != "exploration" && c.resolution != "design") {
+      err << "error: --resolution must be exploration or design, not '" << c.resolution << "'\n";
+      return exit_invalid;
+    }
+    if (!shard.whole() && c.run_file.empty()) {
+      err << "error: an island's population must be saved with --run FILE so that 'gerotor merge' can join them\n";
+      return exit_invalid;
+    }
+    auto loaded = load(c.design_path, err, exit_code);
+    if (!loaded) return exit_code;
+    settings.target_displacement_m3 = c.target_displacement_cm3 * units::cm3;
+    settings.max_outer_diameter_m = c.max_od_mm * units::mm;
+    settings.population = c.population;
+    settings.generations = c.generations;
+    settings.seed = c.seed;
+    settings.shard = shard;
+    settings.exploration_resolution = c.resolution == "exploration";
+    settings.study = study;
+    settings.study.progress = progress_printer(err, "optimize (generations)");
+    auto run = run_optimization(loaded->design, settings);
+    clear_progress(err, settings.study.progress);
+    if (!run) {
+      print_diagnostics(err, loaded->label, run.diagnostics());
+      return exit_invalid;
+    }
+    return finish_optimization(*run, c, out, err);
+  }
+
+  // merge: the first file's format decides.
+  std::vector<std::string> texts;
+  for (const auto& file : c.files) texts.push_back(read_text_file(file));
+  std::string format;
+  try {
+    format = nlohmann::json::parse(texts.front()).value("format", "");
+  } catch (const nlohmann::json::exception&) {
+    format.clear();
+  }
+  auto report = [&](const std::string& file, const Diagnostics& d) {
+    print_diagnostics(err, file, d, "error");
+    return exit_invalid;
+  };
+  if (format == "gerotor-studio-sweep") {
+    std::vector<SweepResult> shards;
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+      auto s = sweep_from_json(texts[i]);
+      if (!s) return report(c.files[i], s.diagnostics());
+      shards.push_back(std::move(s).value());
+    }
+    auto merged = merge_sweeps(std::move(shards));
+    if (!merged) return report("merge", merged.diagnostics());
+    if (merged->study == "map" && merged->axes.size() == 2) return finish_map(*merged, c, out, err);
+    if (!c.csv.empty()) write_text_file(c.csv, sweep_to_csv(*merged));
+    if (!c.json.empty()) write_text_file(c.json, sweep_to_json(*merged));
+    if (!c.svg.empty()) write_text_file(c.svg, sweep_to_svg(*merged, c.metric, title_of(merged->design_json, c.metric)).value());
+    return emit(out, err, strprintf("merged %zu shards: %zu points\n", c.files.size(), merged->points.size()));
+  }
+  if (format == "gerotor-studio-tolerance-run") {
+    std::vector<ToleranceRun> shards;
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+      auto r = tolerance_run_from_json(texts[i]);
+      if (!r) return report(c.files[i], r.diagnostics());
+      shards.push_back(std::move(r).value());
+    }
+    auto merged = merge_tolerance_runs(std::move(shards));
+    if (!merged) return report("merge", merged.diagnostics());
+    return finish_tolerance(*merged, c, out, err);
+  }
+  if (format == "gerotor-studio-optimization-run") {
+    std::vector<OptimizationRun> islands;
+    for (std::size_t i = 0; i < texts.size(); ++i) {
+      auto r = optimization_run_from_json(texts[i]);
+      if (!r) return report(c.files[i], r.diagnostics());
+      islands.push_back(std::move(r).value());
+    }
+    auto merged = merge_optimization_runs(std::move(islands));
+    if (!merged) return report("merge", merged.diagnostics());
+    return finish_optimization(*merged, c, out, err);
+  }
+  err << "error: " << c.files.front()
+      << ": not a shard file of gerotor (expected the JSON of 'sweep --json', 'map --json', 'tolerance --run' or 'optimize --run')\n";
+  return exit_invalid;
+}
+
+}  // namespace gerotor::cli

@@ -1,0 +1,75 @@
+// Shared helpers of the `gerotor` commands.
+#include "support.hpp"
+
+#include <csignal>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "gerotor/design_io.hpp"
+
+namespace gerotor::cli {
+
+std::optional<LoadedDesign> load(const std::string& path, std::ostream& err, int& exit_code) {
+  LoadedDesign loaded;
+  loaded.label = path.empty() ? default_design_name() : path;
+  Result<Design> parsed = path.empty() ? parse_design_json(default_design_json()) : read_design_file(path);
+  if (!parsed) {
+    for (const Diagnostic& d : parsed.diagnostics()) err << "error: " << loaded.label << ": " << d.rule << ": " << d.message << '\n';
+    exit_code = exit_invalid;
+    return std::nullopt;
+  }
+  loaded.design = std::move(parsed).value();
+  return loaded;
+}
+
+
+void write_text_file(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  out << text;
+  if (!out.flush()) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw std::runtime_error("'" + path.string() + "' is a directory, not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open '" + path.string() + "'");
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > (std::uintmax_t{1} << 30)) throw std::runtime_error("'" + path.string() + "' is larger than 1 GiB");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw std::runtime_error("cannot read '" + path.string() + "'");
+  return text.str();
+}
+
+/// Writes the text to the command's standard output; a failed write (a full disk, a closed pipe) is an
+/// I/O error, not a success.
+int emit(std::ostream& out, std::ostream& err, const std::string& text) {
+  out << text;
+  out.flush();
+  if (!out) {
+    err << "error: cannot write the results to standard output\n";
+    return exit_io_error;
+  }
+  return exit_ok;
+}
+
+namespace {
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) {
+  interrupted.store(true);
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the program
+}
+}  // namespace
+
+InterruptAsCancel::InterruptAsCancel() {
+  interrupted.store(false);
+  std::signal(SIGINT, on_interrupt);
+}
+InterruptAsCancel::~InterruptAsCancel() { std::signal(SIGINT, SIG_DFL); }
+const std::atomic<bool>* InterruptAsCancel::flag() const { return &interrupted; }
+
+}  // namespace gerotor::cli

@@ -1,0 +1,93 @@
+// Design optimisation: choose design parameters within bounds so that the pump meets a target
+// displacement exactly (the rotor width H is solved for it: D is proportional to H) inside a bounded
+// outer diameter, maximising the total efficiency and minimising the flow irregularity, by NSGA-II.
+// The result is a Pareto front of designs. Shards are independent islands (seed mixed with the shard
+// index) whose final populations merge into one front.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gerotor/design.hpp"
+#include "gerotor/nsga2.hpp"
+#include "gerotor/result.hpp"
+#include "gerotor/study.hpp"
+
+namespace gerotor {
+
+struct OptimizationVariable {
+  std::string parameter;  ///< a geometry parameter (Z is rounded); not H, which meets the target
+  std::string unit;       ///< for display
+  double unit_factor = 1;
+  double lower_si = 0, upper_si = 0;
+};
+
+/// Parses "e=1.5:3mm" (LOW:HIGH with an optional unit).
+Result<OptimizationVariable> parse_optimization_variable(const std::string& text);
+
+struct OptimizationSettings {
+  std::vector<OptimizationVariable> variables;
+  double target_displacement_m3 = 0;   ///< per shaft revolution; 0: the base design's
+  double max_outer_diameter_m = 0;     ///< 0: the base design's outer diameter
+  std::size_t population = 60;
+  std::size_t generations = 40;
+  std::uint64_t seed = 1;
+  Shard shard;                         ///< island i of N
+  bool exploration_resolution = true;  ///< evaluate at exploration_resolution() (then the front is re-checked at the design's)
+  StudyOptions study;                  ///< threads and cancel; progress is per generation
+};
+
+/// One design of the final population.
+struct Candidate {
+  std::vector<double> x;         ///< variable values, SI
+  std::vector<double> objectives;///< −η_total, irregularity
+  double violation = 0;
+  std::vector<double> metrics;   ///< study metrics (empty when invalid)
+  std::string rule;              ///< first broken rule when invalid
+};
+
+struct OptimizationRun {
+  std::string design_json;       ///< base design
+  OptimizationSettings settings; ///< resolved (target and OD filled in)
+  std::vector<Candidate> population;
+  std::vector<std::pair<double, double>> feasible_history;  ///< (η_total, irregularity) of every feasible evaluation
+  std::size_t evaluations = 0, generations_run = 0;
+  bool cancelled = false;
+  double seconds = 0;
+};
+
+/// The design for variable values x: variables applied, then the derived dimensions — H for the
+/// target displacement, G keeping the base's root clearance over the inner tips (unless G varies), the
+/// outer diameter keeping the base's wall over the outer root (unless od varies); bore, clearances,
+/// ports and operating point as in the base.
+Design candidate_design(const Design& base, const OptimizationSettings& settings, const std::vector<double>& x);
+
+Result<OptimizationRun> run_optimization(const Design& base, const OptimizationSettings& settings);
+
+std::string optimization_run_to_json(const OptimizationRun& run);
+Result<OptimizationRun> optimization_run_from_json(const std::string& text);
+/// Joins islands of one study (same design and settings but the shard) into one run (all populations).
+Result<OptimizationRun> merge_optimization_runs(std::vector<OptimizationRun> islands);
+
+struct ParetoMember {
+  Design design;
+  std::vector<double> x;
+  std::vector<double> metrics;          ///< at the optimiser's resolution
+  std::vector<double> metrics_checked;  ///< at the base design's resolution (empty if that analysis failed)
+};
+struct ParetoResult {
+  std::vector<ParetoMember> front;      ///< by total efficiency, best first
+  std::vector<std::size_t> picked;      ///< indices of the designs to write: spread along the front
+  double largest_eta_total_error = 0;   ///< |η_total(optimiser) − η_total(design resolution)| over the front
+  double largest_irregularity_error = 0;
+};
+/// The feasible non-dominated designs of a run, re-evaluated at the base design's resolution; `best`
+/// of them picked evenly along the front (both ends included).
+Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& run, std::size_t best);
+
+std::string pareto_csv(const OptimizationRun& run, const ParetoResult& pareto);
+std::string pareto_svg(const OptimizationRun& run, const ParetoResult& pareto, const std::string& title);
+std::string optimization_report(const OptimizationRun& run, const ParetoResult& pareto);
+
+}  // namespace gerotor
