@@ -1,0 +1,391 @@
+// Design exploration: the exploration resolution against the default one, shards that merge into
+// exactly the unsharded study (sweeps, maps, tolerance runs, optimisation islands), the Monte Carlo
+// sampling and its statistics, tolerances in design files, the optimiser's derived dimensions and
+// constraints, and the commands' exit codes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <unistd.h>
+
+#include "commands.hpp"
+#include "gerotor/analysis.hpp"
+#include "gerotor/design_io.hpp"
+#include "gerotor/optimize.hpp"
+#include "gerotor/parameters.hpp"
+#include "gerotor/sweep.hpp"
+#include "gerotor/tolerance.hpp"
+#include "test_designs.hpp"
+
+namespace gerotor {
+namespace {
+
+using testing::example_design;
+
+std::size_t metric(const char* name) { return static_cast<std::size_t>(find_study_metric(name)); }
+
+TEST(ExplorationResolution, StepDividesTheFlowPeriodNearThreeDegrees) {
+  for (int Z = 3; Z <= 40; ++Z) {
+    RotorGeometry g;
+    g.tooth_count = Z;
+    const double step = exploration_resolution(g).angular_step_rad;
+    const double per_period = 2 * std::numbers::pi / (Z - 1) / step;
+    EXPECT_NEAR(per_period, std::round(per_period), 1e-9) << "Z = " << Z;
+    EXPECT_LE(step, 3.0 * units::degree * (1 + 1e-12)) << "Z = " << Z;
+    EXPECT_GT(step, (Z > 100 ? 0.0 : 1.5 * units::degree)) << "Z = " << Z;
+  }
+}
+
+TEST(ExplorationResolution, MetricsStayCloseToTheDefaultResolution) {
+  // The error the optimiser accepts for its ~5x speed (stated in docs/exploration.md).
+  std::vector<Design> designs;
+  for (const auto& name : testing::example_file_names()) designs.push_back(example_design(name));
+  for (int Z : {4, 6, 9, 12}) designs.push_back(testing::family_design(Z, OuterRotorKind::circular_arc));
+  for (const Design& d : designs) {
+    Design coarse = d;
+    coarse.resolution = exploration_resolution(d.geometry);
+    const auto fine = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
+    const auto fast = evaluate_variants(coarse, {}, {}, StudyOptions{}).value().front();
+    ASSERT_TRUE(fine.valid && fast.valid) << d.name;
+    EXPECT_NEAR(fast.metrics[metric("displacement")] / fine.metrics[metric("displacement")], 1.0, 1e-9) << d.name;
+    EXPECT_NEAR(fast.metrics[metric("eta_vol")], fine.metrics[metric("eta_vol")], 2e-4) << d.name;
+    EXPECT_NEAR(fast.metrics[metric("eta_total")], fine.metrics[metric("eta_total")], 5e-4) << d.name;
+    EXPECT_NEAR(fast.metrics[metric("irregularity")] / fine.metrics[metric("irregularity")], 1.0, 1e-6) << d.name;
+  }
+}
+
+TEST(Shards, CoverEveryItemExactlyOnceAndParse) {
+  for (std::size_t total : {0u, 1u, 7u, 100u, 1681u}) {
+    for (std::size_t count : {1u, 2u, 3u, 16u, 200u}) {
+      std::size_t covered = 0, expected_begin = 0;
+      for (std::size_t i = 0; i < count; ++i) {
+        const Shard s{i, count};
+        EXPECT_EQ(s.begin(total), expected_begin);
+        covered += s.end(total) - s.begin(total);
+        expected_begin = s.end(total);
+      }
+      EXPECT_EQ(covered, total);
+    }
+  }
+  EXPECT_EQ(parse_shard("3/16").value().index, 3u);
+  for (const char* bad : {"16/16", "-1/4", "1/0", "a/3", "2", "1/2/3", "", "1/200000"}) EXPECT_FALSE(parse_shard(bad).ok()) << bad;
+}
+
+TEST(Shards, ShardsOfASweepMergeIntoTheUnshardedSweep) {
+  const Design d = example_design("automotive-lube-pump.json");
+  const std::vector<SweepAxis> axes = {parse_sweep_axis("e=1.6:2.4:0.2mm").value(), parse_sweep_axis("jp=10,30um").value()};
+  SweepOptions options;
+  const SweepResult whole = run_sweep(d, axes, options).value();
+  std::vector<SweepResult> shards;
+  for (std::size_t i : {2u, 0u, 1u}) {  // any order
+    options.shard = {i, 3};
+    shards.push_back(sweep_from_json(sweep_to_json(run_sweep(d, axes, options).value())).value());
+  }
+  EXPECT_FALSE(sweep_to_svg(shards[0], "eta_vol", "one shard").ok()) << "a shard alone cannot be drawn";
+  const SweepResult merged = merge_sweeps(shards).value();
+  EXPECT_EQ(sweep_to_csv(merged), sweep_to_csv(whole));
+  EXPECT_EQ(merged.points.size(), 10u);
+  // Missing, doubled and foreign shards are refused.
+  EXPECT_FALSE(merge_sweeps({shards[0], shards[1]}).ok());
+  EXPECT_FALSE(merge_sweeps({shards[0], shards[1], shards[1]}).ok());
+  SweepResult foreign = shards[0];
+  foreign.design_json = design_to_json(example_design("aerospace-fuel-pump.json"));
+  EXPECT_FALSE(merge_sweeps({foreign, shards[1], shards[2]}).ok());
+  EXPECT_FALSE(sweep_from_json("{\"format\": \"something else\"}").ok());
+  EXPECT_FALSE(sweep_from_json("not json").ok());
+}
+
+TEST(Study, EveryBrokenRuleIsKeptAndTheFirstComesFirst) {
+  Design d = example_design("aerospace-fuel-pump.json");
+  const auto evaluated = evaluate_variants(d, {"e", "bore"}, {3e-3, 40e-3}, StudyOptions{}).value();
+  ASSERT_FALSE(evaluated[0].valid);
+  EXPECT_GE(evaluated[0].rules.size(), 2u);
+  EXPECT_TRUE(evaluated[0].metrics.empty());
+  EXPECT_FALSE(evaluate_variants(d, {"nonsense"}, {1.0}, StudyOptions{}).ok());
+}
+
+TEST(Tolerance, DeviationsFollowTheirDistributions) {
+  const std::vector<Tolerance> t = {{"e", ToleranceDistribution::normal, 3e-6}, {"jp", ToleranceDistribution::uniform, 8e-6}};
+  const int n = 40000;
+  double s0 = 0, s00 = 0, low = 1, high = -1, s1 = 0, s11 = 0;
+  for (int i = 0; i < n; ++i) {
+    const auto d = tolerance_deviations(t, 7, static_cast<std::size_t>(i));
+    s0 += d[0], s00 += d[0] * d[0];
+    s1 += d[1], s11 += d[1] * d[1];
+    low = std::min(low, d[1]), high = std::max(high, d[1]);
+  }
+  EXPECT_NEAR(std::sqrt(s00 / n) / 1e-6, 1.0, 0.02) << "normal: sigma = t/3";
+  EXPECT_NEAR(s0 / n / 1e-6, 0.0, 0.02);
+  EXPECT_NEAR(std::sqrt(s11 / n) / (8e-6 / std::sqrt(3.0)), 1.0, 0.02) << "uniform: sigma = t/sqrt(3)";
+  EXPECT_GE(low, -8e-6);
+  EXPECT_LE(high, 8e-6);
+  EXPECT_EQ(tolerance_deviations(t, 7, 123), tolerance_deviations(t, 7, 123));
+  EXPECT_NE(tolerance_deviations(t, 7, 123), tolerance_deviations(t, 8, 123));
+}
+
+TEST(Tolerance, PercentilesInterpolateBetweenOrderStatistics) {
+  EXPECT_DOUBLE_EQ(percentile({4, 1, 3, 2}, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(percentile({4, 1, 3, 2}, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(percentile({4, 1, 3, 2}, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(percentile({10, 20}, 0.25), 12.5);
+  EXPECT_TRUE(std::isnan(percentile({}, 0.5)));
+}
+
+TEST(Tolerance, SameSeedSameStudyWithAnyThreadsOrShards) {
+  Design d = example_design("aerospace-fuel-pump.json");
+  ASSERT_FALSE(d.tolerances.empty()) << "the example carries tolerances";
+  ToleranceOptions options;
+  options.samples = 40;
+  options.exploration_resolution = true;
+  options.study.threads = 1;
+  const ToleranceRun one_thread = run_tolerance_study(d, options).value();
+  options.study.threads = 2;
+  const ToleranceRun two_threads = run_tolerance_study(d, options).value();
+  const auto summary = summarise_tolerance_run(one_thread).value();
+  EXPECT_EQ(tolerance_summary_json(one_thread, summary), tolerance_summary_json(two_threads, summarise_tolerance_run(two_threads).value()));
+  EXPECT_EQ(summary.corners, std::size_t{1} << d.tolerances.size());
+  std::vector<ToleranceRun> shards;
+  for (std::size_t i = 0; i < 3; ++i) {
+    options.shard = {i, 3};
+    shards.push_back(tolerance_run_from_json(tolerance_run_to_json(run_tolerance_study(d, options).value())).value());
+  }
+  const ToleranceRun merged = merge_tolerance_runs(shards).value();
+  EXPECT_EQ(tolerance_summary_json(merged, summarise_tolerance_run(merged).value()), tolerance_summary_json(one_thread, summary));
+  EXPECT_EQ(tolerance_samples_csv(merged, summary), tolerance_samples_csv(one_thread, summary));
+  EXPECT_FALSE(merge_tolerance_runs({shards[0], shards[2]}).ok());
+  ToleranceRun other_seed = shards[1];
+  other_seed.seed = 99;
+  EXPECT_FALSE(merge_tolerance_runs({shards[0], other_seed, shards[2]}).ok());
+}
+
+TEST(Tolerance, StatisticsAreConsistentAndZeroTolerancesGiveTheNominal) {
+  Design d = example_design("aerospace-fuel-pump.json");
+  ToleranceOptions options;
+  options.samples = 30;
+  options.exploration_resolution = true;
+  const auto summary = summarise_tolerance_run(run_tolerance_study(d, options).value()).value();
+  for (const auto& m : summary.metrics) {
+    ASSERT_EQ(m.percentiles.size(), 5u);
+    EXPECT_LE(m.minimum, m.percentiles[0]);
+    for (std::size_t i = 1; i < 5; ++i) EXPECT_LE(m.percentiles[i - 1], m.percentiles[i]) << m.name;
+    EXPECT_LE(m.percentiles[4], m.maximum);
+    EXPECT_GE(m.standard_deviation, 0.0);
+    for (double r : m.correlation) EXPECT_LE(std::abs(r), 1.0 + 1e-12);
+    EXPECT_EQ(m.worst_value, m.higher_is_better ? m.minimum : m.maximum) << m.name;
+  }
+  // Displacement follows e most of all (D grows with e), and the axial clearance drives eta_vol down.
+  const auto& displacement = summary.metrics[metric("displacement")];
+  EXPECT_GT(displacement.correlation[0], 0.8);
+  EXPECT_LT(summary.metrics[metric("eta_vol")].correlation[6], -0.5);
+  for (auto& t : d.tolerances) t.plus_minus_si = 0;
+  options.corners = false;
+  const ToleranceRun flat = run_tolerance_study(d, options).value();
+  const auto flat_summary = summarise_tolerance_run(flat).value();
+  for (const auto& m : flat_summary.metrics) {
+    // Same values in every sample: only the rounding of the running sums is left.
+    EXPECT_LE(m.standard_deviation, 1e-12 * std::abs(m.nominal) + 1e-300) << m.name;
+    EXPECT_NEAR(m.mean, m.nominal, 1e-12 * std::abs(m.nominal)) << m.name;
+  }
+  Design none = d;
+  none.tolerances.clear();
+  EXPECT_FALSE(run_tolerance_study(none, options).ok());
+  options.samples = 0;
+  EXPECT_FALSE(run_tolerance_study(d, options).ok());
+}
+
+TEST(Tolerance, DesignFilesCarryTolerancesExactlyAndNameTheirMistakes) {
+  const Design d = example_design("aerospace-fuel-pump.json");
+  const Design back = parse_design_json(design_to_json(d)).value();
+  ASSERT_EQ(back.tolerances.size(), d.tolerances.size());
+  for (std::size_t i = 0; i < d.tolerances.size(); ++i) {
+    EXPECT_EQ(back.tolerances[i].parameter, d.tolerances[i].parameter);
+    EXPECT_EQ(back.tolerances[i].plus_minus_si, d.tolerances[i].plus_minus_si);
+    EXPECT_EQ(back.tolerances[i].distribution, d.tolerances[i].distribution);
+  }
+  auto with = [&](const std::string& entry) {
+    std::string text = design_to_json(example_design("automotive-lube-pump.json"));
+    text.insert(text.rfind('}'), ", \"tolerances\": [" + entry + "]");
+    return parse_design_json(text);
+  };
+  EXPECT_TRUE(with(R"({"parameter": "e", "plus_minus_mm": 0.002})").ok());
+  auto rule_of = [&](const std::string& entry) {
+    const auto r = with(entry);
+    return r.ok() ? std::string("ok") : r.diagnostics().front().rule;
+  };
+  EXPECT_EQ(rule_of(R"({"parameter": "e", "plus_minus_um": 2})"), "unknown_key");
+  EXPECT_EQ(rule_of(R"({"parameter": "eccentricity", "plus_minus_mm": 0.002})"), "tolerances");
+  EXPECT_EQ(rule_of(R"({"parameter": "Z", "plus_minus": 1})"), "tolerances");
+  EXPECT_EQ(rule_of(R"({"parameter": "e", "distribution": "gauss", "plus_minus_mm": 0.002})"), "wrong_type");
+  EXPECT_EQ(rule_of(R"({"parameter": "e"})"), "missing_key");
+  EXPECT_EQ(rule_of(R"(3)"), "wrong_type");
+  Design negative = d;
+  negative.tolerances[0].plus_minus_si = -1e-6;
+  EXPECT_FALSE(validate(negative).empty());
+  Design twice = d;
+  twice.tolerances.push_back(twice.tolerances[0]);
+  EXPECT_FALSE(validate(twice).empty());
+}
+
+OptimizationSettings small_settings() {
+  OptimizationSettings s;
+  s.variables = {parse_optimization_variable("e=0.9:1.5mm").value(), parse_optimization_variable("S=2.5:5mm").value()};
+  s.population = 16;
+  s.generations = 6;
+  return s;
+}
+
+TEST(Optimization, CandidatesMeetTheTargetDisplacementAndKeepTheBasesClearanceAndWall) {
+  const Design base = example_design("aerospace-fuel-pump.json");
+  OptimizationSettings s = small_settings();
+  s.target_displacement_m3 = 2.0 * units::cm3;
+  const Design c = candidate_design(base, s, {1.3e-3, 3.5e-3});
+  EXPECT_NEAR(closed_form_displacement_m3(c.geometry) / s.target_displacement_m3, 1.0, 1e-12);
+  EXPECT_EQ(c.geometry.eccentricity_m, 1.3e-3);
+  const auto& b = base.geometry;
+  const auto& g = c.geometry;
+  EXPECT_NEAR(g.root_radius_m - (g.lobe_centre_radius_m + 2 * g.eccentricity_m - g.lobe_radius_m),
+              b.root_radius_m - (b.lobe_centre_radius_m + 2 * b.eccentricity_m - b.lobe_radius_m), 1e-15);
+  EXPECT_NEAR(g.outer_diameter_m / 2 - g.root_radius_m, b.outer_diameter_m / 2 - b.root_radius_m, 1e-15);
+  EXPECT_EQ(g.bore_diameter_m, b.bore_diameter_m);
+  const Design analysed = candidate_design(base, s, {1.3e-3, 3.5e-3});
+  EXPECT_NEAR(analyze_geometry(analysed).value().summary.displacement_m3_per_rev / s.target_displacement_m3, 1.0, 1e-9);
+}
+
+TEST(Optimization, FrontIsFeasibleDeterministicAndIslandsMerge) {
+  const Design base = example_design("aerospace-fuel-pump.json");
+  OptimizationSettings s = small_settings();
+  s.max_outer_diameter_m = 38e-3;
+  s.study.threads = 1;
+  const OptimizationRun one = run_optimization(base, s).value();
+  s.study.threads = 2;
+  const OptimizationRun two = run_optimization(base, s).value();
+  ASSERT_EQ(one.population.size(), two.population.size());
+  for (std::size_t i = 0; i < one.population.size(); ++i) EXPECT_EQ(one.population[i].x, two.population[i].x);
+  EXPECT_EQ(one.evaluations, 16u * 7u);
+  const ParetoResult pareto = pareto_designs(base, one, 3).value();
+  ASSERT_FALSE(pareto.front.empty());
+  EXPECT_LE(pareto.picked.size(), 3u);
+  for (const auto& m : pareto.front) {
+    EXPECT_LE(m.design.geometry.outer_diameter_m, s.max_outer_diameter_m * (1 + 1e-12));
+    ASSERT_FALSE(m.metrics_checked.empty());
+    EXPECT_NEAR(m.metrics_checked[metric("displacement")], base.geometry.width_m > 0 ? closed_form_displacement_m3(base.geometry) / units::cm3 : 0, 1e-6);
+    EXPECT_TRUE(validate(m.design).empty());
+  }
+  EXPECT_LT(pareto.largest_eta_total_error, 5e-4);
+  // Front members are mutually non-dominated and sorted by efficiency, best first.
+  for (std::size_t i = 1; i < pareto.front.size(); ++i) {
+    EXPECT_GE(pareto.front[i - 1].metrics[metric("eta_total")], pareto.front[i].metrics[metric("eta_total")]);
+    EXPECT_GE(pareto.front[i].metrics[metric("irregularity")], 0.0);
+    EXPECT_LE(pareto.front[i].metrics[metric("irregularity")], pareto.front[i - 1].metrics[metric("irregularity")]);
+  }
+  std::vector<OptimizationRun> islands;
+  for (std::size_t i = 0; i < 2; ++i) {
+    s.shard = {i, 2};
+    islands.push_back(optimization_run_from_json(optimization_run_to_json(run_optimization(base, s).value())).value());
+  }
+  EXPECT_EQ(islands[0].population.size(), one.population.size());
+  for (std::size_t i = 0; i < one.population.size(); ++i) EXPECT_EQ(islands[0].population[i].x, one.population[i].x) << "island 0 = the unsharded run";
+  const OptimizationRun merged = merge_optimization_runs(islands).value();
+  EXPECT_EQ(merged.population.size(), 2 * one.population.size());
+  const ParetoResult joint = pareto_designs(base, merged, 5).value();
+  // The joint front is at least as good: each single-island front member is matched or dominated.
+  for (const auto& m : pareto.front) {
+    bool covered = false;
+    for (const auto& j : joint.front) {
+      covered = covered || (j.metrics[metric("eta_total")] >= m.metrics[metric("eta_total")] &&
+                            j.metrics[metric("irregularity")] <= m.metrics[metric("irregularity")]);
+    }
+    EXPECT_TRUE(covered);
+  }
+  EXPECT_FALSE(merge_optimization_runs({islands[1]}).ok());
+}
+
+TEST(Optimization, VariablesAreCheckedWithTheirRules) {
+  EXPECT_TRUE(parse_optimization_variable("R2=12:17mm").ok());
+  EXPECT_NEAR(parse_optimization_variable("e=900:1500um").value().upper_si, 1.5e-3, 1e-15);
+  for (const char* bad : {"H=5:10mm", "jp=10:20um", "e=2:1mm", "e=1mm", "e=1:2kg", "x=1:2"}) {
+    EXPECT_FALSE(parse_optimization_variable(bad).ok()) << bad;
+  }
+  const Design base = example_design("aerospace-fuel-pump.json");
+  OptimizationSettings s = small_settings();
+  s.variables.push_back(s.variables[0]);
+  EXPECT_FALSE(run_optimization(base, s).ok()) << "a variable given twice";
+  s = small_settings();
+  s.target_displacement_m3 = -1;
+  EXPECT_FALSE(run_optimization(base, s).ok());
+}
+
+struct CliRun {
+  int exit_code;
+  std::string out, err;
+};
+
+CliRun gerotor(std::vector<std::string> arguments) {
+  arguments.insert(arguments.begin(), "gerotor");
+  std::ostringstream out, err;
+  const int code = cli::run(arguments, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string scratch(const std::string& name) {
+  const auto directory = std::filesystem::temp_directory_path() / ("gerotor-study-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(directory);
+  return (directory / name).string();
+}
+
+std::string contents(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(ExplorationCli, MapShardsMergeIntoTheSameMapAndNameTheBoundingRules) {
+  const std::vector<std::string> common = {"--vary", "e=0.8:2.0:0.3mm", "--vary", "S=2:8:1.5mm", "--fast"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = {"map"};
+    a.insert(a.end(), common.begin(), common.end());
+    a.insert(a.end(), extra.begin(), extra.end());
+    return gerotor(a);
+  };
+  const CliRun whole = with({"--csv", scratch("map.csv"), "--svg", scratch("map.svg")});
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  EXPECT_NE(whole.out.find("bounded by"), std::string::npos) << whole.out;
+  EXPECT_NE(contents(scratch("map.svg")).find("inner_undercut"), std::string::npos);
+  ASSERT_EQ(with({"--shard", "0/2", "--json", scratch("m0.json")}).exit_code, 0);
+  ASSERT_EQ(with({"--shard", "1/2", "--json", scratch("m1.json")}).exit_code, 0);
+  EXPECT_EQ(with({"--shard", "1/2", "--svg", scratch("x.svg")}).exit_code, 2) << "a shard cannot draw the whole map";
+  const CliRun merged = gerotor({"merge", scratch("m1.json"), scratch("m0.json"), "--csv", scratch("merged.csv")});
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  EXPECT_EQ(contents(scratch("merged.csv")), contents(scratch("map.csv")));
+  EXPECT_EQ(gerotor({"merge", scratch("m0.json")}).exit_code, 2) << "a shard is missing";
+  EXPECT_EQ(with({"--shard", "2/2"}).exit_code, 2);
+  EXPECT_EQ(with({"--metric", "nonsense"}).exit_code, 2);
+}
+
+TEST(ExplorationCli, ToleranceAndOptimizeWriteTheirOutputsAndRefuseBadInput) {
+  const CliRun t = gerotor({"tolerance", "--samples", "20", "--fast", "--svg", scratch("t.svg"), "--json", scratch("t.json")});
+  ASSERT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find("eta_total"), std::string::npos);
+  EXPECT_NE(contents(scratch("t.svg")).find("<rect"), std::string::npos);
+  EXPECT_NE(contents(scratch("t.json")).find("\"percentiles\""), std::string::npos);
+  const CliRun no_tolerances = gerotor({"tolerance", std::string(GEROTOR_EXAMPLES_DIR) + "/automotive-lube-pump.json"});
+  EXPECT_EQ(no_tolerances.exit_code, 2);
+  EXPECT_NE(no_tolerances.err.find("tolerances"), std::string::npos);
+  EXPECT_EQ(gerotor({"tolerance", "--shard", "0/2"}).exit_code, 2) << "a shard needs --run";
+  const CliRun o = gerotor({"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "3",
+                            "--out-dir", scratch("best"), "--best", "2", "--csv", scratch("front.csv"), "--svg", scratch("front.svg")});
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_TRUE(read_design_file(scratch("best") + "/aerospace-fuel-pump-pareto-1.json").ok());
+  EXPECT_NE(contents(scratch("front.csv")).find("eta_total_checked"), std::string::npos);
+  EXPECT_EQ(gerotor({"optimize", "--vary", "H=5:10mm"}).exit_code, 2);
+  EXPECT_EQ(gerotor({"optimize", "--vary", "e=1:2mm", "--resolution", "coarse"}).exit_code, 2);
+  EXPECT_EQ(gerotor({"merge", std::string(GEROTOR_EXAMPLES_DIR) + "/automotive-lube-pump.json"}).exit_code, 2);
+  EXPECT_EQ(gerotor({"merge", scratch("does-not-exist.json")}).exit_code, 1);
+}
+
+}  // namespace
+}  // namespace gerotor
