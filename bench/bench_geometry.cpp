@@ -9,6 +9,8 @@
 #include "gerotor/design_io.hpp"
 #include "gerotor/profile_svg.hpp"
 #include "gerotor/pump.hpp"
+#include "gerotor/optimize.hpp"
+#include "gerotor/study.hpp"
 #include "gerotor/sweep.hpp"
 
 namespace {
@@ -127,5 +129,28 @@ void volumetric_evaluation(benchmark::State& state) {
 BENCHMARK(volumetric_evaluation)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
+
+/// Issue 8 budget: >= 1000 design evaluations per second per core at the optimiser's resolution.
+/// One iteration = one whole evaluation of a new geometry (validation, rotors, 360°/step angles, ports,
+/// leakages, torques), single-threaded; items_per_second is the evaluations per second on one core.
+void design_evaluation(benchmark::State& state, const char* file, bool exploration) {
+  gerotor::Design design = load(file);
+  if (exploration) design.resolution = gerotor::exploration_resolution(design.geometry);
+  gerotor::StudyOptions one_core;
+  one_core.threads = 1;
+  const double e0 = design.geometry.eccentricity_m;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    // A different eccentricity each time: nothing can be cached between evaluations.
+    const std::vector<double> value = {e0 * (1 + 1e-4 * static_cast<double>(i++ % 50))};
+    auto evaluated = gerotor::evaluate_variants(design, {"e"}, value, one_core);
+    benchmark::DoNotOptimize(evaluated);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK_CAPTURE(design_evaluation, aerospace_Z9_arcs_exploration, "aerospace-fuel-pump.json", true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(design_evaluation, aerospace_Z9_arcs_default, "aerospace-fuel-pump.json", false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(design_evaluation, automotive_Z7_arcs_exploration, "automotive-lube-pump.json", true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(design_evaluation, coolant_Z6_conjugate_exploration, "conjugate-coolant-pump.json", true)->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
