@@ -154,6 +154,9 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   sweep->add_option("--json", sweep_json, "write every point to this JSON file");
   sweep->add_option("--svg", sweep_svg, "write a heat map (two axes) or line plot (one axis) of the metric");
   sweep->add_option("--threads", sweep_threads, "worker threads (default: all cores)");
+  std::string sweep_shard;
+  sweep->add_option("--shard", sweep_shard, "evaluate only shard I of N (I from 0); write it with --json and join the shards with "
+                                            "'gerotor merge'");
 
   ExplorationCommandsPtr exploration = add_exploration_commands(app);
 
@@ -357,6 +360,18 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       }
       SweepOptions options;
       options.threads = sweep_threads;
+      if (!sweep_shard.empty()) {
+        auto shard = parse_shard(sweep_shard);
+        if (!shard) {
+          err << "error: " << shard.diagnostics().front().message << '\n';
+          return exit_invalid;
+        }
+        if (!sweep_svg.empty()) {
+          err << "error: --svg needs the whole sweep: write each shard with --json and draw the merged sweep with 'gerotor merge'\n";
+          return exit_invalid;
+        }
+        options.shard = *shard;
+      }
       if (::isatty(2) != 0) {
         options.progress = [&err](std::size_t done, std::size_t total) {
           err << strprintf("\rsweep: %3.0f %% (%zu/%zu)", 100.0 * static_cast<double>(done) / static_cast<double>(total), done, total)
