@@ -155,10 +155,11 @@ int finish_tolerance(const ToleranceRun& run, const ExplorationCommands& c, std:
   return emit(out, err, text);
 }
 
-int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c, std::ostream& out, std::ostream& err) {
+int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c, const StudyOptions& study, std::ostream& out,
+                        std::ostream& err) {
   const Design base = parse_design_json(run.design_json).value();
   if (!c.run_file.empty()) write_text_file(c.run_file, optimization_run_to_json(run));
-  auto pareto = pareto_designs(base, run, c.best);
+  auto pareto = pareto_designs(base, run, c.best, study);
   if (!pareto) {
     print_diagnostics(err, "optimisation", pareto.diagnostics(), "error");
     return exit_io_error;
@@ -222,12 +223,13 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->map->add_option("--svg", c->svg, "write the feasible-region map as SVG");
   c->map->add_option("--shard", c->shard_text, shard_help);
   c->map->add_flag("--fast", c->fast, "evaluate at the exploration resolution (about 3 deg, 32 samples per tooth) instead of the design's");
-  c->map->add_option("--threads", c->threads, "worker threads (default: all cores)");
+  c->map->add_option("--threads", c->threads, "worker threads (default 0: all cores)")->check(CLI::Range(0, max_study_threads));
 
   c->tolerance = app.add_subcommand("tolerance", "Monte Carlo tolerance analysis over the design file's \"tolerances\": distributions, "
                                                  "percentiles, worst cases and what drives the spread.");
   c->tolerance->add_option("design", c->design_path, "design file (JSON) with a \"tolerances\" list; default: the embedded example");
-  c->tolerance->add_option("--samples", c->samples, "Monte Carlo samples in the whole study (default 1000)");
+  c->tolerance->add_option("--samples", c->samples, "Monte Carlo samples in the whole study (default 1000)")
+      ->check(CLI::Range(std::size_t{1}, max_tolerance_samples));
   c->tolerance->add_option("--seed", c->seed, "random seed (default 1): the same seed gives the same samples on any machine");
   c->tolerance->add_option("--shard", c->shard_text, shard_help);
   c->tolerance->add_flag("--fast", c->fast, "evaluate at the exploration resolution instead of the design's");
@@ -236,7 +238,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->tolerance->add_option("--csv", c->csv, "write every sample (deviations, metrics) as CSV");
   c->tolerance->add_option("--svg", c->svg, "write histograms of displacement, real flow and the efficiencies as SVG");
   c->tolerance->add_option("--run", c->run_file, "write the raw samples as JSON (needed to merge shards)");
-  c->tolerance->add_option("--threads", c->threads, "worker threads (default: all cores)");
+  c->tolerance->add_option("--threads", c->threads, "worker threads (default 0: all cores)")->check(CLI::Range(0, max_study_threads));
 
   c->optimize = app.add_subcommand("optimize", "Multi-objective optimisation (NSGA-II): meet a target displacement inside a largest "
                                                "outer diameter, maximise total efficiency, minimise flow irregularity.");
@@ -247,8 +249,10 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
       ->required();
   c->optimize->add_option("--target-displacement", c->target_displacement_cm3, "displacement to meet, cm3/rev (default: the base design's)");
   c->optimize->add_option("--max-od", c->max_od_mm, "largest outer diameter, mm (default: the base design's)");
-  c->optimize->add_option("--population", c->population, "NSGA-II population (default 60)");
-  c->optimize->add_option("--generations", c->generations, "NSGA-II generations (default 40)");
+  c->optimize->add_option("--population", c->population, "NSGA-II population, even (an odd one is rounded up; default 60)")
+      ->check(CLI::Range(std::size_t{4}, max_optimization_population));
+  c->optimize->add_option("--generations", c->generations, "NSGA-II generations (default 40)")
+      ->check(CLI::Range(std::size_t{0}, max_optimization_generations));
   c->optimize->add_option("--seed", c->seed, "random seed (default 1)");
   c->optimize->add_option("--shard", c->shard_text, "run island I of N (its own seed); merge the islands' --run files with 'gerotor merge'");
   c->optimize->add_option("--resolution", c->resolution, "exploration (default; the front is re-checked at the design's) or design");
@@ -256,8 +260,9 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->optimize->add_option("--svg", c->svg, "write the Pareto front over every feasible design evaluated as SVG");
   c->optimize->add_option("--run", c->run_file, "write the final population as JSON (needed to merge islands)");
   c->optimize->add_option("--out-dir", c->out_dir, "write the best designs (spread along the front) as design files into this folder");
-  c->optimize->add_option("--best", c->best, "how many designs to pick along the front (default 5)");
-  c->optimize->add_option("--threads", c->threads, "worker threads (default: all cores)");
+  c->optimize->add_option("--best", c->best, "how many designs to pick along the front (default 5)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
+  c->optimize->add_option("--threads", c->threads, "worker threads (default 0: all cores)")->check(CLI::Range(0, max_study_threads));
 
   c->merge = app.add_subcommand("merge", "Join the shards of a sweep, map, tolerance study or optimisation (their JSON files, any order) "
                                          "and write the outputs of the whole study.");
@@ -268,7 +273,8 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->merge->add_option("--svg", c->svg, "SVG of the whole study");
   c->merge->add_option("--run", c->run_file, "tolerance/optimisation: write the merged raw run as JSON");
   c->merge->add_option("--out-dir", c->out_dir, "optimisation: write the best designs into this folder");
-  c->merge->add_option("--best", c->best, "optimisation: designs to pick along the front (default 5)");
+  c->merge->add_option("--best", c->best, "optimisation: designs to pick along the front (default 5)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
   return c;
 }
 
@@ -299,8 +305,8 @@ std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream
     }
     auto loaded = load(c.design_path, err, exit_code);
     if (!loaded) return exit_code;
-    if (c.fast) loaded->design.resolution = exploration_resolution(loaded->design.geometry);
     SweepOptions options;
+    options.exploration_resolution = c.fast;
     options.threads = c.threads;
     options.cancel = interrupt.flag();
     options.shard = shard;
@@ -308,7 +314,7 @@ std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream
     auto result = run_sweep(loaded->design, axes, options);
     clear_progress(err, options.progress);
     if (!result) {
-      print_diagnostics(err, loaded->label, result.diagnostics());
+      print_diagnostics(err, loaded->label, result.diagnostics(), "error");
       return exit_invalid;
     }
     SweepResult s = std::move(result).value();
@@ -323,6 +329,10 @@ std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream
       err << "error: a shard's samples must be saved with --run FILE so that 'gerotor merge' can join them\n";
       return exit_invalid;
     }
+    if (!shard.whole() && (!c.json.empty() || !c.svg.empty())) {
+      err << "error: --json and --svg summarise the whole study: write each shard with --run and summarise with 'gerotor merge'\n";
+      return exit_invalid;
+    }
     ToleranceOptions options;
     options.samples = c.samples;
     options.seed = c.seed;
@@ -334,7 +344,7 @@ std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream
     auto run = run_tolerance_study(loaded->design, options);
     clear_progress(err, options.study.progress);
     if (!run) {
-      print_diagnostics(err, loaded->label, run.diagnostics());
+      print_diagnostics(err, loaded->label, run.diagnostics(), "error");
       return exit_invalid;
     }
     return finish_tolerance(*run, c, out, err);
@@ -372,10 +382,10 @@ std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream
     auto run = run_optimization(loaded->design, settings);
     clear_progress(err, settings.study.progress);
     if (!run) {
-      print_diagnostics(err, loaded->label, run.diagnostics());
+      print_diagnostics(err, loaded->label, run.diagnostics(), "error");
       return exit_invalid;
     }
-    return finish_optimization(*run, c, out, err);
+    return finish_optimization(*run, c, study, out, err);
   }
 
   // merge: the first file's format decides.
@@ -426,7 +436,7 @@ std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream
     }
     auto merged = merge_optimization_runs(std::move(islands));
     if (!merged) return report("merge", merged.diagnostics());
-    return finish_optimization(*merged, c, out, err);
+    return finish_optimization(*merged, c, study, out, err);
   }
   err << "error: " << c.files.front()
       << ": not a shard file of gerotor (expected the JSON of 'sweep --json', 'map --json', 'tolerance --run' or 'optimize --run')\n";

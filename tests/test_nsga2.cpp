@@ -36,7 +36,8 @@ MultiObjectiveProblem zdt(int which) {
   MultiObjectiveProblem p;
   p.lower.assign(30, 0.0);
   p.upper.assign(30, 1.0);
-  p.evaluate = [which](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v) {
+  p.evaluate = [which](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+                       std::vector<std::vector<double>>&) {
     for (std::size_t i = 0; i < xs.size(); ++i) {
       const auto& x = xs[i];
       double sum = 0;
@@ -176,7 +177,8 @@ TEST(Nsga2, RespectsConstraintsOnDebsConstrProblem) {
   MultiObjectiveProblem p;
   p.lower = {0.1, 0.0};
   p.upper = {1.0, 5.0};
-  p.evaluate = [](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v) {
+  p.evaluate = [](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+                       std::vector<std::vector<double>>&) {
     for (std::size_t i = 0; i < xs.size(); ++i) {
       const double x1 = xs[i][0], x2 = xs[i][1];
       f[i] = {x1, (1 + x2) / x1};
@@ -205,10 +207,11 @@ TEST(Nsga2, SameSeedSameResultAndBatchesOfThePopulation) {
   auto problem = zdt(1);
   std::size_t calls = 0, largest_batch = 0;
   auto counting = problem;
-  counting.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v) {
+  counting.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+                          std::vector<std::vector<double>>& d) {
     ++calls;
     largest_batch = std::max(largest_batch, xs.size());
-    problem.evaluate(xs, f, v);
+    problem.evaluate(xs, f, v, d);
   };
   Nsga2Settings s;
   s.population = 20;
@@ -227,7 +230,8 @@ TEST(Nsga2, CancelStopsAfterTheCurrentGenerationAndNonFiniteObjectivesAreSafe) {
   MultiObjectiveProblem p;
   p.lower = {0, 0};
   p.upper = {1, 1};
-  p.evaluate = [](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v) {
+  p.evaluate = [](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+                       std::vector<std::vector<double>>&) {
     for (std::size_t i = 0; i < xs.size(); ++i) {
       f[i] = {xs[i][0] < 0.1 ? std::nan("") : xs[i][0], 1 - xs[i][1]};
       v[i] = xs[i][1] > 0.9 ? std::nan("") : 0;
@@ -246,6 +250,52 @@ TEST(Nsga2, CancelStopsAfterTheCurrentGenerationAndNonFiniteObjectivesAreSafe) {
     EXPECT_TRUE(std::isfinite(ind.objectives[0]));
     EXPECT_LE(ind.x[1], 0.9);
   }
+}
+
+TEST(Nsga2, TwoObjectiveFrontMatchesBruteForceAndKeepsData) {
+  Random r(11);
+  std::vector<Individual> set;
+  for (int i = 0; i < 400; ++i) {
+    Individual ind = with_objectives({std::round(r.uniform(0, 20)), std::round(r.uniform(0, 20))}, r.uniform() < 0.1 ? 1.0 : 0.0);
+    ind.data = {static_cast<double>(i)};
+    set.push_back(ind);
+  }
+  const auto front = pareto_front(set);
+  std::set<std::vector<double>> expected;
+  for (const auto& a : set) {
+    if (a.violation > 0) continue;
+    bool dominated = false;
+    for (const auto& b : set) dominated = dominated || (b.violation <= 0 && dominates(b.objectives, a.objectives));
+    if (!dominated) expected.insert(a.objectives);
+  }
+  std::set<std::vector<double>> found;
+  for (const auto& f : front) {
+    found.insert(f.objectives);
+    ASSERT_EQ(f.data.size(), 1u);
+    EXPECT_EQ(set[static_cast<std::size_t>(f.data[0])].objectives, f.objectives) << "data travels with its individual";
+  }
+  EXPECT_EQ(found, expected);
+  EXPECT_EQ(front.size(), expected.size()) << "no duplicates";
+}
+
+TEST(Nsga2, ACancelDuringTheLastGenerationIsReportedAndTheLastWholePopulationKept) {
+  std::atomic<bool> cancel{false};
+  std::size_t calls = 0;
+  MultiObjectiveProblem p = zdt(1);
+  auto inner = p.evaluate;
+  p.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+                   std::vector<std::vector<double>>& d) {
+    inner(xs, f, v, d);
+    if (++calls == 3) cancel = true;  // during the evaluation of generation 2's offspring, the last one
+  };
+  Nsga2Settings s;
+  s.population = 10;
+  s.generations = 2;
+  s.cancel = &cancel;
+  const auto r = run_nsga2(p, s);
+  EXPECT_TRUE(r.cancelled);
+  EXPECT_EQ(r.generations_run, 1u);
+  EXPECT_EQ(r.population.size(), 10u);
 }
 
 }  // namespace

@@ -44,6 +44,7 @@ TEST(ExplorationResolution, MetricsStayCloseToTheDefaultResolution) {
   std::vector<Design> designs;
   for (const auto& name : testing::example_file_names()) designs.push_back(example_design(name));
   for (int Z : {4, 6, 9, 12}) designs.push_back(testing::family_design(Z, OuterRotorKind::circular_arc));
+  for (int Z : {4, 7, 10}) designs.push_back(testing::family_design(Z, OuterRotorKind::conjugate));
   for (const Design& d : designs) {
     Design coarse = d;
     coarse.resolution = exploration_resolution(d.geometry);
@@ -96,6 +97,40 @@ TEST(Shards, ShardsOfASweepMergeIntoTheUnshardedSweep) {
   EXPECT_FALSE(merge_sweeps({foreign, shards[1], shards[2]}).ok());
   EXPECT_FALSE(sweep_from_json("{\"format\": \"something else\"}").ok());
   EXPECT_FALSE(sweep_from_json("not json").ok());
+}
+
+TEST(Study, ExplorationResolutionFollowsEachVariantsOwnToothCount) {
+  const Design base = example_design("aerospace-fuel-pump.json");  // Z = 9
+  StudyOptions options;
+  options.exploration_resolution = true;
+  const auto varied = evaluate_variants(base, {"Z", "e"}, {8, 1.1e-3}, options).value().front();
+  Design z8 = base;
+  z8.geometry.tooth_count = 8;
+  z8.geometry.eccentricity_m = 1.1e-3;
+  z8.resolution = exploration_resolution(z8.geometry);
+  const auto direct = evaluate_variants(z8, {}, {}, StudyOptions{}).value().front();
+  ASSERT_TRUE(varied.valid && direct.valid);
+  EXPECT_EQ(varied.metrics, direct.metrics);
+  EXPECT_NE(exploration_resolution(z8.geometry).angular_step_rad, exploration_resolution(base.geometry).angular_step_rad);
+}
+
+TEST(Shards, HostileSweepFilesAreRefused) {
+  const Design d = example_design("automotive-lube-pump.json");
+  SweepOptions options;
+  options.shard = {0, 2};
+  const std::string good = sweep_to_json(run_sweep(d, {parse_sweep_axis("jp=10:40:10um").value()}, options).value());
+  ASSERT_TRUE(sweep_from_json(good).ok());
+  auto tampered = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return sweep_from_json(text);
+  };
+  EXPECT_FALSE(tampered("\"total_points\": 4", "\"total_points\": 8").ok()) << "total not the grid's";
+  EXPECT_FALSE(tampered("\"axis_values\": [\n    20.0", "\"axis_values\": [\n    30.0").ok()) << "a point off its grid position";
+  EXPECT_FALSE(tampered("\"parameter\": \"jp\"", "\"parameter\": \"nonsense\"").ok());
+  EXPECT_FALSE(tampered("\"count\": 2", "\"count\": 0").ok());
 }
 
 TEST(Study, EveryBrokenRuleIsKeptAndTheFirstComesFirst) {
@@ -159,6 +194,59 @@ TEST(Tolerance, SameSeedSameStudyWithAnyThreadsOrShards) {
   ToleranceRun other_seed = shards[1];
   other_seed.seed = 99;
   EXPECT_FALSE(merge_tolerance_runs({shards[0], other_seed, shards[2]}).ok());
+}
+
+TEST(Tolerance, StatisticsOfAHandMadeRun) {
+  // Four samples whose displacement is 1, 2, 3, 4 while e rises and S falls with it, and a fifth invalid.
+  Design d = example_design("aerospace-fuel-pump.json");
+  d.tolerances.resize(2);
+  ToleranceRun run;
+  run.design_json = design_to_json(d);
+  run.total_samples = 5;
+  const std::size_t m = study_metrics().size();
+  run.nominal = {true, {}, "", std::vector<double>(m, 2.0)};
+  for (int i = 0; i < 4; ++i) {
+    Evaluation e{true, {}, "", std::vector<double>(m, 1.0)};
+    e.metrics[metric("displacement")] = i + 1.0;
+    run.samples.push_back({static_cast<std::size_t>(i), {0.1 * (i + 1), 0.4 - 0.1 * i}, e});
+  }
+  run.samples.push_back({4, {0, 0}, Evaluation{false, {"inner_undercut"}, "too deep", {}}});
+  const auto s = summarise_tolerance_run(run).value();
+  EXPECT_EQ(s.valid_samples, 4u);
+  ASSERT_EQ(s.invalid_by_rule.size(), 1u);
+  EXPECT_EQ(s.invalid_by_rule[0].first, "inner_undercut");
+  const auto& dsp = s.metrics[metric("displacement")];
+  EXPECT_DOUBLE_EQ(dsp.mean, 2.5);
+  EXPECT_NEAR(dsp.standard_deviation, std::sqrt(5.0 / 3.0), 1e-15) << "sample standard deviation (n - 1)";
+  EXPECT_DOUBLE_EQ(dsp.percentiles[2], 2.5);
+  EXPECT_DOUBLE_EQ(dsp.percentiles[1], 1.15);  // 1 + 0.05 * 3
+  EXPECT_EQ(dsp.worst_sample, 0u);
+  EXPECT_DOUBLE_EQ(dsp.worst_value, 1.0);
+  EXPECT_NEAR(dsp.correlation[0], 1.0, 1e-12);
+  EXPECT_NEAR(dsp.correlation[1], -1.0, 1e-12);
+  const auto& leak = s.metrics[metric("leak_inter_face")];  // constant: no spread, no correlation
+  EXPECT_EQ(leak.standard_deviation, 0.0);
+  EXPECT_EQ(leak.correlation[0], 0.0);
+}
+
+TEST(Tolerance, TamperedRunFilesAreRefused) {
+  Design d = example_design("aerospace-fuel-pump.json");
+  ToleranceOptions options;
+  options.samples = 4;
+  options.exploration_resolution = true;
+  options.corners = false;
+  const std::string good = tolerance_run_to_json(run_tolerance_study(d, options).value());
+  ASSERT_TRUE(tolerance_run_from_json(good).ok());
+  auto tampered = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return tolerance_run_from_json(text);
+  };
+  EXPECT_FALSE(tampered("\"seed\": 1", "\"seed\": 2").ok()) << "deviations are not those of the seed";
+  EXPECT_FALSE(tampered("\"total_samples\": 4", "\"total_samples\": 5").ok());
+  EXPECT_FALSE(tampered("\"count\": 1", "\"count\": 1000001").ok());
 }
 
 TEST(Tolerance, StatisticsAreConsistentAndZeroTolerancesGiveTheNominal) {
@@ -267,7 +355,7 @@ TEST(Optimization, FrontIsFeasibleDeterministicAndIslandsMerge) {
   EXPECT_EQ(one.evaluations, 16u * 7u);
   const ParetoResult pareto = pareto_designs(base, one, 3).value();
   ASSERT_FALSE(pareto.front.empty());
-  EXPECT_LE(pareto.picked.size(), 3u);
+  EXPECT_EQ(pareto.picked.size(), std::min<std::size_t>(3, pareto.front.size()));
   for (const auto& m : pareto.front) {
     EXPECT_LE(m.design.geometry.outer_diameter_m, s.max_outer_diameter_m * (1 + 1e-12));
     ASSERT_FALSE(m.metrics_checked.empty());
@@ -287,6 +375,7 @@ TEST(Optimization, FrontIsFeasibleDeterministicAndIslandsMerge) {
     islands.push_back(optimization_run_from_json(optimization_run_to_json(run_optimization(base, s).value())).value());
   }
   EXPECT_EQ(islands[0].population.size(), one.population.size());
+  EXPECT_NE(islands[1].population[0].x, islands[0].population[0].x) << "island 1 has its own seed";
   for (std::size_t i = 0; i < one.population.size(); ++i) EXPECT_EQ(islands[0].population[i].x, one.population[i].x) << "island 0 = the unsharded run";
   const OptimizationRun merged = merge_optimization_runs(islands).value();
   EXPECT_EQ(merged.population.size(), 2 * one.population.size());
@@ -301,6 +390,39 @@ TEST(Optimization, FrontIsFeasibleDeterministicAndIslandsMerge) {
     EXPECT_TRUE(covered);
   }
   EXPECT_FALSE(merge_optimization_runs({islands[1]}).ok());
+}
+
+TEST(Optimization, ConjugateCandidatesKeepTheWallOverTheDeepestTip) {
+  const Design base = example_design("conjugate-coolant-pump.json");
+  OptimizationSettings s;
+  s.variables = {parse_optimization_variable("e=1:3mm").value()};
+  s.target_displacement_m3 = 5 * units::cm3;
+  const Design c = candidate_design(base, s, {base.geometry.eccentricity_m * 1.1});
+  const auto reach = [](const RotorGeometry& g) { return g.lobe_centre_radius_m + 2 * g.eccentricity_m - g.lobe_radius_m; };
+  EXPECT_NEAR(c.geometry.outer_diameter_m / 2 - reach(c.geometry), base.geometry.outer_diameter_m / 2 - reach(base.geometry), 1e-15);
+  EXPECT_NEAR(closed_form_displacement_m3(c.geometry) / s.target_displacement_m3, 1.0, 1e-12);
+  EXPECT_EQ(c.geometry.root_radius_m, base.geometry.root_radius_m) << "G is not used by a conjugate rotor";
+}
+
+TEST(Optimization, HostileRunFilesAreRefused) {
+  const Design base = example_design("aerospace-fuel-pump.json");
+  OptimizationSettings s = small_settings();
+  s.generations = 1;
+  const std::string good = optimization_run_to_json(run_optimization(base, s).value());
+  ASSERT_TRUE(optimization_run_from_json(good).ok());
+  auto tampered = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return optimization_run_from_json(text);
+  };
+  EXPECT_FALSE(tampered("\"parameter\": \"e\"", "\"parameter\": \"foo\"").ok());
+  EXPECT_FALSE(tampered("\"parameter\": \"e\"", "\"parameter\": \"H\"").ok());
+  EXPECT_FALSE(tampered("\"unit_factor\": 0.001", "\"unit_factor\": 0").ok());
+  EXPECT_FALSE(tampered("\"population\": 16", "\"population\": 3").ok());
+  EXPECT_FALSE(tampered("\"count\": 1", "\"count\": 0").ok());
+  EXPECT_FALSE(optimization_run_from_json("[]").ok());
 }
 
 TEST(Optimization, VariablesAreCheckedWithTheirRules) {

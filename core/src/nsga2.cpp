@@ -20,7 +20,9 @@ bool crowded_better(const Individual& a, const Individual& b) {
   return a.crowding > b.crowding;
 }
 
-/// Binary tournament by constrained domination, then crowding; ties by a coin.
+/// Binary tournament by constrained domination, then crowding; ties by a coin. The two contestants are
+/// drawn with replacement (Deb's code walks two shuffled permutations instead; the selection pressure
+/// is the same in expectation).
 const Individual& tournament(const std::vector<Individual>& population, Random& random) {
   const Individual& a = population[random.below(population.size())];
   const Individual& b = population[random.below(population.size())];
@@ -86,11 +88,13 @@ void evaluate(const MultiObjectiveProblem& problem, std::vector<Individual>& ind
   for (std::size_t i = first; i < individuals.size(); ++i) x.push_back(individuals[i].x);
   std::vector<std::vector<double>> objectives(x.size());
   std::vector<double> violation(x.size(), 0.0);
-  problem.evaluate(x, objectives, violation);
+  std::vector<std::vector<double>> data(x.size());
+  problem.evaluate(x, objectives, violation, data);
   for (std::size_t i = 0; i < x.size(); ++i) {
     Individual& ind = individuals[first + i];
     ind.objectives = std::move(objectives[i]);
     ind.violation = violation[i];
+    ind.data = std::move(data[i]);
     // Never let a non-finite value into the sort: it would break the strict weak ordering.
     if (ind.objectives.size() != problem.objective_count) ind.objectives.assign(problem.objective_count, infinity);
     for (double& f : ind.objectives) {
@@ -225,6 +229,7 @@ Nsga2Result run_nsga2(const MultiObjectiveProblem& problem, const Nsga2Settings&
     }
     evaluate(problem, combined, size);
     result.evaluations += size;
+    if (cancelled()) break;  // offspring cut short by the cancel: keep the last complete population
     // Elitist survival: whole fronts while they fit, then the least crowded of the next one.
     const auto fronts = rank(combined);
     std::vector<Individual> next;
@@ -244,7 +249,7 @@ Nsga2Result run_nsga2(const MultiObjectiveProblem& problem, const Nsga2Settings&
     result.generations_run = generation + 1;
     if (settings.progress) settings.progress(generation + 1, settings.generations);
   }
-  result.cancelled = result.generations_run < settings.generations;
+  result.cancelled = result.generations_run < settings.generations || cancelled();
   result.population = std::move(population);
   return result;
 }
@@ -255,6 +260,19 @@ std::vector<Individual> pareto_front(const std::vector<Individual>& individuals)
     if (ind.violation <= 0) feasible.push_back(ind);
   }
   std::vector<Individual> front;
+  if (!feasible.empty() && std::all_of(feasible.begin(), feasible.end(), [](const Individual& i) { return i.objectives.size() == 2; })) {
+    // Two objectives: sorted by (f1, f2), a point is on the front when its f2 is below every f2 before it.
+    std::stable_sort(feasible.begin(), feasible.end(), [](const Individual& a, const Individual& b) { return a.objectives < b.objectives; });
+    double best_f2 = infinity;
+    for (auto& ind : feasible) {
+      if (ind.objectives[1] < best_f2) {
+        best_f2 = ind.objectives[1];
+        ind.rank = 0;
+        front.push_back(std::move(ind));
+      }
+    }
+    return front;
+  }
   for (std::size_t i = 0; i < feasible.size(); ++i) {
     bool dominated = false;
     for (std::size_t j = 0; j < feasible.size() && !dominated; ++j) {

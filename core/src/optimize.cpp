@@ -49,6 +49,41 @@ std::uint64_t island_seed(std::uint64_t seed, std::size_t island) {
 
 int metric_index(const char* name) { return find_study_metric(name); }
 
+/// The rules every optimisation's settings follow (checked before a run and when a run file is read).
+Diagnostics check_settings(const OptimizationSettings& s) {
+  Diagnostics out;
+  if (s.variables.empty()) out.push_back({"optimization_variable", "give at least one variable with its bounds (--vary NAME=LOW:HIGH)"});
+  for (std::size_t i = 0; i < s.variables.size(); ++i) {
+    const OptimizationVariable& v = s.variables[i];
+    const DesignParameter* p = find_design_parameter(v.parameter);
+    if (p == nullptr || !p->changes_geometry || v.parameter == "H") {
+      out.push_back({"optimization_variable", "'" + v.parameter + "' cannot be a variable (geometry parameters but H: R2, e, S, G, Z, od, bore, extra_land)"});
+    }
+    if (!(v.lower_si < v.upper_si) || !std::isfinite(v.lower_si) || !std::isfinite(v.upper_si) || !(v.unit_factor > 0) ||
+        !std::isfinite(v.unit_factor)) {
+      out.push_back({"optimization_variable", strprintf("bounds of %s [%g, %g] (SI) must be finite with lower < upper", v.parameter.c_str(),
+                                                        v.lower_si, v.upper_si)});
+    }
+    for (std::size_t j = 0; j < i; ++j) {
+      if (s.variables[j].parameter == v.parameter) out.push_back({"optimization_variable", "'" + v.parameter + "' is given twice"});
+    }
+  }
+  if (!(s.target_displacement_m3 > 0) || !std::isfinite(s.target_displacement_m3)) {
+    out.push_back({"optimization_target", strprintf("target displacement %g cm3/rev must be positive", s.target_displacement_m3 / units::cm3)});
+  }
+  if (!(s.max_outer_diameter_m > 0) || !std::isfinite(s.max_outer_diameter_m)) {
+    out.push_back({"optimization_target", strprintf("largest outer diameter %g mm must be positive", s.max_outer_diameter_m / units::mm)});
+  }
+  if (s.population < 4 || s.population > max_optimization_population || s.population % 2 != 0 || s.generations > max_optimization_generations) {
+    out.push_back({"optimization_settings", strprintf("population %zu must be even, 4 to %zu, and generations %zu at most %zu", s.population,
+                                                      max_optimization_population, s.generations, max_optimization_generations)});
+  }
+  if (s.shard.count == 0 || s.shard.count > 100000 || s.shard.index >= s.shard.count) {
+    out.push_back({"shard", strprintf("island %zu/%zu does not exist (0 <= I < N <= 100000)", s.shard.index, s.shard.count)});
+  }
+  return out;
+}
+
 }  // namespace
 
 Result<OptimizationVariable> parse_optimization_variable(const std::string& text) {
@@ -103,31 +138,14 @@ Design candidate_design(const Design& base, const OptimizationSettings& settings
 
 Result<OptimizationRun> run_optimization(const Design& base_in, const OptimizationSettings& settings_in) {
   const auto start = std::chrono::steady_clock::now();
-  auto fail = [](const std::string& rule_name, const std::string& why) { return Result<OptimizationRun>::failure(rule_name, why); };
   Diagnostics problems = validate(base_in);
   if (!problems.empty()) return problems;
   OptimizationSettings settings = settings_in;
-  if (settings.variables.empty()) return fail("optimization_variable", "give at least one variable with its bounds (--vary NAME=LOW:HIGH)");
-  for (std::size_t i = 0; i < settings.variables.size(); ++i) {
-    for (std::size_t j = 0; j < i; ++j) {
-      if (settings.variables[i].parameter == settings.variables[j].parameter) {
-        return fail("optimization_variable", "'" + settings.variables[i].parameter + "' is given twice");
-      }
-    }
-  }
   if (settings.target_displacement_m3 == 0) settings.target_displacement_m3 = closed_form_displacement_m3(base_in.geometry);
   if (settings.max_outer_diameter_m == 0) settings.max_outer_diameter_m = base_in.geometry.outer_diameter_m;
-  if (!(settings.target_displacement_m3 > 0) || !std::isfinite(settings.target_displacement_m3)) {
-    return fail("optimization_target", strprintf("target displacement %g cm3/rev must be positive", settings.target_displacement_m3 / units::cm3));
-  }
-  if (!(settings.max_outer_diameter_m > 0) || !std::isfinite(settings.max_outer_diameter_m)) {
-    return fail("optimization_target", strprintf("largest outer diameter %g mm must be positive", settings.max_outer_diameter_m / units::mm));
-  }
-  if (settings.population < 4 || settings.population > 10000 || settings.generations > 100000) {
-    return fail("optimization_settings", strprintf("population %zu must be 4..10000 and generations %zu at most 100000",
-                                                   settings.population, settings.generations));
-  }
-  if (settings.shard.count == 0 || settings.shard.index >= settings.shard.count) return fail("shard", "the shard does not exist (0 <= I < N)");
+  settings.population += settings.population % 2;  // NSGA-II mates in pairs: the size actually used
+  problems = check_settings(settings);
+  if (!problems.empty()) return problems;
   Design base = base_in;
   if (settings.exploration_resolution) base.resolution = exploration_resolution(base.geometry);
 
@@ -142,15 +160,15 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
     if (!varies(settings, derived)) names.emplace_back(derived);
   }
   const int eta_total = metric_index("eta_total"), irregularity = metric_index("irregularity");
-  std::vector<Candidate> last_batch;
   MultiObjectiveProblem problem;
   problem.objective_count = 2;
   for (const auto& v : settings.variables) {
     problem.lower.push_back(v.lower_si);
     problem.upper.push_back(v.upper_si);
   }
+  std::size_t history_stride = 1, history_seen = 0;
   problem.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& objectives,
-                         std::vector<double>& violation) {
+                         std::vector<double>& violation, std::vector<std::vector<double>>& data) {
     std::vector<Design> designs;
     std::vector<double> values;
     for (const auto& x : xs) {
@@ -159,23 +177,27 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
     }
     StudyOptions study = settings.study;
     study.progress = nullptr;
+    study.exploration_resolution = settings.exploration_resolution;  // each candidate at its own Z's step
     auto evaluated = evaluate_variants(base, names, values, study);
     for (std::size_t i = 0; i < xs.size(); ++i) {
       Evaluation e = evaluated ? (*evaluated)[i] : Evaluation{false, {"internal_error"}, "", {}};
       violation[i] = violation_of(e, designs[i], settings);
       if (e.valid) {
         objectives[i] = {-e.metrics[static_cast<std::size_t>(eta_total)], e.metrics[static_cast<std::size_t>(irregularity)]};
-        if (violation[i] <= 0) run.feasible_history.emplace_back(-objectives[i][0], objectives[i][1]);
+        // Every feasible design seen, thinned to at most max_history points (every stride-th kept).
+        if (violation[i] <= 0 && history_seen++ % history_stride == 0) {
+          run.feasible_history.emplace_back(-objectives[i][0], objectives[i][1]);
+          if (run.feasible_history.size() >= 2 * max_optimization_history) {
+            std::vector<std::pair<double, double>> thinned;
+            for (std::size_t k = 0; k < run.feasible_history.size(); k += 2) thinned.push_back(run.feasible_history[k]);
+            run.feasible_history = std::move(thinned);
+            history_stride *= 2;
+          }
+        }
       } else {
         objectives[i] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
       }
-      Candidate c;
-      c.x = xs[i];
-      c.objectives = objectives[i];
-      c.violation = violation[i];
-      c.metrics = e.metrics;
-      c.rule = e.valid ? std::string() : (e.rules.empty() ? std::string("invalid") : e.rules.front());
-      last_batch.push_back(std::move(c));
+      data[i] = std::move(e.metrics);
     }
   };
   Nsga2Settings nsga;
@@ -185,19 +207,12 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
   nsga.cancel = settings.study.cancel;
   nsga.progress = settings.study.progress;
   const Nsga2Result result = run_nsga2(problem, nsga);
-  // The final population's metrics: look each member up among the evaluated candidates.
   for (const auto& ind : result.population) {
     Candidate c;
     c.x = ind.x;
     c.objectives = ind.objectives;
     c.violation = ind.violation;
-    for (auto it = last_batch.rbegin(); it != last_batch.rend(); ++it) {
-      if (it->x == ind.x) {
-        c.metrics = it->metrics;
-        c.rule = it->rule;
-        break;
-      }
-    }
+    c.metrics = ind.data;
     run.population.push_back(std::move(c));
   }
   run.evaluations = result.evaluations;
@@ -241,7 +256,6 @@ std::string optimization_run_to_json(const OptimizationRun& run) {
     j["objectives"] = {finite_or_null(c.objectives[0]), finite_or_null(c.objectives[1])};
     j["violation"] = finite_or_null(c.violation);
     j["metrics"] = c.metrics;
-    j["rule"] = c.rule;
     population.push_back(j);
   }
   root["population"] = population;
@@ -282,7 +296,8 @@ Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
     run.settings.exploration_resolution = s.at("exploration_resolution").get<bool>();
     run.settings.shard.index = root.at("shard").at("index").get<std::size_t>();
     run.settings.shard.count = root.at("shard").at("count").get<std::size_t>();
-    if (run.settings.shard.count == 0 || run.settings.shard.index >= run.settings.shard.count) return bad("the shard does not exist");
+    const Diagnostics problems = check_settings(run.settings);
+    if (!problems.empty()) return bad("its settings break a rule: " + problems.front().rule + ": " + problems.front().message);
     run.evaluations = root.at("evaluations").get<std::size_t>();
     run.generations_run = root.at("generations_run").get<std::size_t>();
     run.cancelled = root.at("cancelled").get<bool>();
@@ -297,7 +312,17 @@ Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
       c.violation = number_or_inf(j.at("violation"));
       c.metrics = j.at("metrics").get<std::vector<double>>();
       if (!c.metrics.empty() && c.metrics.size() != study_metrics().size()) return bad("a population member has the wrong number of metrics");
-      c.rule = j.at("rule").get<std::string>();
+      for (std::size_t k = 0; k < c.x.size(); ++k) {
+        if (!(c.x[k] >= run.settings.variables[k].lower_si && c.x[k] <= run.settings.variables[k].upper_si)) {
+          return bad("a population member lies outside its variable's bounds");
+        }
+      }
+      if (c.violation <= 0 && (c.metrics.empty() || !std::isfinite(c.objectives[0]) || !std::isfinite(c.objectives[1]))) {
+        return bad("a feasible population member has no metrics or objectives");
+      }
+      for (double v : c.metrics) {
+        if (!std::isfinite(v)) return bad("a population member has a non-finite metric");
+      }
       run.population.push_back(std::move(c));
     }
     for (const auto& h : root.at("feasible_history")) run.feasible_history.emplace_back(h.at(0).get<double>(), h.at(1).get<double>());
@@ -341,13 +366,18 @@ Result<OptimizationRun> merge_optimization_runs(std::vector<OptimizationRun> isl
     merged.cancelled = merged.cancelled || r.cancelled;
     merged.evaluations += r.evaluations;
     merged.seconds += r.seconds;
+    if (merged.population.size() + r.population.size() > max_merged_population) {
+      return bad(strprintf("the islands hold more than %zu designs in all", max_merged_population));
+    }
     for (auto& c : r.population) merged.population.push_back(std::move(c));
-    for (const auto& h : r.feasible_history) merged.feasible_history.push_back(h);
+    for (const auto& h : r.feasible_history) {
+      if (merged.feasible_history.size() < 4 * max_optimization_history) merged.feasible_history.push_back(h);
+    }
   }
   return merged;
 }
 
-Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& run, std::size_t best) {
+Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& run, std::size_t best, const StudyOptions& study) {
   std::vector<Individual> individuals;
   for (std::size_t i = 0; i < run.population.size(); ++i) {
     Individual ind;
@@ -367,21 +397,30 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
     m.design = candidate_design(base, run.settings, ind.x);
     result.front.push_back(std::move(m));
   }
-  // Best total efficiency first (the front is sorted by −η_total already).
-  std::vector<double> no_values;
-  StudyOptions study;
-  study.threads = 0;
-  for (auto& m : result.front) {
-    auto checked = evaluate_variants(m.design, {}, no_values, study);
-    if (checked && checked->front().valid) m.metrics_checked = checked->front().metrics;
+  // Re-check every member at the base design's resolution, in one parallel batch.
+  std::vector<std::string> names;
+  for (const auto& v : run.settings.variables) names.push_back(v.parameter);
+  for (const char* derived : {"G", "od", "H"}) {
+    if (!varies(run.settings, derived)) names.emplace_back(derived);
+  }
+  std::vector<double> values;
+  for (const auto& m : result.front) {
+    for (const auto& name : names) values.push_back(design_parameter_value(m.design, name));
+  }
+  if (!result.front.empty()) {
+    auto checked = evaluate_variants(base, names, values, study);
+    if (!checked) return checked.diagnostics();
     const auto eta = static_cast<std::size_t>(find_study_metric("eta_total"));
     const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
-    if (!m.metrics_checked.empty() && !m.metrics.empty()) {
-      result.largest_eta_total_error = std::max(result.largest_eta_total_error, std::abs(m.metrics[eta] - m.metrics_checked[eta]));
-      result.largest_irregularity_error =
-          std::max(result.largest_irregularity_error, std::abs(m.metrics[irr] - m.metrics_checked[irr]));
+    for (std::size_t i = 0; i < result.front.size(); ++i) {
+      ParetoMember& m = result.front[i];
+      if ((*checked)[i].valid) m.metrics_checked = (*checked)[i].metrics;
+      if (!m.metrics_checked.empty() && !m.metrics.empty()) {
+        result.largest_eta_total_error = std::max(result.largest_eta_total_error, std::abs(m.metrics[eta] - m.metrics_checked[eta]));
+        result.largest_irregularity_error =
+            std::max(result.largest_irregularity_error, std::abs(m.metrics[irr] - m.metrics_checked[irr]));
+      }
     }
-    m.design.name = base.name;
   }
   const std::size_t n = result.front.size();
   const std::size_t k = std::min(best, n);

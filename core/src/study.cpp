@@ -93,8 +93,8 @@ Resolution exploration_resolution(const RotorGeometry& geometry) {
   const double steps_per_period = std::max(1.0, std::ceil(period / (3.0 * units::degree) - 1e-9));
   r.angular_step_rad = period / steps_per_period;
   r.profile_samples_per_tooth = 32;
-  r.envelope_positions = 60;
-  r.envelope_samples_per_tooth = 256;
+  r.envelope_positions = 30;
+  r.envelope_samples_per_tooth = 128;
   return r;
 }
 
@@ -136,6 +136,7 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
   double displacement = 0, irregularity = 0;
   if (shared) {
     Design geometry_base = base;
+    if (options.exploration_resolution) geometry_base.resolution = exploration_resolution(base.geometry);
     geometry_base.operating = OperatingPoint{};
     geometry_base.leakage = LeakageSettings{};
     geometry_base.geometry.profile_clearance_m = 0;
@@ -158,6 +159,7 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
     result.rules.clear();
     Design d = base;
     if (width > 0) set_design_parameters(d, parameters, &values_si[index * width]);
+    if (options.exploration_resolution) d.resolution = exploration_resolution(d.geometry);
     try {
       if (shared) {
         Diagnostics problems = validate_geometry(d.geometry);

@@ -113,6 +113,7 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   study.threads = options.threads;
   study.progress = options.progress;
   study.cancel = options.cancel;
+  study.exploration_resolution = options.exploration_resolution;
   auto evaluated = evaluate_variants(base, names, values_si, study, &sweep.shared_geometry);
   if (!evaluated) return evaluated.diagnostics();
   std::vector<Evaluation> evaluations = std::move(evaluated).value();
@@ -288,10 +289,31 @@ Result<SweepResult> sweep_from_json(const std::string& text) {
       if (point.axis_values.size() != sweep.axes.size()) return bad("a point has the wrong number of axis values");
       sweep.points.push_back(std::move(point));
     }
-    if (sweep.shard.count == 0 || sweep.shard.index >= sweep.shard.count ||
+    std::size_t grid = 1;
+    for (const auto& axis : sweep.axes) {
+      if (axis.values.empty() || axis.values.size() > max_sweep_points) return bad("an axis has no values or too many");
+      grid *= axis.values.size();
+      if (grid > max_sweep_points) return bad(strprintf("the grid has more than %zu points", max_sweep_points));
+      const DesignParameter* p = find_design_parameter(axis.parameter);
+      if (p == nullptr || !(axis.unit_factor > 0) || !std::isfinite(axis.unit_factor)) return bad("axis '" + axis.parameter + "' is not a parameter with a unit");
+    }
+    if (sweep.total_points != grid) return bad(strprintf("total_points %zu is not the grid's %zu", sweep.total_points, grid));
+    if (sweep.shard.count == 0 || sweep.shard.count > 100000 || sweep.shard.index >= sweep.shard.count ||
         sweep.first_point != sweep.shard.begin(sweep.total_points) ||
         sweep.points.size() != sweep.shard.end(sweep.total_points) - sweep.first_point) {
       return bad(strprintf("the shard %zu/%zu does not hold its points of the %zu", sweep.shard.index, sweep.shard.count, sweep.total_points));
+    }
+    // Each point sits where its index says (the last axis varies fastest).
+    for (std::size_t n = 0; n < sweep.points.size(); ++n) {
+      std::size_t rest = sweep.first_point + n;
+      for (std::size_t a = sweep.axes.size(); a-- > 0;) {
+        const std::size_t i = rest % sweep.axes[a].values.size();
+        rest /= sweep.axes[a].values.size();
+        if (sweep.points[n].axis_values[a] != sweep.axes[a].values[i]) return bad(strprintf("point %zu is not at its grid position", sweep.first_point + n));
+      }
+      for (double v : sweep.points[n].metrics) {
+        if (!std::isfinite(v)) return bad(strprintf("point %zu has a non-finite metric", sweep.first_point + n));
+      }
     }
     return sweep;
   } catch (const nlohmann::json::exception& error) {

@@ -97,8 +97,14 @@ Result<ToleranceRun> run_tolerance_study(const Design& design, const ToleranceOp
     return Result<ToleranceRun>::failure("tolerance_samples", strprintf("--samples %zu must be between 1 and %zu", options.samples,
                                                                        max_tolerance_samples));
   }
-  if (options.shard.count == 0 || options.shard.index >= options.shard.count) {
-    return Result<ToleranceRun>::failure("shard", "the shard does not exist (0 <= I < N)");
+  if (options.shard.count == 0 || options.shard.count > 100000 || options.shard.index >= options.shard.count) {
+    return Result<ToleranceRun>::failure("shard", "the shard does not exist (0 <= I < N <= 100000)");
+  }
+  const std::size_t in_shard = options.shard.end(options.samples) - options.shard.begin(options.samples);
+  if (in_shard > max_tolerance_samples_per_shard) {
+    return Result<ToleranceRun>::failure("tolerance_samples", strprintf("%zu samples in one run is more than %zu: split the study with "
+                                                                       "--shard I/N (N >= %zu)", in_shard, max_tolerance_samples_per_shard,
+                                                                       (options.samples + max_tolerance_samples_per_shard - 1) / max_tolerance_samples_per_shard));
   }
   Design base = design;
   if (options.exploration_resolution) base.resolution = exploration_resolution(base.geometry);
@@ -206,15 +212,39 @@ Result<ToleranceRun> tolerance_run_from_json(const std::string& text) {
     if (!design) return bad("the embedded design does not parse: " + design.diagnostics().front().message);
     run.design_json = design_to_json(*design);
     const std::size_t width = design->tolerances.size();
+    if (width == 0 || !validate_tolerances(design->tolerances).empty()) return bad("the embedded design's tolerances are missing or invalid");
+    if (run.total_samples < 1 || run.total_samples > max_tolerance_samples || run.shard.count == 0 || run.shard.count > 100000 ||
+        run.shard.index >= run.shard.count) {
+      return bad(strprintf("%zu samples in shard %zu/%zu is out of range", run.total_samples, run.shard.index, run.shard.count));
+    }
     run.nominal = evaluation_from(root.at("nominal"));
+    if (!run.nominal.valid) return bad("the nominal design is not valid");
     run.samples = samples_from(root.at("samples"), width);
     run.corners = samples_from(root.at("corners"), width);
-    if (run.shard.count == 0 || run.shard.index >= run.shard.count ||
-        run.samples.size() != run.shard.end(run.total_samples) - run.shard.begin(run.total_samples)) {
+    if (run.samples.size() != run.shard.end(run.total_samples) - run.shard.begin(run.total_samples)) {
       return bad(strprintf("shard %zu/%zu does not hold its samples of the %zu", run.shard.index, run.shard.count, run.total_samples));
     }
+    // Each sample's deviations are those its seed and index give: anything else is not this study.
     for (std::size_t i = 0; i < run.samples.size(); ++i) {
       if (run.samples[i].index != run.shard.begin(run.total_samples) + i) return bad("the samples are not in index order");
+      if (run.samples[i].deviation_si != tolerance_deviations(design->tolerances, run.seed, run.samples[i].index)) {
+        return bad(strprintf("sample %zu's deviations are not those of seed %llu", run.samples[i].index,
+                             static_cast<unsigned long long>(run.seed)));
+      }
+    }
+    if (!run.corners.empty()) {
+      if (run.shard.index != 0 || width > max_corner_tolerances || run.corners.size() != (std::size_t{1} << width)) {
+        return bad("the corners are not the 2^n corners of shard 0");
+      }
+      for (std::size_t mask = 0; mask < run.corners.size(); ++mask) {
+        const ToleranceSample& c = run.corners[mask];
+        bool ok = c.index == mask;
+        for (std::size_t k = 0; ok && k < width; ++k) {
+          const double t = design->tolerances[k].plus_minus_si;
+          ok = c.deviation_si[k] == (((mask >> k) & 1U) != 0 ? t : -t);
+        }
+        if (!ok) return bad(strprintf("corner %zu is not the corner of its mask", mask));
+      }
     }
     return run;
   } catch (const std::exception& error) {

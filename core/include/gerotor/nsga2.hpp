@@ -17,9 +17,10 @@ struct MultiObjectiveProblem {
   std::vector<double> lower, upper;  ///< bounds of the decision variables
   std::size_t objective_count = 2;   ///< all minimised
   /// Evaluates a batch: objectives[i] (objective_count values) and violation[i] (0 when feasible,
-  /// > 0 the amount of constraint violation) for x[i]. Called once per generation.
+  /// > 0 the amount of constraint violation) for x[i], and optionally data[i] (anything the caller
+  /// wants carried with the individual, e.g. its other metrics). Called once per generation.
   std::function<void(const std::vector<std::vector<double>>& x, std::vector<std::vector<double>>& objectives,
-                     std::vector<double>& violation)>
+                     std::vector<double>& violation, std::vector<std::vector<double>>& data)>
       evaluate;
 };
 
@@ -42,6 +43,7 @@ struct Individual {
   double violation = 0;
   std::size_t rank = 0;     ///< 0: the first non-dominated front
   double crowding = 0;      ///< crowding distance within its front (inf at the ends)
+  std::vector<double> data; ///< what the evaluator attached
 };
 
 struct Nsga2Result {
@@ -61,7 +63,8 @@ bool constrained_dominates(const Individual& a, const Individual& b);
 std::vector<std::vector<std::size_t>> sort_into_fronts(std::vector<Individual>& individuals);
 /// Crowding distances of one front (objectives normalised by the front's range).
 void assign_crowding(std::vector<Individual>& individuals, const std::vector<std::size_t>& front);
-/// The feasible non-dominated members, without duplicates (same objectives), sorted by the first objective.
+/// The feasible non-dominated members, without duplicates (same objectives), sorted by the first
+/// objective (O(n log n) for two objectives, O(n²) otherwise).
 std::vector<Individual> pareto_front(const std::vector<Individual>& individuals);
 /// Area dominated by a two-objective front up to the reference point (larger is better).
 double hypervolume_2d(const std::vector<Individual>& front, double reference_f1, double reference_f2);

@@ -16,6 +16,12 @@
 
 namespace gerotor {
 
+/// At most this many feasible designs are kept for the scatter plot (thinned evenly beyond).
+inline constexpr std::size_t max_optimization_history = 20000;
+inline constexpr std::size_t max_optimization_population = 10000;
+inline constexpr std::size_t max_optimization_generations = 100000;
+inline constexpr std::size_t max_merged_population = 2000000;
+
 struct OptimizationVariable {
   std::string parameter;  ///< a geometry parameter (Z is rounded); not H, which meets the target
   std::string unit;       ///< for display
@@ -44,14 +50,13 @@ struct Candidate {
   std::vector<double> objectives;///< −η_total, irregularity
   double violation = 0;
   std::vector<double> metrics;   ///< study metrics (empty when invalid)
-  std::string rule;              ///< first broken rule when invalid
 };
 
 struct OptimizationRun {
   std::string design_json;       ///< base design
   OptimizationSettings settings; ///< resolved (target and OD filled in)
   std::vector<Candidate> population;
-  std::vector<std::pair<double, double>> feasible_history;  ///< (η_total, irregularity) of every feasible evaluation
+  std::vector<std::pair<double, double>> feasible_history;  ///< (η_total, irregularity) of feasible evaluations (thinned)
   std::size_t evaluations = 0, generations_run = 0;
   bool cancelled = false;
   double seconds = 0;
@@ -84,7 +89,8 @@ struct ParetoResult {
 };
 /// The feasible non-dominated designs of a run, re-evaluated at the base design's resolution; `best`
 /// of them picked evenly along the front (both ends included).
-Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& run, std::size_t best);
+Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& run, std::size_t best,
+                                   const StudyOptions& study = StudyOptions{});
 
 std::string pareto_csv(const OptimizationRun& run, const ParetoResult& pareto);
 std::string pareto_svg(const OptimizationRun& run, const ParetoResult& pareto, const std::string& title);

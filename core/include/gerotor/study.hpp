@@ -42,6 +42,9 @@ struct StudyOptions {
   /// Called from the calling thread about ten times a second with (done, total).
   std::function<void(std::size_t, std::size_t)> progress;
   const std::atomic<bool>* cancel = nullptr;  ///< set by another thread (or a signal handler) to stop early
+  /// Evaluate each variant at exploration_resolution() of its own geometry (its own Z) instead of the
+  /// base design's resolution.
+  bool exploration_resolution = false;
 };
 
 inline constexpr int max_study_threads = 256;
@@ -59,10 +62,11 @@ bool parameters_change_geometry(const std::vector<std::string>& parameters);
 
 /// The coarser resolution for studies that evaluate thousands of geometries (optimisation, large maps):
 /// an angular step of about 3° that divides the flow period 2π/(Z−1) (so one pass of one chamber serves
-/// all chambers), 32 profile samples per tooth, and 60 × 256 conjugate envelope samples. Extremes and
+/// all chambers), 32 profile samples per tooth, and 30 × 128 conjugate envelope samples. Extremes and
 /// ripple stay refined by root finding, so the error against the default resolution stays small
 /// (measured in tests/test_study.cpp and reported in docs/exploration.md).
 Resolution exploration_resolution(const RotorGeometry& geometry);
+
 
 /// A range of a study's items for one shard: items [begin, end) of `total` for shard `index` of `count`
 /// (index from 0): begin = ⌊total·index/count⌋. Shards of 0…count−1 cover every item exactly once.

@@ -51,6 +51,7 @@ struct SweepOptions {
   std::function<void(std::size_t, std::size_t)> progress;
   const std::atomic<bool>* cancel = nullptr;  ///< set by another thread to stop early
   Shard shard;  ///< evaluate only this shard's points (see merge_sweeps)
+  bool exploration_resolution = false;  ///< each point at exploration_resolution() of its own geometry
 };
 
 struct SweepResult {

@@ -15,7 +15,10 @@
 
 namespace gerotor {
 
-inline constexpr std::size_t max_tolerance_samples = 10000000;
+/// Samples in a whole study (what a merge holds in memory, ~1.5 kB each) and in one shard (what one
+/// process evaluates and writes: its --run file stays well under the 1 GiB a merge reads).
+inline constexpr std::size_t max_tolerance_samples = 2000000;
+inline constexpr std::size_t max_tolerance_samples_per_shard = 500000;
 /// Corner study (every tolerance at −t or +t) up to this many tolerances (2¹⁰ = 1024 corners).
 inline constexpr std::size_t max_corner_tolerances = 10;
 
