@@ -1,5 +1,7 @@
 // libFuzzer target for everything the tool reads from users: the design-file reader (and, for inputs
-// that parse as valid designs, the whole analysis at a coarse resolution) and the sweep-axis parser.
+// that parse as valid designs, the whole analysis at a coarse resolution), the sweep-axis, shard and
+// optimisation-bounds parsers, and the shard files `gerotor merge` reads (sweeps and maps, tolerance
+// runs, optimisation runs) with the summaries made from them.
 // Built by the "fuzz" preset (clang, -fsanitize=fuzzer,address,undefined); run by ctest label "fuzz".
 #include <cmath>
 #include <cstddef>
@@ -8,8 +10,10 @@
 #include <string_view>
 
 #include "gerotor/design_io.hpp"
+#include "gerotor/optimize.hpp"
 #include "gerotor/pump.hpp"
 #include "gerotor/sweep.hpp"
+#include "gerotor/tolerance.hpp"
 #include "gerotor/validation.hpp"
 
 namespace {
@@ -24,7 +28,32 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   // The sweep-axis parser on the first line.
   const auto newline = text.find('\n');
-  (void)gerotor::parse_sweep_axis(std::string(text.substr(0, std::min<std::size_t>(newline, 200))));
+  const std::string first_line(text.substr(0, std::min<std::size_t>(newline, 200)));
+  (void)gerotor::parse_sweep_axis(first_line);
+  (void)gerotor::parse_shard(first_line);
+  (void)gerotor::parse_optimization_variable(first_line);
+
+  // Shard files as `gerotor merge` reads them, and what is made of them.
+  const std::string whole(text);
+  if (auto sweep = gerotor::sweep_from_json(whole)) {
+    (void)gerotor::sweep_to_csv(*sweep);
+    (void)gerotor::merge_sweeps({*sweep});
+    if (sweep->points.size() == sweep->total_points) {
+      (void)gerotor::sweep_to_svg(*sweep, "eta_vol", "fuzz");
+      if (sweep->axes.size() == 2) (void)gerotor::sweep_to_feasibility_svg(*sweep, "eta_vol", "fuzz");
+    }
+  }
+  if (auto run = gerotor::tolerance_run_from_json(whole)) {
+    if (auto summary = gerotor::summarise_tolerance_run(*run)) {
+      (void)gerotor::tolerance_report(*run, *summary);
+      (void)gerotor::tolerance_summary_json(*run, *summary);
+      (void)gerotor::tolerance_histograms_svg(*summary, "fuzz");
+    }
+  }
+  if (auto run = gerotor::optimization_run_from_json(whole)) {
+    (void)gerotor::merge_optimization_runs({*run});
+    (void)gerotor::optimization_run_to_json(*run);
+  }
 
   auto design = gerotor::parse_design_json(text);
   if (!design) return 0;
