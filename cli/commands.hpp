@@ -11,6 +11,8 @@ namespace gerotor::cli {
 inline constexpr int exit_ok = 0;
 inline constexpr int exit_io_error = 1;
 inline constexpr int exit_invalid = 2;
+/// A study stopped by Ctrl-C: what it reached is reported and written, and the exit code says so (128 + SIGINT).
+inline constexpr int exit_cancelled = 130;
 
 /// The embedded example design (JSON text) and a label for it.
 const char* default_design_json();

@@ -278,7 +278,21 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   return c;
 }
 
+namespace {
+std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& interrupt, std::ostream& out, std::ostream& err);
+}  // namespace
+
 std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream& out, std::ostream& err) {
+  InterruptAsCancel interrupt;
+  const std::optional<int> code = run_chosen(c, interrupt, out, err);
+  // Stopped by Ctrl-C: what was reached is reported and written, and the exit code says it is partial.
+  if (code && *code == exit_ok && interrupt.flag()->load()) return exit_cancelled;
+  return code;
+}
+
+namespace {
+
+std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& interrupt, std::ostream& out, std::ostream& err) {
   const bool any = c.map->parsed() || c.tolerance->parsed() || c.optimize->parsed() || c.merge->parsed();
   if (!any) return std::nullopt;
   if (find_study_metric(c.metric) < 0) {
@@ -287,7 +301,6 @@ std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream
   }
   Shard shard;
   if (!parse_shard_option(c, shard, err)) return exit_invalid;
-  InterruptAsCancel interrupt;
   StudyOptions study;
   study.threads = c.threads;
   study.cancel = interrupt.flag();
@@ -442,5 +455,7 @@ std::optional<int> run_exploration_commands(ExplorationCommands& c, std::ostream
       << ": not a shard file of gerotor (expected the JSON of 'sweep --json', 'map --json', 'tolerance --run' or 'optimize --run')\n";
   return exit_invalid;
 }
+
+}  // namespace
 
 }  // namespace gerotor::cli

@@ -4,8 +4,11 @@
 // constraints, and the commands' exit codes.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
@@ -507,6 +510,19 @@ TEST(ExplorationCli, ToleranceAndOptimizeWriteTheirOutputsAndRefuseBadInput) {
   EXPECT_EQ(gerotor({"optimize", "--vary", "e=1:2mm", "--resolution", "coarse"}).exit_code, 2);
   EXPECT_EQ(gerotor({"merge", std::string(GEROTOR_EXAMPLES_DIR) + "/automotive-lube-pump.json"}).exit_code, 2);
   EXPECT_EQ(gerotor({"merge", scratch("does-not-exist.json")}).exit_code, 1);
+}
+
+TEST(ExplorationCli, CtrlCStopsAStudyWhichReportsWhatItReachedAndExits130) {
+  std::thread interrupter([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::raise(SIGINT);
+  });
+  const CliRun r = gerotor({"tolerance", "--samples", "20000", "--no-corners", "--json", scratch("cancelled.json")});
+  interrupter.join();
+  EXPECT_EQ(r.exit_code, cli::exit_cancelled) << r.err;
+  EXPECT_NE(r.out.find("not evaluated: cancelled"), std::string::npos) << r.out;
+  EXPECT_NE(contents(scratch("cancelled.json")).find("\"not_evaluated_samples\""), std::string::npos);
+  EXPECT_EQ(std::signal(SIGINT, SIG_DFL), SIG_DFL) << "the default handler is back";
 }
 
 }  // namespace

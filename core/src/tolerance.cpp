@@ -301,6 +301,10 @@ Result<ToleranceSummary> summarise_tolerance_run(const ToleranceRun& run) {
       continue;
     }
     const std::string r = s.evaluation.rules.empty() ? std::string("invalid") : s.evaluation.rules.front();
+    if (r == "not_evaluated") {
+      ++summary.not_evaluated;
+      continue;
+    }
     auto it = std::find_if(summary.invalid_by_rule.begin(), summary.invalid_by_rule.end(), [&](const auto& p) { return p.first == r; });
     if (it == summary.invalid_by_rule.end()) {
       summary.invalid_by_rule.emplace_back(r, 1);
@@ -404,7 +408,8 @@ std::string tolerance_report(const ToleranceRun& run, const ToleranceSummary& su
     text += strprintf("  %-16s %-34s nominal %-10.6g +- %-8.4g %-6s %s\n", t.parameter.c_str(), p.description,
                       design_parameter_value(design, t.parameter) / f, t.plus_minus_si / f, display_unit(p), to_string(t.distribution));
   }
-  text += strprintf("Valid samples: %zu of %zu", summary.valid_samples, summary.samples);
+  text += strprintf("Valid samples: %zu of %zu", summary.valid_samples, summary.samples - summary.not_evaluated);
+  if (summary.not_evaluated > 0) text += strprintf(" evaluated (%zu not evaluated: cancelled)", summary.not_evaluated);
   for (const auto& [r, n] : summary.invalid_by_rule) text += strprintf("; %zu break %s", n, r.c_str());
   text += "\n\n";
   text += strprintf("  %-14s %-8s %10s %10s %9s %10s %10s %10s %10s %10s  %s\n", "metric", "unit", "nominal", "mean", "std",
@@ -441,6 +446,7 @@ std::string tolerance_summary_json(const ToleranceRun& run, const ToleranceSumma
   root["seed"] = run.seed;
   root["samples"] = summary.samples;
   root["valid_samples"] = summary.valid_samples;
+  root["not_evaluated_samples"] = summary.not_evaluated;
   ordered_json invalid = ordered_json::object();
   for (const auto& [r, n] : summary.invalid_by_rule) invalid[r] = n;
   root["invalid_samples_by_rule"] = invalid;
