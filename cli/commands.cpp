@@ -68,7 +68,7 @@ std::filesystem::path summary_path_for(const std::filesystem::path& table_path) 
 int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
   CLI::App app{"Gerotor Studio: design and fast analysis of trochoidal gerotor pumps.\n"
                "Without a design file, commands use the embedded example (examples/aerospace-fuel-pump.json).\n"
-               "Exit codes: 0 ok, 1 I/O or internal error, 2 invalid design, file or arguments.",
+               "Exit codes: 0 ok, 1 I/O or internal error, 2 invalid design, file or arguments, 130 a study stopped by Ctrl-C.",
                "gerotor"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "gerotor 0.1.0");
