@@ -1,6 +1,7 @@
 # gerotor_core: plain C++20 — parameters, validation, profiles, kinematics, chambers, analysis, files.
 add_library(gerotor_core
   src/analysis.cpp
+  src/data_import.cpp
   src/design_io.cpp
   src/profile.cpp
   src/flow.cpp

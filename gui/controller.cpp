@@ -1,0 +1,183 @@
+// Controller: the design, its undo stack and the latest analysis (see controller.hpp).
+#include "controller.hpp"
+
+#include <QFile>
+#include <QUndoCommand>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <numbers>
+
+#include "gerotor/design_io.hpp"
+#include "gerotor/validation.hpp"
+#include "parameters.hpp"
+
+namespace gerotor::gui {
+
+namespace {
+
+/// One undoable change of the design: the whole design before and after (a few hundred bytes).
+class DesignCommand : public QUndoCommand {
+ public:
+  DesignCommand(Controller* controller, Design before, Design after, const QString& text, int merge_id)
+      : controller_(controller), before_(std::move(before)), after_(std::move(after)), merge_id_(merge_id) {
+    setText(text);
+  }
+  void undo() override { controller_->applyDesign(before_); }
+  void redo() override { controller_->applyDesign(after_); }
+  [[nodiscard]] int id() const override { return merge_id_; }
+  bool mergeWith(const QUndoCommand* other) override {
+    const auto* next = dynamic_cast<const DesignCommand*>(other);
+    if (next == nullptr || next->merge_id_ != merge_id_ || merge_id_ < 0 || !next->continuing_) return false;
+    after_ = next->after_;
+    return true;
+  }
+  bool continuing_ = false;
+
+ private:
+  Controller* controller_;
+  Design before_, after_;
+  int merge_id_;
+};
+
+/// True when the two designs have the same rotors, ports and resolution (what the solids depend on).
+bool same_geometry(const Design& a, const Design& b) {
+  for (const Parameter& p : parameters()) {
+    const bool geometric = std::strcmp(p.group, "Rotors") == 0 || std::strcmp(p.group, "Ports") == 0 ||
+                           std::strcmp(p.group, "Resolution") == 0;
+    if (geometric && !(p.get(a) == p.get(b))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+Controller::Controller(QObject* parent) : QObject(parent) {
+  undo_stack_.setUndoLimit(500);
+  openResource(QStringLiteral(":/examples/automotive-lube-pump.json"));
+  undo_stack_.clear();
+}
+
+std::size_t Controller::angleIndex() const {
+  if (!analysis_) return 0;
+  const auto& angles = analysis_->geometry.revolution.shaft_angle_rad;
+  if (angles.size() < 2) return 0;
+  const double step = angles[1] - angles[0];
+  const auto n = static_cast<long>(angles.size());
+  long j = std::lround(shaft_angle_rad_ / step) % n;
+  if (j < 0) j += n;
+  return static_cast<std::size_t>(j);
+}
+
+void Controller::setParameter(int parameter, double si_value, bool continuing) {
+  const auto& table = parameters();
+  if (parameter < 0 || parameter >= static_cast<int>(table.size())) return;
+  const Parameter& p = table[static_cast<std::size_t>(parameter)];
+  if (p.get(design_) == si_value) return;
+  Design after = design_;
+  p.set(after, si_value);
+  auto* command = new DesignCommand(this, design_, after, QStringLiteral("Change %1").arg(QString::fromUtf8(p.label)), parameter + 1);
+  command->continuing_ = continuing;
+  undo_stack_.push(command);
+}
+
+void Controller::replaceDesign(const Design& design, const QString& description) {
+  undo_stack_.push(new DesignCommand(this, design_, design, description, -1));
+}
+
+void Controller::applyDesign(const Design& design) {
+  design_ = design;
+  recompute();
+  emit designChanged();
+  emit analysisChanged();
+}
+
+void Controller::recompute() {
+  diagnostics_.clear();
+  analysis_.reset();
+  try {
+    Diagnostics rules = validate(design_);
+    if (!rules.empty()) {
+      diagnostics_ = std::move(rules);
+      rotors_.reset();
+    } else {
+      auto rotors = RotorPair::build(design_);
+      if (!rotors) {
+        diagnostics_ = rotors.diagnostics();
+        rotors_.reset();
+      } else {
+        rotors_.emplace(std::move(rotors).value());
+        auto pump = analyze_pump(*rotors_, design_);
+        if (!pump) {
+          diagnostics_ = pump.diagnostics();
+        } else {
+          analysis_.emplace(std::move(pump).value());
+        }
+      }
+    }
+  } catch (const std::exception& error) {
+    diagnostics_ = {Diagnostic{"internal_error", error.what()}};
+    analysis_.reset();
+  }
+  if (!analysis_) rotors_.reset();
+  if (analysis_ && (!built_geometry_ || !same_geometry(*built_geometry_, design_))) {
+    built_geometry_ = design_;
+    ++geometry_generation_;
+  }
+}
+
+QString Controller::loadText(const std::string& text, const QString& label) {
+  Result<Design> parsed = parse_design_json(text);
+  if (!parsed) return QString::fromStdString(format_diagnostics(parsed.diagnostics()));
+  replaceDesign(parsed.value(), QStringLiteral("Open %1").arg(label));
+  return {};
+}
+
+QString Controller::openFile(const QString& path) {
+  try {
+    Result<Design> parsed = read_design_file(path.toStdString());
+    if (!parsed) return QString::fromStdString(format_diagnostics(parsed.diagnostics()));
+    replaceDesign(parsed.value(), QStringLiteral("Open %1").arg(path));
+  } catch (const std::exception& error) {
+    return QString::fromUtf8(error.what());
+  }
+  file_path_ = path;
+  emit fileChanged(path);
+  return {};
+}
+
+QString Controller::openResource(const QString& resource) {
+  QFile file(resource);
+  if (!file.open(QIODevice::ReadOnly)) return QStringLiteral("cannot open %1").arg(resource);
+  const QByteArray bytes = file.readAll();
+  const QString error = loadText(std::string(bytes.constData(), static_cast<std::size_t>(bytes.size())), resource);
+  if (error.isEmpty()) {
+    file_path_.clear();
+    emit fileChanged(file_path_);
+  }
+  return error;
+}
+
+QString Controller::saveFile(const QString& path) {
+  try {
+    write_design_file(path.toStdString(), design_);
+  } catch (const std::exception& error) {
+    return QString::fromUtf8(error.what());
+  }
+  file_path_ = path;
+  undo_stack_.setClean();
+  emit fileChanged(path);
+  return {};
+}
+
+void Controller::setShaftAngle(double shaft_angle_rad) {
+  if (!std::isfinite(shaft_angle_rad)) return;
+  const double turn = 2 * std::numbers::pi;
+  double reduced = std::fmod(shaft_angle_rad, turn);
+  if (reduced < 0) reduced += turn;
+  if (reduced == shaft_angle_rad_) return;
+  shaft_angle_rad_ = reduced;
+  emit shaftAngleChanged(reduced);
+}
+
+}  // namespace gerotor::gui

@@ -1,0 +1,77 @@
+// The application's model: owns the Design, its undo stack, the shaft angle and the latest analysis
+// (or the diagnostics that prevented it). Every view reads from here and redraws on its signals; every
+// edit goes through here as an undoable command. The analysis (≈2 ms for the examples) runs on the UI
+// thread so that a slider drag updates every view while it moves; maps and CAD run in workers.
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+#include <cstdint>
+#include <optional>
+
+#include "gerotor/design.hpp"
+#include "gerotor/pump.hpp"
+#include "gerotor/result.hpp"
+#include "gerotor/rotor_pair.hpp"
+
+namespace gerotor::gui {
+
+class Controller : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit Controller(QObject* parent = nullptr);
+
+  [[nodiscard]] const Design& design() const { return design_; }
+  [[nodiscard]] bool isValid() const { return analysis_.has_value(); }
+  /// Empty when the design is valid; otherwise every violated rule with its values.
+  [[nodiscard]] const Diagnostics& diagnostics() const { return diagnostics_; }
+  [[nodiscard]] const PumpAnalysis* analysis() const { return analysis_ ? &*analysis_ : nullptr; }
+  [[nodiscard]] const RotorPair* rotors() const { return rotors_ ? &*rotors_ : nullptr; }
+  [[nodiscard]] double shaftAngle() const { return shaft_angle_rad_; }
+  [[nodiscard]] QUndoStack* undoStack() { return &undo_stack_; }
+  [[nodiscard]] const QString& filePath() const { return file_path_; }
+  /// Increases whenever the rotor or port geometry changes (the 3D view rebuilds its solids then).
+  [[nodiscard]] std::uint64_t geometryGeneration() const { return geometry_generation_; }
+  /// Index into the revolution table nearest to the current shaft angle.
+  [[nodiscard]] std::size_t angleIndex() const;
+
+  /// Sets one parameter (SI value) as an undoable edit. `continuing`: merge with the previous edit of
+  /// the same parameter into one undo step (a slider drag).
+  void setParameter(int parameter, double si_value, bool continuing = false);
+  /// Replaces the whole design as one undoable step (presets, open).
+  void replaceDesign(const Design& design, const QString& description);
+  /// Opens a design file; returns an error text (empty on success). Keeps the exact doubles.
+  QString openFile(const QString& path);
+  /// Writes the design file (exact round trip); returns an error text (empty on success).
+  QString saveFile(const QString& path);
+  /// Loads one of the embedded examples, e.g. ":/examples/automotive-lube-pump.json".
+  QString openResource(const QString& resource);
+  void setShaftAngle(double shaft_angle_rad);
+
+  /// Applies a design without an undo step (used by the undo commands themselves).
+  void applyDesign(const Design& design);
+
+ signals:
+  void designChanged();    ///< the parameters changed (panels refresh their widgets)
+  void analysisChanged();  ///< a new analysis, or the design became invalid
+  void shaftAngleChanged(double shaft_angle_rad);
+  void fileChanged(const QString& path);
+
+ private:
+  void recompute();
+  QString loadText(const std::string& text, const QString& label);
+
+  Design design_;
+  std::optional<RotorPair> rotors_;
+  std::optional<PumpAnalysis> analysis_;
+  Diagnostics diagnostics_;
+  double shaft_angle_rad_ = 0;
+  QUndoStack undo_stack_;
+  QString file_path_;
+  std::uint64_t geometry_generation_ = 0;
+  std::optional<Design> built_geometry_;
+};
+
+}  // namespace gerotor::gui

@@ -1,0 +1,42 @@
+// The parametric design panel: one row per parameter (spin box with its unit, and a slider over
+// ±50 % of the value the design was opened with), grouped, plus the validity banner that names every
+// violated rule. Widgets only display the design; edits go to the Controller as undoable commands, so
+// a loaded value is never rounded unless the user edits that field.
+#pragma once
+
+#include <QLabel>
+#include <QWidget>
+#include <vector>
+
+namespace gerotor::gui {
+
+class Controller;
+
+class DesignPanel : public QWidget {
+  Q_OBJECT
+
+ public:
+  DesignPanel(Controller* controller, QWidget* parent = nullptr);
+
+  /// The editor widget of a parameter (QDoubleSpinBox, QSpinBox or QComboBox), for tests.
+  [[nodiscard]] QWidget* editor(const char* key) const;
+  [[nodiscard]] QWidget* slider(const char* key) const;
+  [[nodiscard]] QLabel* statusLabel() const { return status_; }
+
+ private:
+  void refresh();
+  void refreshStatus();
+  void resetSliderRanges();
+  void editFromSpin(std::size_t index, double display_value);
+  void editFromSlider(std::size_t index, int position);
+
+  Controller* controller_;
+  std::vector<QWidget*> editors_;
+  std::vector<QWidget*> sliders_;
+  std::vector<double> slider_low_, slider_high_;  // display units
+  QLabel* status_ = nullptr;
+  QLabel* title_ = nullptr;
+  bool refreshing_ = false;
+};
+
+}  // namespace gerotor::gui

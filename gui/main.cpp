@@ -1,0 +1,72 @@
+// gerotor-studio: the desktop application. Options for docs and scripts:
+//   --design FILE      open a design file instead of the default example
+//   --angle DEG        start at this shaft angle
+//   --tab NAME         show this plot tab (Volumes, Ports, Flow, Torque, "Torque table", "Efficiency map")
+//   --screenshot PNG   wait for the 3D solids and the map, save a screenshot of the window, and quit
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QSurfaceFormat>
+#include <QTabWidget>
+#include <QTimer>
+#include <cstdio>
+
+#include <Message.hxx>
+#include <Message_PrinterOStream.hxx>
+
+#include "controller.hpp"
+#include "gerotor/units.hpp"
+#include "main_window.hpp"
+#include "map_view.hpp"
+#include "occt_view.hpp"
+#include "plots_panel.hpp"
+
+int main(int argc, char** argv) {
+  // Before QApplication (STACK.md): the 3D view needs depth and stencil buffers.
+  gerotor::gui::OcctView::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("Gerotor Studio"));
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription(QStringLiteral("Gerotor pump design with live analysis, 2D/3D views and plots"));
+  parser.addHelpOption();
+  const QCommandLineOption design_option(QStringLiteral("design"), QStringLiteral("Design file to open."), QStringLiteral("file"));
+  const QCommandLineOption angle_option(QStringLiteral("angle"), QStringLiteral("Initial shaft angle (deg)."), QStringLiteral("deg"));
+  const QCommandLineOption tab_option(QStringLiteral("tab"), QStringLiteral("Plot tab to show."), QStringLiteral("name"));
+  const QCommandLineOption shot_option(QStringLiteral("screenshot"), QStringLiteral("Save a screenshot and quit."), QStringLiteral("png"));
+  parser.addOptions({design_option, angle_option, tab_option, shot_option});
+  parser.process(app);
+
+  gerotor::gui::MainWindow window;
+  window.resize(1280, 800);
+  if (parser.isSet(design_option)) {
+    const QString error = window.controller()->openFile(parser.value(design_option));
+    if (!error.isEmpty()) {
+      std::fprintf(stderr, "gerotor-studio: %s\n", qPrintable(error));
+      return 2;
+    }
+  }
+  if (parser.isSet(angle_option)) window.controller()->setShaftAngle(parser.value(angle_option).toDouble() * gerotor::units::degree);
+  if (parser.isSet(tab_option)) {
+    auto* tabs = window.plotsPanel();
+    for (int i = 0; i < tabs->count(); ++i) {
+      if (tabs->tabText(i).compare(parser.value(tab_option), Qt::CaseInsensitive) == 0) tabs->setCurrentIndex(i);
+    }
+  }
+  window.show();
+  if (!parser.isSet(shot_option)) return QApplication::exec();
+
+  // Screenshot: wait (bounded) for the worker results, then grab the window.
+  QElapsedTimer clock;
+  clock.start();
+  while (clock.elapsed() < 20000 &&
+         (!window.occtView()->isUpToDate() || window.plotsPanel()->mapView()->isRunning() || clock.elapsed() < 800)) {
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+  }
+  window.occtView()->update();
+  QApplication::processEvents();
+  const bool saved = window.grab().save(parser.value(shot_option), "PNG");
+  std::fprintf(saved ? stdout : stderr, "%s %s\n", saved ? "Wrote" : "cannot write", qPrintable(parser.value(shot_option)));
+  return saved ? 0 : 1;
+}

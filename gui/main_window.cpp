@@ -1,0 +1,361 @@
+// Main window: layout, menus, animation, exports (see main_window.hpp).
+#include "main_window.hpp"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QChartView>
+#include <QComboBox>
+#include <QDir>
+#include <QDockWidget>
+#include <QEventLoop>
+#include <QFile>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QProgressDialog>
+#include <QSaveFile>
+#include <QSlider>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QSvgGenerator>
+#include <QTimer>
+#include <QToolBar>
+#include <QUndoStack>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "comparison_dialog.hpp"
+#include "controller.hpp"
+#include "design_panel.hpp"
+#include "gerotor/results_io.hpp"
+#include "gerotor/sweep.hpp"
+#include "gerotor/units.hpp"
+#include "gerotor_cad/rotor_solids.hpp"
+#include "map_view.hpp"
+#include "occt_view.hpp"
+#include "plots_panel.hpp"
+#include "profile_view.hpp"
+
+namespace gerotor::gui {
+
+namespace {
+
+constexpr int angle_slider_steps = 3600;  // 0.1° per step
+
+QString write_text(const QString& path, const std::string& text) {
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly)) return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+  file.write(text.data(), static_cast<qint64>(text.size()));
+  if (!file.commit()) return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+  return {};
+}
+
+QString render_svg(QWidget* widget, const QString& path, const QString& title) {
+  QSvgGenerator generator;
+  generator.setFileName(path);
+  generator.setSize(widget->size());
+  generator.setViewBox(QRect(QPoint(0, 0), widget->size()));
+  generator.setTitle(title);
+  QPainter painter;
+  if (!painter.begin(&generator)) return QStringLiteral("cannot write %1").arg(path);
+  widget->render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
+  painter.end();
+  return QFile::exists(path) ? QString() : QStringLiteral("cannot write %1").arg(path);
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), controller_(new Controller(this)) {
+  setObjectName(QStringLiteral("mainWindow"));
+  design_panel_ = new DesignPanel(controller_, this);
+  profile_view_ = new ProfileView(controller_, this);
+  occt_view_ = new OcctView(controller_, this);
+  plots_ = new PlotsPanel(controller_, this);
+  results_ = new ResultPanel(controller_, this);
+
+  auto* views = new QSplitter(Qt::Horizontal);
+  views->addWidget(profile_view_);
+  views->addWidget(occt_view_);
+  views->setStretchFactor(0, 1);
+  views->setStretchFactor(1, 1);
+  auto* central = new QSplitter(Qt::Vertical);
+  central->addWidget(views);
+  central->addWidget(plots_);
+  central->setStretchFactor(0, 3);
+  central->setStretchFactor(1, 2);
+  setCentralWidget(central);
+
+  auto* design_dock = new QDockWidget(QStringLiteral("Design"), this);
+  design_dock->setObjectName(QStringLiteral("designDock"));
+  design_dock->setWidget(design_panel_);
+  design_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::LeftDockWidgetArea, design_dock);
+  auto* result_dock = new QDockWidget(QStringLiteral("Results"), this);
+  result_dock->setObjectName(QStringLiteral("resultDock"));
+  result_dock->setWidget(results_);
+  result_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  addDockWidget(Qt::RightDockWidgetArea, result_dock);
+  resizeDocks({design_dock, result_dock}, {360, 270}, Qt::Horizontal);
+
+  // Toolbar: animation and angle.
+  auto* toolbar = addToolBar(QStringLiteral("Animation"));
+  toolbar->setObjectName(QStringLiteral("animationToolbar"));
+  play_action_ = toolbar->addAction(QStringLiteral("▶ Play"));
+  play_action_->setCheckable(true);
+  play_action_->setShortcut(QKeySequence(Qt::Key_Space));
+  angle_slider_ = new QSlider(Qt::Horizontal, this);
+  angle_slider_->setObjectName(QStringLiteral("angleSlider"));
+  angle_slider_->setRange(0, angle_slider_steps - 1);
+  angle_slider_->setMinimumWidth(300);
+  toolbar->addWidget(new QLabel(QStringLiteral("  shaft angle "), this));
+  toolbar->addWidget(angle_slider_);
+  angle_label_ = new QLabel(QStringLiteral("0.0°"), this);
+  angle_label_->setMinimumWidth(60);
+  toolbar->addWidget(angle_label_);
+  toolbar->addSeparator();
+  auto* colouring = new QComboBox(this);
+  colouring->addItems({QStringLiteral("chambers by volume"), QStringLiteral("chambers by pressure")});
+  toolbar->addWidget(colouring);
+  connect(colouring, &QComboBox::currentIndexChanged, this, [this](int index) {
+    profile_view_->setColouring(index == 1 ? ProfileView::ChamberColouring::pressure : ProfileView::ChamberColouring::volume);
+  });
+  auto* section = toolbar->addAction(QStringLiteral("Section 3D"));
+  section->setCheckable(true);
+  connect(section, &QAction::toggled, occt_view_, &OcctView::setSectionEnabled);
+
+  timer_ = new QTimer(this);
+  timer_->setInterval(33);
+  connect(timer_, &QTimer::timeout, this, &MainWindow::onTick);
+  connect(play_action_, &QAction::toggled, this, [this](bool on) {
+    play_action_->setText(on ? QStringLiteral("❚❚ Pause") : QStringLiteral("▶ Play"));
+    if (on) timer_->start();
+    else timer_->stop();
+  });
+  connect(angle_slider_, &QSlider::valueChanged, this, [this](int value) {
+    controller_->setShaftAngle(value * 2 * std::numbers::pi / angle_slider_steps);
+  });
+  connect(controller_, &Controller::shaftAngleChanged, this, [this](double angle) {
+    const int position = static_cast<int>(std::lround(angle / (2 * std::numbers::pi) * angle_slider_steps)) % angle_slider_steps;
+    if (angle_slider_->value() != position) {
+      const QSignalBlocker block(angle_slider_);
+      angle_slider_->setValue(position);
+    }
+    angle_label_->setText(QStringLiteral("%1°").arg(angle / units::degree, 0, 'f', 1));
+  });
+  connect(controller_, &Controller::fileChanged, this, &MainWindow::updateTitle);
+  connect(controller_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+  connect(controller_, &Controller::analysisChanged, this, [this] {
+    if (controller_->isValid()) statusBar()->showMessage(QStringLiteral("valid design"));
+    else statusBar()->showMessage(QStringLiteral("invalid design: ") +
+                                  QString::fromStdString(controller_->diagnostics().front().rule));
+  });
+  connect(occt_view_, &OcctView::buildFailed, this, [this](const QString& message) {
+    statusBar()->showMessage(QStringLiteral("3D: ") + message);
+  });
+  buildMenus();
+  updateTitle();
+  statusBar()->showMessage(QStringLiteral("valid design"));
+}
+
+MainWindow::~MainWindow() {
+  if (export_cancel_) export_cancel_->store(true);
+  if (export_worker_.joinable()) export_worker_.join();
+}
+
+void MainWindow::onTick() {
+  // 120° of shaft per second: a chamber cycle is visible without blurring.
+  controller_->setShaftAngle(controller_->shaftAngle() + 4.0 * units::degree);
+}
+
+void MainWindow::updateTitle() {
+  const QString path = controller_->filePath();
+  const QString name = path.isEmpty() ? QString::fromStdString(controller_->design().name) : QFileInfo(path).fileName();
+  setWindowTitle(QStringLiteral("%1%2 — Gerotor Studio").arg(name, controller_->undoStack()->isClean() ? QString() : QStringLiteral(" *")));
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(QStringLiteral("&File"));
+  file->addAction(QStringLiteral("&Open…"), QKeySequence::Open, this, &MainWindow::openDesign);
+  file->addAction(QStringLiteral("&Save"), QKeySequence::Save, this, [this] { saveDesign(false); });
+  file->addAction(QStringLiteral("Save &as…"), QKeySequence::SaveAs, this, [this] { saveDesign(true); });
+  QMenu* presets = file->addMenu(QStringLiteral("&Presets"));
+  for (const QString& name : QDir(QStringLiteral(":/examples")).entryList({QStringLiteral("*.json")})) {
+    presets->addAction(name, this, [this, name] {
+      const QString error = controller_->openResource(QStringLiteral(":/examples/") + name);
+      if (!error.isEmpty()) QMessageBox::warning(this, QStringLiteral("Preset"), error);
+    });
+  }
+  file->addSeparator();
+  file->addAction(QStringLiteral("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(QStringLiteral("&Edit"));
+  QAction* undo = controller_->undoStack()->createUndoAction(this, QStringLiteral("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = controller_->undoStack()->createRedoAction(this, QStringLiteral("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  QMenu* view = menuBar()->addMenu(QStringLiteral("&View"));
+  view->addAction(play_action_);
+  view->addAction(QStringLiteral("Reset 2D view"), this, [this] { profile_view_->resetView(); });
+  view->addAction(QStringLiteral("Fit 3D view"), this, [this] { occt_view_->fitAll(); });
+
+  QMenu* exports = menuBar()->addMenu(QStringLiteral("E&xport"));
+  const std::pair<const char*, ExportKind> items[] = {
+      {"STEP solids…", ExportKind::step},           {"IGES solids…", ExportKind::iges},
+      {"STL mesh…", ExportKind::stl},               {"DXF profiles…", ExportKind::dxf},
+      {"SVG profiles…", ExportKind::svg_profiles},  {"Results CSV (per angle)…", ExportKind::results_csv},
+      {"Results JSON…", ExportKind::results_json},  {"Efficiency map CSV…", ExportKind::map_csv},
+      {"Current plot PNG…", ExportKind::plot_png},  {"Current plot SVG…", ExportKind::plot_svg},
+      {"2D view PNG…", ExportKind::view2d_png},     {"2D view SVG…", ExportKind::view2d_svg}};
+  for (const auto& [label, kind] : items) {
+    exports->addAction(QString::fromUtf8(label), this, [this, kind = kind] { exportInteractive(kind); });
+    if (kind == ExportKind::svg_profiles || kind == ExportKind::map_csv) exports->addSeparator();
+  }
+
+  QMenu* data_menu = menuBar()->addMenu(QStringLiteral("&Data"));
+  data_menu->addAction(QStringLiteral("&Compare with measured/CFD data…"), this, &MainWindow::importData);
+  data_menu->addAction(QStringLiteral("Clear overlays"), this, [this] { plots_->clearOverlays(); });
+}
+
+void MainWindow::openDesign() {
+  const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Open design"), QString(),
+                                                    QStringLiteral("Design files (*.json);;All files (*)"));
+  if (path.isEmpty()) return;
+  const QString error = controller_->openFile(path);
+  if (!error.isEmpty()) QMessageBox::warning(this, QStringLiteral("Open design"), error);
+}
+
+bool MainWindow::saveDesign(bool ask_path) {
+  QString path = controller_->filePath();
+  if (ask_path || path.isEmpty()) {
+    path = QFileDialog::getSaveFileName(this, QStringLiteral("Save design"), path, QStringLiteral("Design files (*.json)"));
+    if (path.isEmpty()) return false;
+  }
+  const QString error = controller_->saveFile(path);
+  if (!error.isEmpty()) {
+    QMessageBox::warning(this, QStringLiteral("Save design"), error);
+    return false;
+  }
+  return true;
+}
+
+QWidget* MainWindow::currentPlotWidget() const { return plots_->currentWidget(); }
+
+void MainWindow::exportInteractive(ExportKind kind) {
+  QString filter;
+  switch (kind) {
+    case ExportKind::step: filter = QStringLiteral("STEP (*.step *.stp)"); break;
+    case ExportKind::iges: filter = QStringLiteral("IGES (*.igs *.iges)"); break;
+    case ExportKind::stl: filter = QStringLiteral("STL (*.stl)"); break;
+    case ExportKind::dxf: filter = QStringLiteral("DXF (*.dxf)"); break;
+    case ExportKind::svg_profiles:
+    case ExportKind::plot_svg:
+    case ExportKind::view2d_svg: filter = QStringLiteral("SVG (*.svg)"); break;
+    case ExportKind::results_csv:
+    case ExportKind::map_csv: filter = QStringLiteral("CSV (*.csv)"); break;
+    case ExportKind::results_json: filter = QStringLiteral("JSON (*.json)"); break;
+    case ExportKind::plot_png:
+    case ExportKind::view2d_png: filter = QStringLiteral("PNG (*.png)"); break;
+  }
+  const QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Export"), QString(), filter);
+  if (path.isEmpty()) return;
+  const QString error = exportTo(kind, path, false);
+  if (!error.isEmpty()) QMessageBox::warning(this, QStringLiteral("Export"), error);
+  else statusBar()->showMessage(QStringLiteral("exported %1").arg(path), 5000);
+}
+
+QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
+  const PumpAnalysis* analysis = controller_->analysis();
+  const RotorPair* rotors = controller_->rotors();
+  const Design& design = controller_->design();
+  const double angle = controller_->shaftAngle();
+  const bool needs_analysis = kind != ExportKind::plot_png && kind != ExportKind::plot_svg && kind != ExportKind::view2d_png &&
+                              kind != ExportKind::view2d_svg;
+  if (needs_analysis && (analysis == nullptr || rotors == nullptr)) {
+    return QStringLiteral("the design is invalid: ") + QString::fromStdString(format_diagnostics(controller_->diagnostics()));
+  }
+  try {
+    switch (kind) {
+      case ExportKind::dxf: return write_text(path, cad::profiles_dxf(*rotors, angle));
+      case ExportKind::svg_profiles: return write_text(path, cad::profiles_svg(*rotors, angle));
+      case ExportKind::results_csv: return write_text(path, revolution_to_csv(*analysis));
+      case ExportKind::results_json: return write_text(path, analysis_to_json(design, *analysis));
+      case ExportKind::map_csv: {
+        const SweepResult* map = plots_->mapView()->result();
+        if (map == nullptr) return QStringLiteral("no efficiency map computed yet");
+        return write_text(path, sweep_to_csv(*map));
+      }
+      case ExportKind::plot_png: return currentPlotWidget()->grab().save(path, "PNG") ? QString() : QStringLiteral("cannot write ") + path;
+      case ExportKind::plot_svg: return render_svg(currentPlotWidget(), path, plots_->tabText(plots_->currentIndex()));
+      case ExportKind::view2d_png: return profile_view_->grab().save(path, "PNG") ? QString() : QStringLiteral("cannot write ") + path;
+      case ExportKind::view2d_svg: return render_svg(profile_view_, path, QStringLiteral("rotor pair"));
+      case ExportKind::step:
+      case ExportKind::iges:
+      case ExportKind::stl: break;
+    }
+  } catch (const std::exception& error) {
+    return QString::fromUtf8(error.what());
+  }
+
+  // CAD: build and write in a worker to a temporary file, renamed over the target unless cancelled.
+  if (export_worker_.joinable()) export_worker_.join();
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  export_cancel_ = cancel;
+  auto outcome = std::make_shared<QString>();
+  auto done = std::make_shared<std::atomic<bool>>(false);
+  const PortGeometry ports = analysis->flow.ports;
+  const std::string temporary = (path + QStringLiteral(".part")).toStdString();
+  export_worker_ = std::thread([design, ports, angle, kind, temporary, cancel, outcome, done] {
+    try {
+      auto pair = RotorPair::build(design);
+      if (!pair) throw std::runtime_error(format_diagnostics(pair.diagnostics()));
+      auto solids = cad::build_rotor_solids(*pair, angle);
+      if (!solids) throw std::runtime_error(format_diagnostics(solids.diagnostics()));
+      auto housing = cad::build_housing_parts(*pair, ports);
+      if (!housing) throw std::runtime_error(format_diagnostics(housing.diagnostics()));
+      const std::vector<TopoDS_Shape> shapes = {solids->inner, solids->outer, housing->port_plate, housing->housing};
+      if (!cancel->load()) {
+        if (kind == ExportKind::step) cad::write_step(temporary, shapes);
+        else if (kind == ExportKind::iges) cad::write_iges(temporary, shapes);
+        else cad::write_stl(temporary, shapes, 0.01);
+      }
+    } catch (const std::exception& error) {
+      *outcome = QString::fromUtf8(error.what());
+    }
+    done->store(true);
+  });
+  QProgressDialog progress(QStringLiteral("Building and writing the solids…"), QStringLiteral("Cancel"), 0, 0, wait ? nullptr : this);
+  progress.setWindowModality(Qt::WindowModal);
+  progress.setMinimumDuration(300);
+  while (!done->load()) {
+    QApplication::processEvents(QEventLoop::AllEvents, 30);
+    if (progress.wasCanceled()) cancel->store(true);
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  export_worker_.join();
+  progress.reset();
+  const QString part = path + QStringLiteral(".part");
+  if (cancel->load()) {
+    QFile::remove(part);
+    return QStringLiteral("cancelled: nothing written");
+  }
+  if (!outcome->isEmpty()) {
+    QFile::remove(part);
+    return *outcome;
+  }
+  QFile::remove(path);
+  if (!QFile::rename(part, path)) return QStringLiteral("cannot move the export to %1").arg(path);
+  return {};
+}
+
+void MainWindow::importData() {
+  ComparisonDialog dialog(controller_, plots_, this);
+  dialog.exec();
+}
+
+}  // namespace gerotor::gui

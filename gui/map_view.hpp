@@ -1,0 +1,85 @@
+// Efficiency map over jp × jc (like the paper's Fig. 16): run_sweep in a worker thread with its
+// cancel flag and progress, drawn as a heat map with QPainter; the current design's clearances are
+// marked, and imported map data (jp, jc, value) can be overlaid with its error against the model.
+#pragma once
+
+#include <QWidget>
+#include <atomic>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include "gerotor/sweep.hpp"
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+
+namespace gerotor::gui {
+
+class Controller;
+
+class HeatMapCanvas : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit HeatMapCanvas(QWidget* parent = nullptr);
+  void setMap(std::vector<double> x, std::vector<double> y, std::vector<double> values, QString x_label, QString y_label,
+              QString value_label);
+  void setMarker(double x, double y);
+  /// Imported points (x, y in axis units) drawn as circles.
+  void setOverlay(std::vector<QPointF> points);
+  [[nodiscard]] bool hasMap() const { return !values_.empty(); }
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  std::vector<double> x_, y_, values_;
+  QString x_label_, y_label_, value_label_;
+  std::optional<QPointF> marker_;
+  std::vector<QPointF> overlay_;
+};
+
+class MapView : public QWidget {
+  Q_OBJECT
+
+ public:
+  MapView(Controller* controller, QWidget* parent = nullptr);
+  ~MapView() override;
+
+  /// Starts a map of the current design (cancelling one that runs).
+  void compute();
+  void cancel();
+  [[nodiscard]] bool isRunning() const { return running_; }
+  [[nodiscard]] const SweepResult* result() const { return result_ ? &*result_ : nullptr; }
+  [[nodiscard]] QString metric() const;
+  [[nodiscard]] HeatMapCanvas* canvas() const { return canvas_; }
+  /// Values of the current metric at the map's grid, row-major (jc rows, jp fastest); NaN where invalid.
+  [[nodiscard]] std::vector<double> metricValues() const;
+
+ signals:
+  void finished();
+  void progressed(int done, int total);
+
+ private:
+  void showResult();
+  void joinWorker();
+
+  Controller* controller_;
+  HeatMapCanvas* canvas_;
+  QComboBox* metric_box_;
+  QPushButton* compute_button_;
+  QPushButton* cancel_button_;
+  QProgressBar* progress_;
+  QLabel* info_;
+  std::thread worker_;
+  std::shared_ptr<std::atomic<bool>> cancel_flag_;
+  std::uint64_t generation_ = 0;
+  bool running_ = false;
+  std::optional<SweepResult> result_;
+};
+
+}  // namespace gerotor::gui

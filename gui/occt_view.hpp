@@ -1,0 +1,64 @@
+// The 3D view: OpenCASCADE rendering inside a QOpenGLWidget (STACK.md: Qt's GL context wrapped for
+// OCCT, Qt's FBO wrapped in paintGL), showing the rotors, the port plate and the housing. The rotors
+// turn with the shaft angle by their AIS local transformations (no solid is rebuilt to animate); the
+// solids are rebuilt in a worker thread when the geometry changes, stale results being dropped by a
+// generation counter. Left drag orbits, right/middle drag pans, the wheel zooms; a clip plane through
+// the line of centres gives the section view.
+#pragma once
+
+#include <QOpenGLWidget>
+#include <cstdint>
+#include <memory>
+#include <thread>
+
+namespace gerotor::gui {
+
+class Controller;
+
+class OcctView : public QOpenGLWidget {
+  Q_OBJECT
+
+ public:
+  OcctView(Controller* controller, QWidget* parent = nullptr);
+  ~OcctView() override;
+
+  void setSectionEnabled(bool enabled);
+  [[nodiscard]] bool sectionEnabled() const;
+  /// True once solids of the controller's current geometry are displayed.
+  [[nodiscard]] bool isUpToDate() const;
+  [[nodiscard]] bool isBuilding() const { return building_; }
+  void fitAll();
+  /// Colours of the rotors in the 3D view (tests look for them).
+  static QColor innerColour();
+  static QColor outerColour();
+  /// The default surface format the 3D view needs (depth 24, stencil 8); call before QApplication.
+  static void setDefaultSurfaceFormat();
+
+ signals:
+  void solidsShown();
+  void buildFailed(const QString& message);
+
+ protected:
+  void initializeGL() override;
+  void paintGL() override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+
+ private:
+  struct Occt;  // OCCT handles, kept out of this header (OpenGL headers of Qt and OCCT clash)
+  void requestRebuild();
+  void applyAngle();
+  void startWorker();
+
+  Controller* controller_;
+  std::unique_ptr<Occt> occt_;
+  std::thread worker_;
+  bool building_ = false;
+  std::uint64_t shown_generation_ = 0;
+  std::uint64_t building_generation_ = 0;
+  bool first_fit_done_ = false;
+};
+
+}  // namespace gerotor::gui

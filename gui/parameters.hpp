@@ -1,0 +1,34 @@
+// The editable parameters of a design as a table the design panel builds its widgets from: label,
+// engineering unit and its SI factor, a spin-box range, and how to read and write the SI value in a
+// Design. Choices (outer rotor kind, leakage model) are parameters with the values 0 and 1.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "gerotor/design.hpp"
+
+namespace gerotor::gui {
+
+enum class ParameterKind { real, integer, choice };
+
+struct Parameter {
+  const char* key;        ///< stable id, e.g. "R2" (used by tests and the undo stack)
+  const char* group;      ///< panel section
+  const char* label;
+  const char* unit;       ///< display unit ("" for none)
+  double unit_factor;     ///< SI value = display value × unit_factor
+  double minimum, maximum;  ///< spin-box range in display units (wide: the validator, not the widget, judges)
+  int decimals;
+  ParameterKind kind;
+  std::function<double(const Design&)> get;   ///< SI value
+  std::function<void(Design&, double)> set;   ///< from an SI value
+  std::vector<const char*> choices = {};      ///< for ParameterKind::choice
+};
+
+/// Every editable parameter, in panel order.
+const std::vector<Parameter>& parameters();
+/// Index of the parameter with this key, or -1.
+int parameter_index(const char* key);
+
+}  // namespace gerotor::gui

@@ -1,0 +1,361 @@
+// Plots, torque table and result summary (see plots_panel.hpp).
+#include "plots_panel.hpp"
+
+#include <QChart>
+#include <QChartView>
+#include <QHeaderView>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QTableWidget>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+#include "controller.hpp"
+#include "gerotor/torque.hpp"
+#include "gerotor/units.hpp"
+#include "map_view.hpp"
+
+namespace gerotor::gui {
+
+namespace {
+const QColor chamber_colours[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44), QColor(214, 39, 40),
+                                  QColor(148, 103, 189), QColor(140, 86, 75), QColor(227, 119, 194), QColor(127, 127, 127),
+                                  QColor(188, 189, 34), QColor(23, 190, 207)};
+constexpr double deg = units::degree;
+}  // namespace
+
+QString PlotsPanel::plotTitle(PlotKind kind) {
+  switch (kind) {
+    case PlotKind::volumes: return QStringLiteral("Chamber volumes");
+    case PlotKind::ports: return QStringLiteral("Port overlap of chamber 0");
+    case PlotKind::flow: return QStringLiteral("Instantaneous flow");
+    case PlotKind::torque: return QStringLiteral("Shaft pressure torque");
+  }
+  return {};
+}
+
+QString PlotsPanel::plotUnit(PlotKind kind) {
+  switch (kind) {
+    case PlotKind::volumes: return QStringLiteral("mm³");
+    case PlotKind::ports: return QStringLiteral("mm²");
+    case PlotKind::flow: return QStringLiteral("L/min");
+    case PlotKind::torque: return QStringLiteral("N·m");
+  }
+  return {};
+}
+
+PlotsPanel::Plot PlotsPanel::makePlot(const QString& title, const QString& y_title) {
+  Plot plot;
+  plot.chart = new QChart();
+  plot.chart->setTitle(title);
+  plot.chart->legend()->setAlignment(Qt::AlignBottom);
+  plot.chart->setMargins(QMargins(4, 4, 4, 4));
+  plot.x_axis = new QValueAxis();
+  plot.x_axis->setTitleText(QStringLiteral("shaft angle φ (deg)"));
+  plot.x_axis->setRange(0, 360);
+  plot.x_axis->setTickCount(9);
+  plot.x_axis->setLabelFormat(QStringLiteral("%.0f"));
+  plot.y_axis = new QValueAxis();
+  plot.y_axis->setTitleText(y_title);
+  plot.chart->addAxis(plot.x_axis, Qt::AlignBottom);
+  plot.chart->addAxis(plot.y_axis, Qt::AlignLeft);
+  plot.crosshair = new QLineSeries();
+  plot.crosshair->setName(QStringLiteral("current angle"));
+  plot.crosshair->setPen(QPen(QColor(0, 0, 0), 1.5, Qt::DashLine));
+  plot.chart->addSeries(plot.crosshair);
+  plot.crosshair->attachAxis(plot.x_axis);
+  plot.crosshair->attachAxis(plot.y_axis);
+  plot.view = new QChartView(plot.chart);
+  plot.view->setRenderHint(QPainter::Antialiasing, true);
+  return plot;
+}
+
+PlotsPanel::PlotsPanel(Controller* controller, QWidget* parent) : QTabWidget(parent), controller_(controller) {
+  for (int i = 0; i < plot_kind_count; ++i) {
+    const auto kind = static_cast<PlotKind>(i);
+    plots_[static_cast<std::size_t>(i)] = makePlot(plotTitle(kind), plotUnit(kind));
+  }
+  addTab(plots_[0].view, QStringLiteral("Volumes"));
+  addTab(plots_[1].view, QStringLiteral("Ports"));
+  addTab(plots_[2].view, QStringLiteral("Flow"));
+  addTab(plots_[3].view, QStringLiteral("Torque"));
+
+  torque_table_ = new QTableWidget(this);
+  torque_table_->setObjectName(QStringLiteral("torqueTable"));
+  torque_table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  torque_table_->verticalHeader()->setVisible(false);
+  addTab(torque_table_, QStringLiteral("Torque table"));
+
+  map_view_ = new MapView(controller_, this);
+  addTab(map_view_, QStringLiteral("Efficiency map"));
+
+  connect(controller_, &Controller::analysisChanged, this, [this] {
+    refreshData();
+    refreshTorqueTable();
+  });
+  connect(controller_, &Controller::shaftAngleChanged, this, [this] {
+    refreshAngle();
+    refreshTorqueTable();
+  });
+  refreshData();
+  refreshTorqueTable();
+}
+
+void PlotsPanel::setSeriesCount(Plot& plot, int count, const QStringList& names) {
+  while (static_cast<int>(plot.series.size()) > count) {
+    plot.chart->removeSeries(plot.series.back());
+    delete plot.series.back();
+    plot.series.pop_back();
+  }
+  while (static_cast<int>(plot.series.size()) < count) {
+    auto* series = new QLineSeries();
+    const std::size_t index = plot.series.size();
+    series->setPen(QPen(chamber_colours[index % std::size(chamber_colours)], 1.8));
+    plot.chart->addSeries(series);
+    series->attachAxis(plot.x_axis);
+    series->attachAxis(plot.y_axis);
+    plot.series.push_back(series);
+  }
+  for (int i = 0; i < count; ++i) plot.series[static_cast<std::size_t>(i)]->setName(names.value(i));
+}
+
+void PlotsPanel::fitAxes(Plot& plot) {
+  double low = 1e300, high = -1e300;
+  for (QLineSeries* series : plot.series) {
+    for (const QPointF& p : series->points()) {
+      low = std::min(low, p.y());
+      high = std::max(high, p.y());
+    }
+  }
+  for (QScatterSeries* series : plot.overlays) {
+    for (const QPointF& p : series->points()) {
+      low = std::min(low, p.y());
+      high = std::max(high, p.y());
+    }
+  }
+  if (!(high >= low)) {
+    low = 0;
+    high = 1;
+  }
+  const double margin = std::max(1e-9, (high - low) * 0.06);
+  plot.y_axis->setRange(low - margin, high + margin);
+}
+
+QList<QPointF> PlotsPanel::seriesPoints(PlotKind kind, int series) const {
+  const Plot& plot = plots_[static_cast<std::size_t>(kind)];
+  if (series < 0 || series >= static_cast<int>(plot.series.size())) return {};
+  return plot.series[static_cast<std::size_t>(series)]->points();
+}
+
+void PlotsPanel::refreshData() {
+  const PumpAnalysis* analysis = controller_->analysis();
+  if (analysis == nullptr) {
+    for (int i = 0; i < plot_kind_count; ++i) {
+      Plot& plot = plots_[static_cast<std::size_t>(i)];
+      for (QLineSeries* series : plot.series) series->clear();
+      plot.crosshair->clear();
+      plot.chart->setTitle(plotTitle(static_cast<PlotKind>(i)) + QStringLiteral(" — invalid design"));
+    }
+    return;
+  }
+  const RevolutionTable& rev = analysis->geometry.revolution;
+  const int Z = rev.chamber_count;
+  const std::size_t n = rev.angle_count();
+  QList<QPointF> points;
+  points.reserve(static_cast<qsizetype>(n));
+  const auto fill = [&](QLineSeries* series, auto value_at) {
+    points.clear();
+    // Not closed at 360°: after one shaft turn the chambers have moved on by one gap.
+    for (std::size_t j = 0; j < n; ++j) points.append(QPointF(rev.shaft_angle_rad[j] / deg, value_at(j)));
+    series->replace(points);
+  };
+
+  for (int i = 0; i < plot_kind_count; ++i) {
+    plots_[static_cast<std::size_t>(i)].chart->setTitle(plotTitle(static_cast<PlotKind>(i)));
+  }
+
+  Plot& volumes = plots_[static_cast<std::size_t>(PlotKind::volumes)];
+  QStringList names;
+  for (int k = 0; k < Z; ++k) names << QStringLiteral("V%1").arg(k);
+  setSeriesCount(volumes, Z, names);
+  for (int k = 0; k < Z; ++k) fill(volumes.series[static_cast<std::size_t>(k)], [&](std::size_t j) { return rev.volume(j, k) / units::mm3; });
+
+  Plot& ports = plots_[static_cast<std::size_t>(PlotKind::ports)];
+  setSeriesCount(ports, 2, {QStringLiteral("inlet overlap"), QStringLiteral("outlet overlap")});
+  const PortTable& table = analysis->flow.port_table;
+  fill(ports.series[0], [&](std::size_t j) { return table.inlet_overlap_m2[table.index(j, 0)] / units::mm2; });
+  fill(ports.series[1], [&](std::size_t j) { return table.outlet_overlap_m2[table.index(j, 0)] / units::mm2; });
+  ports.series[0]->setPen(QPen(QColor(0, 90, 200), 2));
+  ports.series[1]->setPen(QPen(QColor(200, 0, 0), 2));
+
+  Plot& flow = plots_[static_cast<std::size_t>(PlotKind::flow)];
+  setSeriesCount(flow, 3, {QStringLiteral("ideal ports"), QStringLiteral("theoretical, real ports"),
+                           QStringLiteral("real (") + QString::fromUtf8(to_string(analysis->volumetric.headline)) + ")"});
+  const VolumetricResult& vol = analysis->volumetric;
+  fill(flow.series[0], [&](std::size_t j) { return rev.ideal_flow_m3_s[j] / units::litre_per_min; });
+  fill(flow.series[1], [&](std::size_t j) { return vol.theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min; });
+  fill(flow.series[2], [&](std::size_t j) { return vol.real_flow_m3_s_per_angle[j] / units::litre_per_min; });
+
+  Plot& torque = plots_[static_cast<std::size_t>(PlotKind::torque)];
+  setSeriesCount(torque, 2, {QStringLiteral("shaft pressure torque"), QStringLiteral("ideal ΔP·D/2π")});
+  const MechanicalResult& mech = analysis->mechanical;
+  fill(torque.series[0], [&](std::size_t j) { return mech.shaft_pressure_torque_Nm_per_angle[j]; });
+  fill(torque.series[1], [&](std::size_t) { return mech.ideal_shaft_pressure_torque_Nm; });
+
+  for (Plot& plot : plots_) fitAxes(plot);
+  refreshAngle();
+}
+
+void PlotsPanel::refreshAngle() {
+  if (controller_->analysis() == nullptr) return;
+  const double x = controller_->shaftAngle() / deg;
+  for (Plot& plot : plots_) {
+    plot.crosshair->replace(QList<QPointF>{QPointF(x, plot.y_axis->min()), QPointF(x, plot.y_axis->max())});
+  }
+}
+
+void PlotsPanel::refreshTorqueTable() {
+  const PumpAnalysis* analysis = controller_->analysis();
+  const RotorPair* rotors = controller_->rotors();
+  if (analysis == nullptr || rotors == nullptr) {
+    torque_table_->clear();
+    torque_table_->setRowCount(0);
+    return;
+  }
+  const TorqueTable table =
+      torque_table(*rotors, analysis->flow.ports, controller_->design().operating, controller_->shaftAngle());
+  const QStringList headers = {QStringLiteral("chamber"), QStringLiteral("port"), QStringLiteral("p (bar)"),
+                               QStringLiteral("F_inner x (N)"), QStringLiteral("F_inner y (N)"), QStringLiteral("M_inner (N·m)"),
+                               QStringLiteral("F_outer x (N)"), QStringLiteral("F_outer y (N)"), QStringLiteral("M_outer (N·m)")};
+  torque_table_->setColumnCount(static_cast<int>(headers.size()));
+  torque_table_->setHorizontalHeaderLabels(headers);
+  torque_table_->setRowCount(static_cast<int>(table.chambers.size()) + 2);
+  const auto side_name = [](const ChamberTorque& c) {
+    if (c.port == PortSide::inlet) return QStringLiteral("inlet");
+    if (c.port == PortSide::outlet) return QStringLiteral("outlet");
+    return c.assumed_side == PortSide::outlet ? QStringLiteral("sealed (outlet p)") : QStringLiteral("sealed (inlet p)");
+  };
+  const auto set = [this](int row, int column, const QString& text) {
+    auto* item = torque_table_->item(row, column);
+    if (item == nullptr) {
+      item = new QTableWidgetItem();
+      item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+      torque_table_->setItem(row, column, item);
+    }
+    item->setText(text);
+  };
+  int row = 0;
+  for (const ChamberTorque& c : table.chambers) {
+    set(row, 0, QString::number(c.chamber));
+    set(row, 1, side_name(c));
+    set(row, 2, QString::number(c.pressure_Pa / units::bar, 'f', 3));
+    set(row, 3, QString::number(c.inner.force_N.x, 'f', 2));
+    set(row, 4, QString::number(c.inner.force_N.y, 'f', 2));
+    set(row, 5, QString::number(c.inner_torque_Nm, 'f', 4));
+    set(row, 6, QString::number(c.outer.force_N.x, 'f', 2));
+    set(row, 7, QString::number(c.outer.force_N.y, 'f', 2));
+    set(row, 8, QString::number(c.outer_torque_Nm, 'f', 4));
+    ++row;
+  }
+  set(row, 0, QStringLiteral("sum"));
+  set(row, 1, QString());
+  set(row, 2, QString());
+  set(row, 3, QString::number(table.inner_force_N.x, 'f', 2));
+  set(row, 4, QString::number(table.inner_force_N.y, 'f', 2));
+  set(row, 5, QString::number(table.inner_sum_Nm, 'f', 4));
+  set(row, 6, QString::number(table.outer_force_N.x, 'f', 2));
+  set(row, 7, QString::number(table.outer_force_N.y, 'f', 2));
+  set(row, 8, QString::number(table.outer_sum_Nm, 'f', 4));
+  ++row;
+  set(row, 0, QStringLiteral("shaft"));
+  set(row, 1, QStringLiteral("φ = %1°").arg(table.shaft_angle_rad / deg, 0, 'f', 1));
+  for (int column = 2; column < 8; ++column) set(row, column, QString());
+  set(row, 8, QString::number(table.shaft_pressure_torque_Nm, 'f', 4) + QStringLiteral(" (M_i + (Z−1)/Z·M_o)"));
+  torque_table_->resizeColumnsToContents();
+}
+
+void PlotsPanel::setOverlay(PlotKind kind, const QString& name, const QList<QPointF>& points) {
+  Plot& plot = plots_[static_cast<std::size_t>(kind)];
+  QScatterSeries* series = nullptr;
+  for (QScatterSeries* s : plot.overlays) {
+    if (s->name() == name) series = s;
+  }
+  if (series == nullptr) {
+    series = new QScatterSeries();
+    series->setName(name);
+    series->setMarkerSize(7);
+    series->setColor(QColor(0, 0, 0));
+    series->setBorderColor(QColor(255, 255, 255));
+    plot.chart->addSeries(series);
+    series->attachAxis(plot.x_axis);
+    series->attachAxis(plot.y_axis);
+    plot.overlays.push_back(series);
+  }
+  series->replace(points);
+  fitAxes(plot);
+  refreshAngle();
+}
+
+void PlotsPanel::clearOverlays() {
+  for (Plot& plot : plots_) {
+    for (QScatterSeries* s : plot.overlays) {
+      plot.chart->removeSeries(s);
+      delete s;
+    }
+    plot.overlays.clear();
+    fitAxes(plot);
+  }
+  refreshAngle();
+}
+
+ResultPanel::ResultPanel(Controller* controller, QWidget* parent) : QTextBrowser(parent), controller_(controller) {
+  setObjectName(QStringLiteral("resultPanel"));
+  connect(controller_, &Controller::analysisChanged, this, &ResultPanel::refresh);
+  refresh();
+}
+
+void ResultPanel::refresh() {
+  const PumpAnalysis* a = controller_->analysis();
+  if (a == nullptr) {
+    QString html = QStringLiteral("<h3 style='color:#a40000'>Invalid design</h3><ul>");
+    for (const Diagnostic& d : controller_->diagnostics()) {
+      html += QStringLiteral("<li><b>%1</b>: %2</li>").arg(QString::fromStdString(d.rule).toHtmlEscaped(),
+                                                          QString::fromStdString(d.message).toHtmlEscaped());
+    }
+    setHtml(html + QStringLiteral("</ul>"));
+    return;
+  }
+  const Design& d = controller_->design();
+  const GeometricSummary& s = a->geometry.summary;
+  const LeakageBreakdown& leak = a->volumetric.headline_breakdown();
+  const MechanicalResult& m = a->mechanical;
+  const auto row = [](const QString& name, double value, const char* unit, int decimals = 4) {
+    return QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td>%3</td></tr>")
+        .arg(name, QString::number(value, 'f', decimals), QString::fromUtf8(unit));
+  };
+  QString html = QStringLiteral("<table cellspacing='2'>");
+  html += row(QStringLiteral("displacement"), s.displacement_m3_per_rev / units::cm3, "cm³/rev");
+  html += row(QStringLiteral("dead volume"), s.minimum.volume_m3 / units::mm3, "mm³", 2);
+  html += row(QStringLiteral("max chamber volume"), s.maximum.volume_m3 / units::mm3, "mm³", 2);
+  html += row(QStringLiteral("theoretical flow (D·n)"), s.mean_theoretical_flow_m3_s / units::litre_per_min, "L/min");
+  html += row(QStringLiteral("irregularity, ideal ports"), s.flow_irregularity * 100, "%", 3);
+  html += row(QStringLiteral("inter-profile leakage"), leak.inter_profile_m3_s / units::litre_per_min, "L/min");
+  html += row(QStringLiteral("inter-face leakage"), leak.inter_face_m3_s / units::litre_per_min, "L/min");
+  html += row(QStringLiteral("real flow Q_r (") + QString::fromUtf8(to_string(a->volumetric.headline)) + ")",
+              leak.real_flow_m3_s / units::litre_per_min, "L/min");
+  html += row(QStringLiteral("volumetric efficiency η_vol"), leak.volumetric_efficiency * 100, "%", 3);
+  html += row(QStringLiteral("mean shaft pressure torque"), m.mean_shaft_pressure_torque_Nm, "N·m");
+  html += row(QStringLiteral("hydromechanical efficiency η_hm"), m.hydromechanical_efficiency_refined_viscous * 100, "%", 3);
+  html += row(QStringLiteral("total efficiency η"), m.total_efficiency * 100, "%", 3);
+  html += row(QStringLiteral("shaft power"), m.shaft_power_W, "W", 1);
+  html += row(QStringLiteral("trapped volume / rev"), a->flow.trapped_volume_per_rev_m3 / units::mm3, "mm³", 3);
+  html += QStringLiteral("</table><p><small>ΔP = %1 bar at %2 rpm, jp = %3 µm, jc = %4 µm</small></p>")
+              .arg((d.operating.outlet_pressure_Pa - d.operating.inlet_pressure_Pa) / units::bar, 0, 'g', 5)
+              .arg(d.operating.speed_rad_s / units::rpm, 0, 'g', 6)
+              .arg(d.geometry.profile_clearance_m / units::um, 0, 'g', 5)
+              .arg(d.geometry.axial_clearance_m / units::um, 0, 'g', 5);
+  setHtml(html);
+}
+
+}  // namespace gerotor::gui

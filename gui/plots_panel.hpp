@@ -1,0 +1,83 @@
+// Plots over one shaft revolution (Qt Charts): chamber volumes, port overlaps, instantaneous flow
+// (ideal, theoretical with the real ports, real), shaft pressure torque; each with a crosshair at the
+// current angle and optional overlays of imported data. Also the per-chamber torque table at the
+// current angle and the result summary.
+#pragma once
+
+#include <QList>
+#include <QPointF>
+#include <QTabWidget>
+#include <QTextBrowser>
+#include <array>
+#include <vector>
+
+class QChart;
+class QChartView;
+class QLineSeries;
+class QScatterSeries;
+class QTableWidget;
+class QValueAxis;
+
+namespace gerotor::gui {
+
+class Controller;
+class MapView;
+
+enum class PlotKind { volumes = 0, ports, flow, torque };
+inline constexpr int plot_kind_count = 4;
+
+class PlotsPanel : public QTabWidget {
+  Q_OBJECT
+
+ public:
+  PlotsPanel(Controller* controller, QWidget* parent = nullptr);
+
+  [[nodiscard]] QChartView* chartView(PlotKind kind) const { return plots_[static_cast<std::size_t>(kind)].view; }
+  [[nodiscard]] QTableWidget* torqueTable() const { return torque_table_; }
+  [[nodiscard]] MapView* mapView() const { return map_view_; }
+  /// Number of points the model series of a plot holds (tests: the plots changed).
+  [[nodiscard]] QList<QPointF> seriesPoints(PlotKind kind, int series) const;
+  /// Overlays imported data (display units of the plot: deg on x) as a scatter series; replaces an
+  /// overlay of the same name.
+  void setOverlay(PlotKind kind, const QString& name, const QList<QPointF>& points);
+  void clearOverlays();
+  /// Plot names and y units, e.g. "Flow" / "L/min".
+  static QString plotTitle(PlotKind kind);
+  static QString plotUnit(PlotKind kind);
+
+ private:
+  struct Plot {
+    QChart* chart = nullptr;
+    QChartView* view = nullptr;
+    QValueAxis* x_axis = nullptr;
+    QValueAxis* y_axis = nullptr;
+    std::vector<QLineSeries*> series;
+    QLineSeries* crosshair = nullptr;
+    std::vector<QScatterSeries*> overlays;
+  };
+  Plot makePlot(const QString& title, const QString& y_title);
+  void setSeriesCount(Plot& plot, int count, const QStringList& names);
+  void refreshData();
+  void refreshAngle();
+  void refreshTorqueTable();
+  void fitAxes(Plot& plot);
+
+  Controller* controller_;
+  std::array<Plot, plot_kind_count> plots_;
+  QTableWidget* torque_table_ = nullptr;
+  MapView* map_view_ = nullptr;
+};
+
+/// The result summary (HTML), refreshed on every analysis.
+class ResultPanel : public QTextBrowser {
+  Q_OBJECT
+
+ public:
+  ResultPanel(Controller* controller, QWidget* parent = nullptr);
+
+ private:
+  void refresh();
+  Controller* controller_;
+};
+
+}  // namespace gerotor::gui

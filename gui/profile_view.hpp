@@ -1,0 +1,43 @@
+// The 2D view: both rotors at the current shaft angle, the chambers coloured by volume or by pressure
+// side, both kidney ports, contact points, centres, pitch point and the main dimensions. Wheel zooms
+// about the cursor, drag pans, double-click fits. An invalid design is drawn as an error panel naming
+// the rules it breaks.
+#pragma once
+
+#include <QPointF>
+#include <QWidget>
+
+namespace gerotor::gui {
+
+class Controller;
+
+class ProfileView : public QWidget {
+  Q_OBJECT
+
+ public:
+  enum class ChamberColouring { volume, pressure };
+  ProfileView(Controller* controller, QWidget* parent = nullptr);
+
+  void setColouring(ChamberColouring colouring);
+  [[nodiscard]] ChamberColouring colouring() const { return colouring_; }
+  void resetView();
+  /// The colours the rotors are filled with (tests look for them in screenshots).
+  static QColor innerRotorColour();
+  static QColor outerRotorColour();
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+
+ private:
+  Controller* controller_;
+  ChamberColouring colouring_ = ChamberColouring::volume;
+  double zoom_ = 1.0;
+  QPointF pan_{0, 0};  // pixels
+  QPointF last_mouse_;
+};
+
+}  // namespace gerotor::gui

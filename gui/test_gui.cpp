@@ -1,0 +1,407 @@
+// QtTest interaction and screenshot tests of gerotor-studio, run under Xvfb (ctest label "gui").
+// Screenshots are saved as PNG in GEROTOR_SCREENSHOT_DIR for a reviewer; the tests check their pixels.
+#include <QChartView>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QLineSeries>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+#include <QUndoStack>
+#include <cmath>
+
+#include "comparison_dialog.hpp"
+#include "controller.hpp"
+#include "design_panel.hpp"
+#include "gerotor/design_io.hpp"
+#include "gerotor/units.hpp"
+#include "main_window.hpp"
+#include "map_view.hpp"
+#include "occt_view.hpp"
+#include "parameters.hpp"
+#include "plots_panel.hpp"
+#include "profile_view.hpp"
+
+using namespace gerotor;
+using namespace gerotor::gui;
+
+namespace {
+
+struct PixelCounts {
+  double near_inner = 0;   ///< share of pixels close to the inner rotor's colour (hue, any shade)
+  double near_outer = 0;
+  double non_background = 0;
+};
+
+bool orange_like(QColor c) { return c.red() > 120 && c.red() - c.blue() > 90 && c.green() > c.blue() + 30 && c.red() > c.green(); }
+bool steel_blue_like(QColor c) { return c.blue() > 90 && c.blue() - c.red() > 45 && c.green() > c.red() && c.blue() > c.green(); }
+
+PixelCounts count_pixels(const QImage& image, QColor background) {
+  PixelCounts counts;
+  const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+  const double total = static_cast<double>(rgb.width()) * rgb.height();
+  for (int y = 0; y < rgb.height(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(rgb.constScanLine(y));
+    for (int x = 0; x < rgb.width(); ++x) {
+      const QColor c = QColor::fromRgb(line[x]);
+      if (orange_like(c)) counts.near_inner += 1;
+      if (steel_blue_like(c)) counts.near_outer += 1;
+      if (std::abs(c.red() - background.red()) + std::abs(c.green() - background.green()) + std::abs(c.blue() - background.blue()) > 30) {
+        counts.non_background += 1;
+      }
+    }
+  }
+  counts.near_inner /= total;
+  counts.near_outer /= total;
+  counts.non_background /= total;
+  return counts;
+}
+
+double image_difference(const QImage& a, const QImage& b) {
+  const QImage x = a.convertToFormat(QImage::Format_RGB32), y = b.convertToFormat(QImage::Format_RGB32);
+  if (x.size() != y.size()) return 1;
+  double differing = 0;
+  for (int row = 0; row < x.height(); ++row) {
+    const auto* p = reinterpret_cast<const QRgb*>(x.constScanLine(row));
+    const auto* q = reinterpret_cast<const QRgb*>(y.constScanLine(row));
+    for (int col = 0; col < x.width(); ++col) differing += p[col] != q[col] ? 1 : 0;
+  }
+  return differing / (static_cast<double>(x.width()) * x.height());
+}
+
+QString screenshot_path(const QString& name) {
+  QDir().mkpath(QStringLiteral(GEROTOR_SCREENSHOT_DIR));
+  return QStringLiteral(GEROTOR_SCREENSHOT_DIR "/") + name;
+}
+
+void set_spin(QWidget* editor, double display_value) {
+  if (auto* d = qobject_cast<QDoubleSpinBox*>(editor)) d->setValue(display_value);
+  else if (auto* i = qobject_cast<QSpinBox*>(editor)) i->setValue(static_cast<int>(display_value));
+  else QFAIL("not a spin box");
+}
+
+bool wait_for(const std::function<bool()>& condition, int timeout_ms = 20000) {
+  QElapsedTimer clock;
+  clock.start();
+  while (!condition() && clock.elapsed() < timeout_ms) QTest::qWait(20);
+  return condition();
+}
+
+}  // namespace
+
+class GuiTest : public QObject {
+  Q_OBJECT
+
+ private:
+  std::unique_ptr<MainWindow> window_;
+  [[nodiscard]] Controller* controller() const { return window_->controller(); }
+
+ private slots:
+  void init() {
+    window_ = std::make_unique<MainWindow>();
+    window_->resize(1280, 800);
+    window_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+    QVERIFY(controller()->isValid());
+  }
+  void cleanup() { window_.reset(); }
+
+  void changingClearanceChangesFlowPlotAndResults() {
+    const QString results_before = window_->resultPanel()->toPlainText();
+    const QList<QPointF> real_before = window_->plotsPanel()->seriesPoints(PlotKind::flow, 2);
+    QVERIFY(!real_before.isEmpty());
+    set_spin(window_->designPanel()->editor("jp"), 80.0);  // µm
+    QCOMPARE(controller()->design().geometry.profile_clearance_m, 80.0 * units::um);
+    const QList<QPointF> real_after = window_->plotsPanel()->seriesPoints(PlotKind::flow, 2);
+    QCOMPARE(real_after.size(), real_before.size());
+    QVERIFY2(real_after[10].y() < real_before[10].y() - 1e-6, "a larger profile clearance must lower the real flow");
+    QVERIFY(window_->resultPanel()->toPlainText() != results_before);
+    QVERIFY(window_->resultPanel()->toPlainText().contains(QStringLiteral("jp = 80 µm")));
+  }
+
+  void changingGeometryChangesVolumePlot() {
+    const QList<QPointF> before = window_->plotsPanel()->seriesPoints(PlotKind::volumes, 0);
+    set_spin(window_->designPanel()->editor("H"), 15.0);  // mm, was 12
+    const QList<QPointF> after = window_->plotsPanel()->seriesPoints(PlotKind::volumes, 0);
+    QCOMPARE(after.size(), before.size());
+    QVERIFY(std::abs(after[0].y() / before[0].y() - 15.0 / 12.0) < 1e-9);  // V = H·A
+  }
+
+  void sliderDragIsOneUndoStep() {
+    auto* slider = qobject_cast<QSlider*>(window_->designPanel()->slider("e"));
+    QVERIFY(slider != nullptr);
+    const double before = controller()->design().geometry.eccentricity_m;
+    const int undo_count = controller()->undoStack()->count();
+    slider->setSliderDown(true);
+    for (int step = 1; step <= 5; ++step) slider->setValue(slider->value() - 3);
+    slider->setSliderDown(false);
+    QVERIFY(controller()->design().geometry.eccentricity_m < before);
+    QCOMPARE(controller()->undoStack()->count(), undo_count + 1);
+    controller()->undoStack()->undo();
+    QCOMPARE(controller()->design().geometry.eccentricity_m, before);
+  }
+
+  void invalidInputShowsErrorStateAndUndoRecovers() {
+    const double S_before = controller()->design().geometry.lobe_radius_m;
+    set_spin(window_->designPanel()->editor("S"), 30.0);  // mm: far beyond the undercut limit
+    QVERIFY(!controller()->isValid());
+    QVERIFY(!controller()->diagnostics().empty());
+    const QString rule = QString::fromStdString(controller()->diagnostics().front().rule);
+    QVERIFY(window_->designPanel()->statusLabel()->text().contains(QStringLiteral("invalid design")));
+    QVERIFY(window_->designPanel()->statusLabel()->text().contains(rule));
+    QVERIFY(window_->resultPanel()->toPlainText().contains(rule));
+    QVERIFY(window_->plotsPanel()->seriesPoints(PlotKind::volumes, 0).isEmpty());
+    // The 2D view shows the error panel (pale red), no rotors.
+    const QImage image = window_->profileView()->grab().toImage();
+    image.save(screenshot_path(QStringLiteral("invalid-design-2d.png")));
+    const PixelCounts counts = count_pixels(image, Qt::white);
+    QVERIFY2(counts.near_inner < 0.001, "an invalid design must not draw rotors");
+    QCOMPARE(image.pixelColor(image.width() / 2, image.height() - 30), QColor(255, 235, 235));
+    // Zero teeth, NaN-free: the app keeps running and names the rule.
+    set_spin(window_->designPanel()->editor("Z"), 2);
+    QVERIFY(!controller()->isValid());
+    controller()->undoStack()->undo();
+    controller()->undoStack()->undo();
+    QVERIFY(controller()->isValid());
+    QCOMPARE(controller()->design().geometry.lobe_radius_m, S_before);
+    QVERIFY(window_->designPanel()->statusLabel()->text().contains(QStringLiteral("valid design")));
+  }
+
+  void saveThenLoadGivesTheSameDesign() {
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    // A design with values no spin box can show exactly.
+    Design design = controller()->design();
+    design.geometry.lobe_centre_radius_m = 25.123456789012345e-3;
+    design.operating.speed_rad_s = 3141.5926535897932 * units::rpm;
+    design.geometry.profile_clearance_m = 0.1e-6 + 0.2e-6;
+    const QString original = dir.filePath(QStringLiteral("original.json"));
+    write_design_file(original.toStdString(), design);
+    QVERIFY(controller()->openFile(original).isEmpty());
+    QCOMPARE(design_to_json(controller()->design()), design_to_json(design));
+    // Editing another field keeps the loaded doubles of the others.
+    set_spin(window_->designPanel()->editor("jc"), 31.0);
+    QCOMPARE(controller()->design().geometry.lobe_centre_radius_m, design.geometry.lobe_centre_radius_m);
+    QCOMPARE(controller()->design().operating.speed_rad_s, design.operating.speed_rad_s);
+    QCOMPARE(controller()->design().geometry.profile_clearance_m, design.geometry.profile_clearance_m);
+    const QString saved = dir.filePath(QStringLiteral("saved.json"));
+    QVERIFY(controller()->saveFile(saved).isEmpty());
+    auto reread = read_design_file(saved.toStdString());
+    QVERIFY(reread.ok());
+    design.geometry.axial_clearance_m = 31.0 * units::um;
+    QCOMPARE(design_to_json(reread.value()), design_to_json(design));
+    QCOMPARE(reread.value().geometry.lobe_centre_radius_m, design.geometry.lobe_centre_radius_m);
+    // Loading it back in the app gives the same design again.
+    QVERIFY(controller()->openFile(saved).isEmpty());
+    QCOMPARE(design_to_json(controller()->design()), design_to_json(design));
+  }
+
+  void openingABadFileNamesTheProblem() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bad.json"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("{ \"format\": \"gerotor-studio-design\", \"version\": 1, ");
+    file.close();
+    const std::string before = design_to_json(controller()->design());
+    const QString error = controller()->openFile(path);
+    QVERIFY(error.contains(QStringLiteral("file_syntax")));
+    QCOMPARE(design_to_json(controller()->design()), before);
+    QVERIFY(!controller()->openFile(dir.filePath(QStringLiteral("missing.json"))).isEmpty());
+  }
+
+  void everyPresetIsValid() {
+    for (const QString& name : QDir(QStringLiteral(":/examples")).entryList({QStringLiteral("*.json")})) {
+      QVERIFY(controller()->openResource(QStringLiteral(":/examples/") + name).isEmpty());
+      QVERIFY2(controller()->isValid(), qPrintable(name));
+    }
+    QCOMPARE(QDir(QStringLiteral(":/examples")).entryList({QStringLiteral("*.json")}).size(), 3);
+  }
+
+  void angleScrubberTurnsTheRotorsAndMovesTheCrosshair() {
+    const QImage before = window_->profileView()->grab().toImage();
+    window_->angleSlider()->setValue(150);  // 15°
+    QCOMPARE(controller()->shaftAngle(), 15.0 * units::degree);
+    const QImage after = window_->profileView()->grab().toImage();
+    QVERIFY(image_difference(before, after) > 0.02);
+    // The torque table follows the angle.
+    QVERIFY(window_->plotsPanel()->torqueTable()->item(controller()->design().geometry.tooth_count + 1, 1)->text().contains(QStringLiteral("15.0")));
+    // Play advances the angle.
+    window_->playAction()->setChecked(true);
+    QTest::qWait(300);
+    window_->playAction()->setChecked(false);
+    QVERIFY(controller()->shaftAngle() > 15.5 * units::degree);
+  }
+
+  void screenshot2DViewHasBothRotorsAndChambers() {
+    controller()->setShaftAngle(10 * units::degree);
+    const QImage image = window_->profileView()->grab().toImage();
+    QVERIFY(image.save(screenshot_path(QStringLiteral("view-2d.png"))));
+    const PixelCounts counts = count_pixels(image, Qt::white);
+    QVERIFY2(counts.near_inner > 0.03, qPrintable(QString::number(counts.near_inner)));
+    QVERIFY2(counts.near_outer > 0.05, qPrintable(QString::number(counts.near_outer)));
+    QVERIFY(counts.non_background > 0.25);
+    // Pressure colouring: red (outlet) chambers appear.
+    window_->profileView()->setColouring(ProfileView::ChamberColouring::pressure);
+    const QImage pressure = window_->profileView()->grab().toImage();
+    pressure.save(screenshot_path(QStringLiteral("view-2d-pressure.png")));
+    int red = 0;
+    for (int y = 0; y < pressure.height(); ++y) {
+      for (int x = 0; x < pressure.width(); ++x) {
+        const QColor c = pressure.pixelColor(x, y);
+        if (c.red() > 150 && c.green() < 80 && c.blue() < 80) ++red;
+      }
+    }
+    QVERIFY(red > pressure.width() * pressure.height() / 200);
+  }
+
+  void screenshotPlotsAreDrawn() {
+    for (int i = 0; i < plot_kind_count; ++i) {
+      window_->plotsPanel()->setCurrentIndex(i);
+      QChartView* view = window_->plotsPanel()->chartView(static_cast<PlotKind>(i));
+      const QImage image = view->grab().toImage();
+      QVERIFY(image.save(screenshot_path(QStringLiteral("plot-%1.png").arg(i))));
+      // Series colours (the first series is blue #1f77b4 or the port plot's blue).
+      int coloured = 0;
+      for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+          const QColor c = image.pixelColor(x, y);
+          if (c.saturation() > 120 && c.value() > 80) ++coloured;
+        }
+      }
+      QVERIFY2(coloured > 300, qPrintable(QStringLiteral("plot %1: %2 coloured pixels").arg(i).arg(coloured)));
+    }
+  }
+
+  void screenshot3DViewShowsRotorsAnimatedAndSectioned() {
+    OcctView* view = window_->occtView();
+    QVERIFY(wait_for([view] { return view->isUpToDate(); }));
+    QTest::qWait(100);
+    const QImage first = view->grabFramebuffer();
+    QVERIFY(first.save(screenshot_path(QStringLiteral("view-3d.png"))));
+    const PixelCounts counts = count_pixels(first, first.pixelColor(2, 2));
+    QVERIFY2(counts.near_inner > 0.01, qPrintable(QString::number(counts.near_inner)));
+    QVERIFY2(counts.near_outer > 0.01, qPrintable(QString::number(counts.near_outer)));
+    QVERIFY(counts.non_background > 0.15);
+    controller()->setShaftAngle(20 * units::degree);
+    const QImage turned = view->grabFramebuffer();
+    turned.save(screenshot_path(QStringLiteral("view-3d-20deg.png")));
+    QVERIFY2(image_difference(first, turned) > 0.005, "the rotors must turn in the 3D view");
+    view->setSectionEnabled(true);
+    const QImage section = view->grabFramebuffer();
+    section.save(screenshot_path(QStringLiteral("view-3d-section.png")));
+    QVERIFY(image_difference(turned, section) > 0.01);
+    view->setSectionEnabled(false);
+    // A geometry change rebuilds the solids in the worker.
+    set_spin(window_->designPanel()->editor("H"), 20.0);
+    QVERIFY(!view->isUpToDate());  // until the worker's solids arrive
+    QVERIFY(wait_for([view] { return view->isUpToDate(); }));
+    const QImage taller = view->grabFramebuffer();
+    QVERIFY(image_difference(turned, taller) > 0.005);
+  }
+
+  void efficiencyMapRunsInAWorker() {
+    MapView* map = window_->plotsPanel()->mapView();
+    QSignalSpy finished(map, &MapView::finished);
+    map->compute();
+    QVERIFY(map->isRunning() || finished.count() > 0);
+    QVERIFY(finished.count() > 0 || finished.wait(20000));
+    QVERIFY(map->result() != nullptr);
+    QCOMPARE(map->result()->points.size(), std::size_t{41 * 41});
+    const std::vector<double> values = map->metricValues();
+    int finite = 0;
+    for (double v : values) finite += std::isfinite(v) ? 1 : 0;
+    QVERIFY(finite > 41 * 41 / 2);
+    window_->plotsPanel()->setCurrentWidget(map);
+    const QImage image = map->canvas()->grab().toImage();
+    QVERIFY(image.save(screenshot_path(QStringLiteral("efficiency-map.png"))));
+    QVERIFY(count_pixels(image, Qt::white).non_background > 0.3);
+    // Cancel: a started map can be cancelled and the app stays responsive.
+    map->compute();
+    map->cancel();
+    QVERIFY(wait_for([map] { return !map->isRunning(); }));
+  }
+
+  void exportsWriteFiles() {
+    QTemporaryDir dir;
+    const auto read = [](const QString& path) {
+      QFile file(path);
+      return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+    };
+    QVERIFY(window_->exportTo(ExportKind::dxf, dir.filePath(QStringLiteral("p.dxf"))).isEmpty());
+    QVERIFY(read(dir.filePath(QStringLiteral("p.dxf"))).contains("AC1015"));
+    QVERIFY(window_->exportTo(ExportKind::results_csv, dir.filePath(QStringLiteral("r.csv"))).isEmpty());
+    QVERIFY(read(dir.filePath(QStringLiteral("r.csv"))).startsWith("shaft_angle_deg"));
+    QVERIFY(window_->exportTo(ExportKind::results_json, dir.filePath(QStringLiteral("r.json"))).isEmpty());
+    QVERIFY(read(dir.filePath(QStringLiteral("r.json"))).contains("gerotor-studio-analysis"));
+    QVERIFY(window_->exportTo(ExportKind::step, dir.filePath(QStringLiteral("s.step")), true).isEmpty());
+    QVERIFY(read(dir.filePath(QStringLiteral("s.step"))).startsWith("ISO-10303-21"));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("s.step.part"))));
+    QVERIFY(window_->exportTo(ExportKind::plot_png, dir.filePath(QStringLiteral("plot.png"))).isEmpty());
+    QImage plot(dir.filePath(QStringLiteral("plot.png")));
+    QVERIFY(!plot.isNull() && plot.width() > 100);
+    QVERIFY(window_->exportTo(ExportKind::plot_svg, dir.filePath(QStringLiteral("plot.svg"))).isEmpty());
+    QVERIFY(read(dir.filePath(QStringLiteral("plot.svg"))).contains("<svg"));
+    // An invalid design exports nothing and says why.
+    set_spin(window_->designPanel()->editor("S"), 30.0);
+    QVERIFY(window_->exportTo(ExportKind::dxf, dir.filePath(QStringLiteral("bad.dxf"))).contains(QStringLiteral("invalid")));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("bad.dxf"))));
+  }
+
+  void comparisonOverlaysDataAndReportsErrors() {
+    // Synthetic "bench data": the model's real flow + 0.1 L/min, every 10°, angles in degrees.
+    const PumpAnalysis* analysis = controller()->analysis();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bench.csv"));
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("angle_deg;Q_L_min\n");
+    for (int j = 0; j < 360; j += 10) {
+      const double q = analysis->volumetric.real_flow_m3_s_per_angle[static_cast<std::size_t>(j)] / units::litre_per_min + 0.1;
+      file.write(QStringLiteral("%1;%2\n").arg(j).arg(q, 0, 'f', 12).replace(QLatin1Char('.'), QLatin1Char(',')).toUtf8());
+    }
+    file.close();
+    ComparisonDialog dialog(controller(), window_->plotsPanel(), window_.get());
+    QVERIFY(dialog.loadFile(path).isEmpty());
+    dialog.setQuantity(0);
+    dialog.setColumns(0, 1);
+    const QString text = dialog.apply();
+    QVERIFY2(text.startsWith(QStringLiteral("36 points")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("max |error| 0.1 L/min")), qPrintable(text));
+    QVERIFY2(text.contains(QStringLiteral("bias 0.1 L/min")), qPrintable(text));
+    // A bad cell is reported with its line and column.
+    QFile bad(dir.filePath(QStringLiteral("bad.csv")));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("angle,Q\n0,1\n10,abc\n");
+    bad.close();
+    const QString error = dialog.loadFile(dir.filePath(QStringLiteral("bad.csv")));
+    QVERIFY2(error.contains(QStringLiteral("import_bad_cell")) && error.contains(QStringLiteral("line 3, column 2")), qPrintable(error));
+  }
+
+  void fullWindowScreenshot() {
+    controller()->setShaftAngle(12 * units::degree);
+    QVERIFY(wait_for([this] { return window_->occtView()->isUpToDate(); }));
+    QTest::qWait(200);
+    const QImage image = window_->grab().toImage();
+    QVERIFY(image.save(screenshot_path(QStringLiteral("window.png"))));
+    const PixelCounts counts = count_pixels(image, image.pixelColor(1, 1));
+    QVERIFY(counts.near_inner > 0.01);
+    QVERIFY(counts.near_outer > 0.01);
+  }
+};
+
+int main(int argc, char** argv) {
+  gerotor::gui::OcctView::setDefaultSurfaceFormat();
+  QApplication app(argc, argv);
+  GuiTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+
+#include "test_gui.moc"
