@@ -12,6 +12,7 @@ add_executable(gerotor_tests
   test_flow.cpp
   test_sweep.cpp
   test_torque.cpp
+  test_data_import.cpp
 )
 target_link_libraries(gerotor_tests PRIVATE gerotor_core gerotor_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})
