@@ -11,6 +11,7 @@
 #include <AIS_ViewController.hxx>
 #include <Aspect_DisplayConnection.hxx>
 #include <Aspect_NeutralWindow.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
 #include <Graphic3d_ClipPlane.hxx>
 #include <Prs3d_Drawer.hxx>
 #include <Quantity_Color.hxx>
@@ -26,7 +27,9 @@
 #include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
+#include <algorithm>
 #include <exception>
+#include <future>
 
 #include "controller.hpp"
 #include "gerotor/ports.hpp"
@@ -55,6 +58,13 @@ Aspect_VKeyFlags flags_of(Qt::KeyboardModifiers modifiers) {
   if ((modifiers & Qt::AltModifier) != 0) flags |= Aspect_VKeyFlags_ALT;
   return flags;
 }
+
+/// Interpolation points per tooth of the displayed inner profile: fewer than the exports' 64 (the
+/// B-spline still follows the analytic curve to well under a pixel) so a geometry drag redraws fast.
+constexpr int display_points_per_tooth = 24;
+
+/// Chordal deviation of the display mesh: 1/1500 of the outside diameter (0.04 mm for 64 mm).
+double display_deflection_mm(const Design& design) { return std::max(1e-4, design.geometry.outer_diameter_m * 1e3 / 1500); }
 
 /// The solids of one geometry, built in the worker (millimetres, shaft angle 0).
 struct BuiltParts {
@@ -180,6 +190,7 @@ void OcctView::paintGL() {
   }
   occt_->view->InvalidateImmediate();
   occt_->FlushViewEvents(occt_->context, occt_->view, true);
+  ++frame_count_;
 }
 
 void OcctView::fitAll() {
@@ -219,9 +230,24 @@ void OcctView::startWorker() {
     try {
       auto rotors = RotorPair::build(design);
       if (!rotors) throw std::runtime_error(format_diagnostics(rotors.diagnostics()));
-      auto solids = cad::build_rotor_solids(*rotors, 0.0);
+      const double deflection = display_deflection_mm(design);
+      // The housing parts on a second thread while this one builds the rotors; each meshed here, off
+      // the UI thread, so that the AIS shapes use the triangulation as it is.
+      auto housing_job = std::async(std::launch::async, [&rotors, &ports, deflection] {
+        auto built = cad::build_housing_parts(*rotors, ports);
+        if (built) {
+          BRepMesh_IncrementalMesh plate_mesh(built.value().port_plate, deflection, false, 0.35, false);
+          BRepMesh_IncrementalMesh housing_mesh(built.value().housing, deflection, false, 0.35, false);
+        }
+        return built;
+      });
+      auto solids = cad::build_rotor_solids(*rotors, 0.0, display_points_per_tooth);
+      if (solids) {
+        BRepMesh_IncrementalMesh inner_mesh(solids.value().inner, deflection, false, 0.35, false);
+        BRepMesh_IncrementalMesh outer_mesh(solids.value().outer, deflection, false, 0.35, false);
+      }
+      auto housing = housing_job.get();
       if (!solids) throw std::runtime_error(format_diagnostics(solids.diagnostics()));
-      auto housing = cad::build_housing_parts(*rotors, ports);
       if (!housing) throw std::runtime_error(format_diagnostics(housing.diagnostics()));
       parts->inner = solids->inner;
       parts->outer = solids->outer;
@@ -250,6 +276,7 @@ void OcctView::startWorker() {
         occt_->eccentricity_mm = parts->eccentricity_mm;
         occt_->tooth_count = parts->tooth_count;
         const auto show = [&context](const Handle(AIS_Shape)& shape, const Quantity_Color& colour, double transparency) {
+          shape->Attributes()->SetAutoTriangulation(false);
           context->Display(shape, AIS_Shaded, -1, false);
           context->SetColor(shape, colour, false);
           if (transparency > 0) context->SetTransparency(shape, transparency, false);

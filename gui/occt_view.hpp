@@ -28,6 +28,8 @@ class OcctView : public QOpenGLWidget {
   [[nodiscard]] bool isUpToDate() const;
   [[nodiscard]] bool isBuilding() const { return building_; }
   void fitAll();
+  /// Number of frames rendered so far (the benchmark waits for a real repaint).
+  [[nodiscard]] std::uint64_t frameCount() const { return frame_count_; }
   /// Colours of the rotors in the 3D view (tests look for them).
   static QColor innerColour();
   static QColor outerColour();
@@ -59,6 +61,7 @@ class OcctView : public QOpenGLWidget {
   std::uint64_t shown_generation_ = 0;
   std::uint64_t building_generation_ = 0;
   bool first_fit_done_ = false;
+  std::uint64_t frame_count_ = 0;
 };
 
 }  // namespace gerotor::gui

@@ -92,11 +92,14 @@ PlotsPanel::PlotsPanel(Controller* controller, QWidget* parent) : QTabWidget(par
 
   connect(controller_, &Controller::analysisChanged, this, [this] {
     refreshData();
-    refreshTorqueTable();
+    if (currentWidget() == torque_table_) refreshTorqueTable();
   });
   connect(controller_, &Controller::shaftAngleChanged, this, [this] {
     refreshAngle();
-    refreshTorqueTable();
+    if (currentWidget() == torque_table_) refreshTorqueTable();
+  });
+  connect(this, &QTabWidget::currentChanged, this, [this] {
+    if (currentWidget() == torque_table_) refreshTorqueTable();
   });
   refreshData();
   refreshTorqueTable();

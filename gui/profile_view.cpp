@@ -63,6 +63,7 @@ void ProfileView::resetView() {
 }
 
 void ProfileView::paintEvent(QPaintEvent*) {
+  ++paint_count_;
   QPainter painter(this);
   painter.fillRect(rect(), Qt::white);
   painter.setRenderHint(QPainter::Antialiasing, true);

@@ -6,6 +6,7 @@
 
 #include <QPointF>
 #include <QWidget>
+#include <cstdint>
 
 namespace gerotor::gui {
 
@@ -24,6 +25,8 @@ class ProfileView : public QWidget {
   /// The colours the rotors are filled with (tests look for them in screenshots).
   static QColor innerRotorColour();
   static QColor outerRotorColour();
+  /// Number of paints so far (the benchmark waits for a real repaint).
+  [[nodiscard]] std::uint64_t paintCount() const { return paint_count_; }
 
  protected:
   void paintEvent(QPaintEvent* event) override;
@@ -38,6 +41,7 @@ class ProfileView : public QWidget {
   double zoom_ = 1.0;
   QPointF pan_{0, 0};  // pixels
   QPointF last_mouse_;
+  std::uint64_t paint_count_ = 0;
 };
 
 }  // namespace gerotor::gui

@@ -232,6 +232,7 @@ class GuiTest : public QObject {
     const QImage after = window_->profileView()->grab().toImage();
     QVERIFY(image_difference(before, after) > 0.02);
     // The torque table follows the angle.
+    window_->plotsPanel()->setCurrentWidget(window_->plotsPanel()->torqueTable());
     QVERIFY(window_->plotsPanel()->torqueTable()->item(controller()->design().geometry.tooth_count + 1, 1)->text().contains(QStringLiteral("15.0")));
     // Play advances the angle.
     window_->playAction()->setChecked(true);
