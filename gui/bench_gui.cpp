@@ -48,58 +48,53 @@ void wait_for_3d() {
 
 double max_of(const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); }
 
-/// A slider drag of a clearance: recompute + redraw; the solids stay (clearances do not change them).
-void BM_FullUpdate_ClearanceDrag(benchmark::State& state) {
+/// A slider drag of one parameter: each iteration moves it by `relative_step` × (1 … period) of its
+/// value, then `after()` does the redraw that is timed; the value is restored at the end.
+template <class After>
+void drag(benchmark::State& state, const char* key, double relative_step, int period, After after) {
   auto* controller = window->controller();
-  const int jp = gerotor::gui::parameter_index("jp");
-  const double base = controller->design().geometry.profile_clearance_m;
+  const int index = gerotor::gui::parameter_index(key);
+  const auto& parameter = gerotor::gui::parameters()[static_cast<std::size_t>(index)];
+  const double base = parameter.get(controller->design());
   int step = 0;
   for (auto _ : state) {
-    controller->setParameter(jp, base * (1.0 + 0.01 * (++step % 20)), true);
-    redraw();
+    controller->setParameter(index, base * (1.0 + relative_step * (++step % period)), true);
+    after(state);
   }
-  controller->setParameter(jp, base);
+  controller->setParameter(index, base);
+  wait_for_3d();
+}
+
+/// A slider drag of a clearance: recompute + redraw; the solids stay (clearances do not change them).
+void BM_FullUpdate_ClearanceDrag(benchmark::State& state) {
+  drag(state, "jp", 0.01, 20, [](benchmark::State&) { redraw(); });
 }
 
 /// A slider drag of a geometric parameter (R2): recompute + redraw of 2D and plots, then the solids
-/// are rebuilt in the worker and shown in the 3D view; the time runs until the 3D view is up to date.
+/// are rebuilt in the worker and shown in the 3D view; the time runs until the 3D view has drawn them.
 void BM_FullUpdate_GeometryWith3DRebuild(benchmark::State& state) {
-  auto* controller = window->controller();
-  const int R2 = gerotor::gui::parameter_index("R2");
-  const double base = controller->design().geometry.lobe_centre_radius_m;
   // The frame count when the new solids were put on screen: the update ends at the next frame.
   std::uint64_t frames_at_shown = 0;
   const auto connection = QObject::connect(window->occtView(), &gerotor::gui::OcctView::solidsShown,
                                            [&] { frames_at_shown = window->occtView()->frameCount(); });
-  int step = 0;
-  for (auto _ : state) {
-    controller->setParameter(R2, base * (1.0 + 0.002 * (++step % 10)), true);
+  drag(state, "R2", 0.002, 10, [&](benchmark::State&) {
     redraw();
     wait_for_3d();
     QElapsedTimer clock;
     clock.start();
     while (window->occtView()->frameCount() <= frames_at_shown && clock.elapsed() < 5000) QApplication::processEvents();
-  }
+  });
   QObject::disconnect(connection);
-  controller->setParameter(R2, base);
-  wait_for_3d();
 }
 
 /// Same drag, but the time stops when 2D, plots and results are redrawn (the 3D solids follow later).
 void BM_FullUpdate_GeometryWithout3DWait(benchmark::State& state) {
-  auto* controller = window->controller();
-  const int R2 = gerotor::gui::parameter_index("R2");
-  const double base = controller->design().geometry.lobe_centre_radius_m;
-  int step = 0;
-  for (auto _ : state) {
-    controller->setParameter(R2, base * (1.0 + 0.002 * (++step % 10)), true);
+  drag(state, "R2", 0.002, 10, [](benchmark::State& s) {
     redraw();
-    state.PauseTiming();
+    s.PauseTiming();
     wait_for_3d();  // keep the worker from overlapping the next measurement
-    state.ResumeTiming();
-  }
-  controller->setParameter(R2, base);
-  wait_for_3d();
+    s.ResumeTiming();
+  });
 }
 
 /// One animation frame: a new shaft angle, 2D and 3D rotated, crosshairs and torque table moved.
@@ -114,16 +109,10 @@ void BM_AnimationFrame(benchmark::State& state) {
 /// Pessimistic bound: one clearance change followed by a synchronous repaint of every widget of the
 /// window, changed or not.
 void BM_FullUpdate_ClearanceRepaintAll(benchmark::State& state) {
-  auto* controller = window->controller();
-  const int jp = gerotor::gui::parameter_index("jp");
-  const double base = controller->design().geometry.profile_clearance_m;
-  int step = 0;
-  for (auto _ : state) {
-    controller->setParameter(jp, base * (1.0 + 0.01 * (++step % 20)), true);
+  drag(state, "jp", 0.01, 20, [](benchmark::State&) {
     window->repaint();
     QApplication::processEvents();
-  }
-  controller->setParameter(jp, base);
+  });
 }
 
 /// The parts: the 2D view alone, the 3D view alone (rotated each time).

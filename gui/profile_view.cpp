@@ -88,11 +88,13 @@ void ProfileView::paintEvent(QPaintEvent*) {
   const double e_mm = g.eccentricity_m * 1e3;
   const double od_mm = g.outer_diameter_m * 1e3;
 
-  // World (mm, y up, centred between the rotor centres) → pixels.
-  const double extent_mm = od_mm * 0.5 + e_mm + 0.16 * od_mm;
-  const double scale = zoom_ * std::min(width(), height()) / (2 * extent_mm);
+  // World (mm, y up, centred between the rotor centres) → pixels, inside the area the legends leave.
+  const QRectF area = drawingArea();
+  const QPointF area_centre = area.center();
+  const double extent_mm = od_mm * 0.5 + e_mm * 0.5 + 0.1 * od_mm;
+  const double scale = zoom_ * std::min(area.width(), area.height()) / (2 * extent_mm);
   painter.save();
-  painter.translate(width() * 0.5 + pan_.x(), height() * 0.5 + pan_.y());
+  painter.translate(area_centre.x() + pan_.x(), area_centre.y() + pan_.y());
   painter.scale(scale, -scale);
   painter.translate(-e_mm * 0.5, 0);
   const double pixel_mm = 1.0 / scale;
@@ -174,7 +176,7 @@ void ProfileView::paintEvent(QPaintEvent*) {
                    QPointF(e_mm + od_r * std::cos(phi_ext), od_r * std::sin(phi_ext)));
 
   // Dimension: the outside diameter, below the drawing.
-  const double y_dim = -od_r - 0.06 * od_mm;
+  const double y_dim = -od_r - 0.05 * od_mm;
   painter.setPen(QPen(QColor(60, 60, 60), 1.0 * pixel_mm));
   painter.drawLine(QPointF(e_mm - od_r, y_dim), QPointF(e_mm + od_r, y_dim));
   painter.drawLine(QPointF(e_mm - od_r, y_dim - 4 * pixel_mm), QPointF(e_mm - od_r, -od_r * 0.2));
@@ -183,7 +185,7 @@ void ProfileView::paintEvent(QPaintEvent*) {
 
   // Text in pixel space: the dimension labels and the state.
   const auto to_pixels = [&](double x_mm, double y_mm) {
-    return QPointF(width() * 0.5 + pan_.x() + (x_mm - e_mm * 0.5) * scale, height() * 0.5 + pan_.y() - y_mm * scale);
+    return QPointF(area_centre.x() + pan_.x() + (x_mm - e_mm * 0.5) * scale, area_centre.y() + pan_.y() - y_mm * scale);
   };
   painter.setPen(QColor(40, 40, 40));
   const QPointF od_label = to_pixels(e_mm, y_dim);
@@ -206,10 +208,7 @@ void ProfileView::paintEvent(QPaintEvent*) {
   painter.drawText(QRectF(8, 6, width() - 16, 60), Qt::AlignLeft | Qt::AlignTop, legend);
 
   // Colour legend.
-  const QRectF bar(width() - 26, 30, 14, std::max(60.0, height() * 0.3));
-  painter.fillRect(QRectF(bar.left() - (colouring_ == ChamberColouring::volume ? 96 : 130), bar.top() - 24,
-                          (colouring_ == ChamberColouring::volume ? 96 : 130) + 24, bar.height() + 30),
-                   QColor(255, 255, 255, 215));
+  const QRectF bar(width() - 26, 74, 14, std::max(60.0, height() * 0.3));
   if (colouring_ == ChamberColouring::volume) {
     for (int i = 0; i < static_cast<int>(bar.height()); ++i) {
       painter.setPen(volume_colour(1.0 - i / bar.height()));
@@ -240,13 +239,18 @@ void ProfileView::paintEvent(QPaintEvent*) {
   painter.drawText(QRectF(width() - 208, height() - 20, 200, 16), Qt::AlignRight, QStringLiteral("● contacts  ● pitch point"));
 }
 
+QRectF ProfileView::drawingArea() const {
+  return {8, 52, std::max(60.0, width() - 118.0), std::max(60.0, height() - 92.0)};
+}
+
 void ProfileView::wheelEvent(QWheelEvent* event) {
-  const double factor = std::pow(1.0015, event->angleDelta().y());
-  const QPointF centre(width() * 0.5, height() * 0.5);
+  const double new_zoom = std::clamp(zoom_ * std::pow(1.0015, event->angleDelta().y()), 0.05, 200.0);
+  const double factor = new_zoom / zoom_;
+  const QPointF centre = drawingArea().center();
   const QPointF cursor = event->position();
   // Keep the point under the cursor fixed.
   pan_ = cursor - centre - (cursor - centre - pan_) * factor;
-  zoom_ = std::clamp(zoom_ * factor, 0.05, 200.0);
+  zoom_ = new_zoom;
   update();
   event->accept();
 }

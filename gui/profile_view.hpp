@@ -36,6 +36,8 @@ class ProfileView : public QWidget {
   void mouseDoubleClickEvent(QMouseEvent* event) override;
 
  private:
+  [[nodiscard]] QRectF drawingArea() const;  ///< where the rotors are fitted (pixels), legends around it
+
   Controller* controller_;
   ChamberColouring colouring_ = ChamberColouring::volume;
   double zoom_ = 1.0;

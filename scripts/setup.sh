@@ -35,7 +35,11 @@ cd "$project_dir"
 cmake --preset release
 cmake --build --preset release
 
+if [ -n "${DISPLAY:-}" ] && [ -x ./build/release/gui/gerotor-studio ]; then
+  echo "setup: built. A display is available: starting the desktop application gerotor-studio"
+  exec ./build/release/gui/gerotor-studio
+fi
 echo
-echo "setup: built. The main job, on the embedded example design:"
+echo "setup: built. No display: the main job, on the embedded example design:"
 echo
 ./build/release/cli/gerotor analyze
