@@ -35,7 +35,9 @@ cd "$project_dir"
 cmake --preset release
 cmake --build --preset release
 
-if [ -n "${DISPLAY:-}" ] && [ -x ./build/release/gui/gerotor-studio ]; then
+# An interactive session with a display starts the desktop application; CI and headless runs (no
+# display or no terminal, or GEROTOR_NO_GUI=1) get the CLI report.
+if [ -n "${DISPLAY:-}" ] && [ -t 0 ] && [ -t 1 ] && [ -z "${GEROTOR_NO_GUI:-}" ] && [ -x ./build/release/gui/gerotor-studio ]; then
   echo "setup: built. A display is available: starting the desktop application gerotor-studio"
   exec ./build/release/gui/gerotor-studio
 fi
