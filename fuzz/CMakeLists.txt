@@ -21,5 +21,6 @@ target_link_options(fuzz_import PRIVATE -fsanitize=fuzzer)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/import_corpus)
 add_test(NAME fuzz_import
          COMMAND fuzz_import -max_total_time=${GEROTOR_FUZZ_SECONDS} -max_len=8192 -timeout=20 -rss_limit_mb=2048
-                 -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/import_corpus ${CMAKE_CURRENT_SOURCE_DIR}/import_corpus)
+                 -print_final_stats=1 ${CMAKE_CURRENT_BINARY_DIR}/import_corpus ${CMAKE_CURRENT_SOURCE_DIR}/import_corpus
+                 ${CMAKE_CURRENT_SOURCE_DIR}/import_regressions)
 set_tests_properties(fuzz_import PROPERTIES LABELS fuzz TIMEOUT ${GEROTOR_FUZZ_TIMEOUT})

@@ -199,6 +199,10 @@ void PlotsPanel::refreshData() {
   fill(flow.series[0], [&](std::size_t j) { return rev.ideal_flow_m3_s[j] / units::litre_per_min; });
   fill(flow.series[1], [&](std::size_t j) { return vol.theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min; });
   fill(flow.series[2], [&](std::size_t j) { return vol.real_flow_m3_s_per_angle[j] / units::litre_per_min; });
+  // Ideal and real-port flow coincide where the ports switch at the extremes: draw the ideal one
+  // wide and dashed under the other so both stay visible.
+  flow.series[0]->setPen(QPen(chamber_colours[0], 4, Qt::DashLine));
+  flow.series[1]->setPen(QPen(chamber_colours[1], 1.6));
 
   Plot& torque = plots_[static_cast<std::size_t>(PlotKind::torque)];
   setSeriesCount(torque, 2, {QStringLiteral("shaft pressure torque"), QStringLiteral("ideal ΔP·D/2π")});

@@ -80,6 +80,9 @@ TEST(DataImport, JsonFailuresAreDiagnostics) {
   EXPECT_EQ(first_rule(parse_json_table(R"({"a": []})").diagnostics()), rule::import_empty);
   EXPECT_EQ(first_rule(parse_json_table("42").diagnostics()), rule::import_syntax);
   EXPECT_EQ(first_rule(parse_json_table(std::string(10000, '[')).diagnostics()), rule::import_syntax);
+  // Found by fuzz_import: a number beyond double range made nlohmann throw out_of_range, not parse_error.
+  EXPECT_EQ(first_rule(parse_json_table(R"({"a": [1e400]})").diagnostics()), rule::import_syntax);
+  EXPECT_EQ(first_rule(parse_data_table("[[8888e95575").diagnostics()), rule::import_syntax);
 }
 
 TEST(DataImport, MappingAppliesUnitFactors) {

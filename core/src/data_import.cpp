@@ -184,6 +184,8 @@ Result<DataTable> parse_json_table(std::string_view text) {
     document = json::parse(text.begin(), text.end());
   } catch (const json::parse_error& error) {
     return Result<DataTable>::failure(rule::import_syntax, "JSON syntax error at byte " + std::to_string(error.byte));
+  } catch (const json::exception& error) {  // e.g. out_of_range.406: a number too large for a double
+    return Result<DataTable>::failure(rule::import_syntax, "JSON: " + excerpt(error.what()) + " (a number out of range?)");
   }
   DataTable table;
   const auto add_column = [&table](const std::string& name, const json& values) -> Result<bool> {
