@@ -174,6 +174,32 @@ class GuiTest : public QObject {
     QVERIFY(window_->designPanel()->statusLabel()->text().contains(QStringLiteral("valid design")));
   }
 
+  void extremeValuesOfEveryFieldNeverCrashOrShowNaN() {
+    // Every spin box at both ends of its range: the app either analyses (finite results) or names
+    // the broken rule; undo brings the example back.
+    const std::string original = design_to_json(controller()->design());
+    for (const Parameter& p : parameters()) {
+      if (p.kind == ParameterKind::choice) continue;
+      for (const double value : {p.minimum, p.maximum}) {
+        set_spin(window_->designPanel()->editor(p.key), value);
+        QCOMPARE(controller()->isValid(), controller()->diagnostics().empty());
+        const QString results = window_->resultPanel()->toPlainText().toLower();
+        QVERIFY2(!results.contains(QStringLiteral("nan")) && !results.contains(QStringLiteral("inf ")),
+                 qPrintable(QStringLiteral("%1 = %2: %3").arg(QString::fromUtf8(p.key)).arg(value).arg(results)));
+        if (!controller()->isValid()) {
+          QVERIFY(window_->designPanel()->statusLabel()->text().contains(
+              QString::fromStdString(controller()->diagnostics().front().rule)));
+        }
+        window_->profileView()->grab();  // draws either the rotors or the error panel
+        while (controller()->undoStack()->canUndo() && design_to_json(controller()->design()) != original) {
+          controller()->undoStack()->undo();
+        }
+        QCOMPARE(design_to_json(controller()->design()), original);
+      }
+    }
+    QVERIFY(controller()->isValid());
+  }
+
   void saveThenLoadGivesTheSameDesign() {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
@@ -377,6 +403,35 @@ class GuiTest : public QObject {
     QVERIFY2(text.startsWith(QStringLiteral("36 points")), qPrintable(text));
     QVERIFY2(text.contains(QStringLiteral("max |error| 0.1 L/min")), qPrintable(text));
     QVERIFY2(text.contains(QStringLiteral("bias 0.1 L/min")), qPrintable(text));
+    // A jp × jc map: points of the model map's grid shifted by +0.01 (η as a fraction).
+    MapView* map = window_->plotsPanel()->mapView();
+    QSignalSpy finished(map, &MapView::finished);
+    map->compute();
+    QVERIFY(finished.count() > 0 || finished.wait(20000));
+    const std::vector<double> grid = map->metricValues();
+    const auto& jp = map->result()->axes[0].values;
+    const auto& jc = map->result()->axes[1].values;
+    QFile map_file(dir.filePath(QStringLiteral("map.json")));
+    QVERIFY(map_file.open(QIODevice::WriteOnly));
+    QString jp_list, jc_list, eta_list;
+    for (std::size_t iy = 0; iy < jc.size(); iy += 5) {
+      for (std::size_t ix = 0; ix < jp.size(); ix += 5) {
+        const double v = grid[iy * jp.size() + ix];
+        if (!std::isfinite(v)) continue;
+        const QString sep = jp_list.isEmpty() ? QString() : QStringLiteral(", ");
+        jp_list += sep + QString::number(jp[ix], 'g', 17);
+        jc_list += sep + QString::number(jc[iy], 'g', 17);
+        eta_list += sep + QString::number(v + 0.01, 'g', 17);
+      }
+    }
+    map_file.write(QStringLiteral("{\"jp_um\": [%1], \"jc_um\": [%2], \"eta\": [%3]}").arg(jp_list, jc_list, eta_list).toUtf8());
+    map_file.close();
+    QVERIFY(dialog.loadFile(dir.filePath(QStringLiteral("map.json"))).isEmpty());
+    dialog.setQuantity(5);
+    dialog.setColumns(0, 1);
+    const QString map_text = dialog.apply();
+    QVERIFY2(map_text.contains(QStringLiteral("(0 outside")) && map_text.contains(QStringLiteral("max |error| 0.01 ")),
+             qPrintable(map_text));
     // A bad cell is reported with its line and column.
     QFile bad(dir.filePath(QStringLiteral("bad.csv")));
     QVERIFY(bad.open(QIODevice::WriteOnly));

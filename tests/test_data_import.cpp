@@ -71,6 +71,14 @@ TEST(DataImport, JsonObjectOfColumnsWrappedOrNot) {
   }
 }
 
+TEST(DataImport, JsonColumnsKeepTheFileOrder) {
+  const auto table = parse_json_table(R"({"zeta": [1], "alpha": [2], "mid": [3]})");
+  ASSERT_TRUE(table.ok());
+  EXPECT_EQ(table->columns[0].name, "zeta");
+  EXPECT_EQ(table->columns[1].name, "alpha");
+  EXPECT_EQ(table->columns[2].name, "mid");
+}
+
 TEST(DataImport, JsonFailuresAreDiagnostics) {
   EXPECT_EQ(first_rule(parse_json_table("{\"a\": [1, 2").diagnostics()), rule::import_syntax);
   EXPECT_EQ(first_rule(parse_json_table(R"({"a": [1, "x"]})").diagnostics()), rule::import_bad_cell);

@@ -170,7 +170,7 @@ Result<DataTable> parse_csv_table(std::string_view text) {
 }
 
 Result<DataTable> parse_json_table(std::string_view text) {
-  using nlohmann::json;
+  using json = nlohmann::ordered_json;  // keeps the columns in file order
   if (text.size() > max_import_bytes) {
     return Result<DataTable>::failure(rule::import_too_large, "the text has " + std::to_string(text.size()) +
                                                                   " bytes, more than the limit of " +
