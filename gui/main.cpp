@@ -61,7 +61,8 @@ int main(int argc, char** argv) {
   QElapsedTimer clock;
   clock.start();
   while (clock.elapsed() < 20000 &&
-         (!window.occtView()->isUpToDate() || window.plotsPanel()->mapView()->isRunning() || clock.elapsed() < 800)) {
+         ((window.controller()->isValid() && !window.occtView()->isUpToDate()) || window.plotsPanel()->mapView()->isRunning() ||
+          clock.elapsed() < 800)) {
     QApplication::processEvents(QEventLoop::AllEvents, 50);
   }
   window.occtView()->update();

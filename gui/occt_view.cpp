@@ -24,6 +24,7 @@
 #include "occt_view.hpp"
 
 #include <QApplication>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
@@ -125,7 +126,13 @@ OcctView::OcctView(Controller* controller, QWidget* parent)
   setFocusPolicy(Qt::StrongFocus);
   setUpdateBehavior(QOpenGLWidget::NoPartialUpdate);
 
-  connect(controller_, &Controller::analysisChanged, this, &OcctView::requestRebuild);
+  invalid_label_ = new QLabel(QStringLiteral("Invalid design: no solids (the design panel names the rules)"), this);
+  invalid_label_->setObjectName(QStringLiteral("invalid3dLabel"));
+  invalid_label_->setWordWrap(true);
+  invalid_label_->setAlignment(Qt::AlignCenter);
+  invalid_label_->setStyleSheet(QStringLiteral("QLabel { background: #ffebeb; color: #a40000; padding: 12px; }"));
+  invalid_label_->hide();
+  connect(controller_, &Controller::analysisChanged, this, &OcctView::onAnalysisChanged);
   connect(controller_, &Controller::shaftAngleChanged, this, &OcctView::applyAngle);
   requestRebuild();
 }
@@ -210,6 +217,28 @@ bool OcctView::isUpToDate() const {
   return controller_->isValid() && shown_generation_ == controller_->geometryGeneration() && !occt_->inner.IsNull();
 }
 
+void OcctView::onAnalysisChanged() {
+  showOrHideSolids();
+  requestRebuild();
+}
+
+void OcctView::showOrHideSolids() {
+  const bool valid = controller_->isValid();
+  for (const Handle(AIS_Shape)* shape : {&occt_->inner, &occt_->outer, &occt_->plate, &occt_->housing}) {
+    if (shape->IsNull()) continue;
+    if (!valid) occt_->context->Erase(*shape, false);
+    else if (!occt_->context->IsDisplayed(*shape)) occt_->context->Display(*shape, false);
+  }
+  invalid_label_->setVisible(!valid);
+  occt_->view->Invalidate();
+  update();
+}
+
+void OcctView::resizeEvent(QResizeEvent* event) {
+  QOpenGLWidget::resizeEvent(event);
+  invalid_label_->setGeometry(rect().adjusted(16, 16, -16, -16));
+}
+
 void OcctView::requestRebuild() {
   if (!controller_->isValid()) return;  // keep the last good solids on screen; the panel names the rule
   if (controller_->geometryGeneration() == shown_generation_) return;
@@ -287,6 +316,7 @@ void OcctView::startWorker() {
         show(occt_->housing, Quantity_Color(0.55, 0.57, 0.6, Quantity_TOC_RGB), 0.55);
         shown_generation_ = parts->generation;
         applyAngle();
+        showOrHideSolids();  // the design may have become invalid while the solids were built
         emit solidsShown();
       }
       // Geometry changed again while building: build the newest one.

@@ -2,7 +2,7 @@
 // OCCT, Qt's FBO wrapped in paintGL), showing the rotors, the port plate and the housing. The rotors
 // turn with the shaft angle by their AIS local transformations (no solid is rebuilt to animate); the
 // solids are rebuilt in a worker thread when the geometry changes, stale results being dropped by a
-// generation counter. Left drag orbits, right/middle drag pans, the wheel zooms; a clip plane through
+// generation counter. While the design is invalid the solids are hidden and a label says so. Left drag orbits, right/middle drag pans, the wheel zooms; a clip plane through
 // the line of centres gives the section view.
 #pragma once
 
@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <memory>
 #include <thread>
+
+class QLabel;
 
 namespace gerotor::gui {
 
@@ -47,15 +49,19 @@ class OcctView : public QOpenGLWidget {
   void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   struct Occt;  // OCCT handles, kept out of this header (OpenGL headers of Qt and OCCT clash)
+  void onAnalysisChanged();
+  void showOrHideSolids();
   void requestRebuild();
   void applyAngle();
   void startWorker();
 
   Controller* controller_;
   std::unique_ptr<Occt> occt_;
+  QLabel* invalid_label_ = nullptr;  ///< over the view while the design is invalid
   std::thread worker_;
   bool building_ = false;
   std::uint64_t shown_generation_ = 0;

@@ -164,7 +164,13 @@ class GuiTest : public QObject {
     const PixelCounts counts = count_pixels(image, Qt::white);
     QVERIFY2(counts.near_inner < 0.001, "an invalid design must not draw rotors");
     QCOMPARE(image.pixelColor(image.width() / 2, image.height() - 30), QColor(255, 235, 235));
-    // Zero teeth, NaN-free: the app keeps running and names the rule.
+    // The 3D view hides its solids and says so.
+    QVERIFY(wait_for([this] { return !window_->occtView()->isBuilding(); }));
+    window_->occtView()->grab().save(screenshot_path(QStringLiteral("invalid-design-3d.png")));
+    const QImage gl_only = window_->occtView()->grabFramebuffer();  // without the label over it
+    QVERIFY2(count_pixels(gl_only, Qt::white).near_inner < 0.001, "an invalid design must not show solids");
+    QVERIFY(window_->occtView()->findChild<QLabel*>(QStringLiteral("invalid3dLabel"))->isVisible());
+    // Two teeth: the app keeps running and names the rule.
     set_spin(window_->designPanel()->editor("Z"), 2);
     QVERIFY(!controller()->isValid());
     controller()->undoStack()->undo();
