@@ -4,8 +4,10 @@
 #include <QFile>
 #include <QUndoCommand>
 #include <cmath>
+#include <algorithm>
 #include <cstring>
 #include <exception>
+#include <memory>
 #include <numbers>
 
 #include "gerotor/design_io.hpp"
@@ -92,38 +94,110 @@ void Controller::applyDesign(const Design& design) {
   emit analysisChanged();
 }
 
+namespace {
+
+/// Rough cost of analyze_pump relative to the examples (angles × profile samples × teeth, plus the
+/// conjugate envelope): above the threshold (≈ 20 ms) the analysis runs in the worker.
+bool is_expensive(const Design& d) {
+  const double angles = 2 * std::numbers::pi / std::max(d.resolution.angular_step_rad, 1e-6);
+  const double work = angles * d.resolution.profile_samples_per_tooth * std::max(d.geometry.tooth_count - 1, 1);
+  const double envelope = d.geometry.outer_kind == OuterRotorKind::conjugate
+                              ? static_cast<double>(d.resolution.envelope_positions) * d.resolution.envelope_samples_per_tooth *
+                                    std::max(d.geometry.tooth_count - 1, 1)
+                              : 0.0;
+  return work > 2.5e6 || envelope > 3e6;
+}
+
+struct AnalysisOutcome {
+  std::optional<RotorPair> rotors;
+  std::optional<PumpAnalysis> analysis;
+  Diagnostics diagnostics;
+};
+
+/// Builds and analyses a design that passed validate(); never throws.
+AnalysisOutcome analyse(const Design& design) {
+  AnalysisOutcome out;
+  try {
+    auto rotors = RotorPair::build(design);
+    if (!rotors) {
+      out.diagnostics = rotors.diagnostics();
+      return out;
+    }
+    out.rotors.emplace(std::move(rotors).value());
+    auto pump = analyze_pump(*out.rotors, design);
+    if (!pump) out.diagnostics = pump.diagnostics();
+    else out.analysis.emplace(std::move(pump).value());
+  } catch (const std::exception& error) {
+    out.diagnostics = {Diagnostic{"internal_error", error.what()}};
+  }
+  if (!out.analysis) out.rotors.reset();
+  return out;
+}
+
+}  // namespace
+
+Controller::~Controller() {
+  if (worker_.joinable()) worker_.join();
+}
+
 void Controller::recompute() {
+  ++analysis_generation_;
   diagnostics_.clear();
   analysis_.reset();
+  rotors_.reset();
+  busy_ = false;
   try {
     Diagnostics rules = validate(design_);
     if (!rules.empty()) {
       diagnostics_ = std::move(rules);
-      rotors_.reset();
-    } else {
-      auto rotors = RotorPair::build(design_);
-      if (!rotors) {
-        diagnostics_ = rotors.diagnostics();
-        rotors_.reset();
-      } else {
-        rotors_.emplace(std::move(rotors).value());
-        auto pump = analyze_pump(*rotors_, design_);
-        if (!pump) {
-          diagnostics_ = pump.diagnostics();
-        } else {
-          analysis_.emplace(std::move(pump).value());
-        }
-      }
+      return;
     }
   } catch (const std::exception& error) {
     diagnostics_ = {Diagnostic{"internal_error", error.what()}};
-    analysis_.reset();
+    return;
   }
-  if (!analysis_) rotors_.reset();
+  if (is_expensive(design_)) {
+    busy_ = true;
+    startAnalysisWorker();
+    return;
+  }
+  AnalysisOutcome out = analyse(design_);
+  rotors_ = std::move(out.rotors);
+  analysis_ = std::move(out.analysis);
+  diagnostics_ = std::move(out.diagnostics);
+  noteGeometry();
+}
+
+void Controller::noteGeometry() {
   if (analysis_ && (!built_geometry_ || !same_geometry(*built_geometry_, design_))) {
     built_geometry_ = design_;
     ++geometry_generation_;
   }
+}
+
+void Controller::startAnalysisWorker() {
+  if (worker_running_) return;  // its completion starts the newest design
+  if (worker_.joinable()) worker_.join();
+  worker_running_ = true;
+  const Design design = design_;
+  const std::uint64_t generation = analysis_generation_;
+  worker_ = std::thread([this, design, generation] {
+    auto out = std::make_shared<AnalysisOutcome>(analyse(design));
+    QMetaObject::invokeMethod(this, [this, out, generation] {
+      worker_running_ = false;
+      if (worker_.joinable()) worker_.join();
+      if (generation == analysis_generation_) {
+        busy_ = false;
+        rotors_ = std::move(out->rotors);
+        analysis_ = std::move(out->analysis);
+        diagnostics_ = std::move(out->diagnostics);
+        noteGeometry();
+        emit analysisChanged();
+      } else if (busy_) {
+        startAnalysisWorker();  // the design changed meanwhile: analyse the newest
+      }
+    }, Qt::QueuedConnection);
+  });
 }
 
 QString Controller::loadText(const std::string& text, const QString& label) {

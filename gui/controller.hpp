@@ -1,7 +1,10 @@
 // The application's model: owns the Design, its undo stack, the shaft angle and the latest analysis
 // (or the diagnostics that prevented it). Every view reads from here and redraws on its signals; every
 // edit goes through here as an undoable command. The analysis (≈2 ms for the examples) runs on the UI
-// thread so that a slider drag updates every view while it moves; maps and CAD run in workers.
+// thread so that a slider drag updates every view while it moves; a design whose resolution makes it
+// expensive (seconds at the finest valid settings) is analysed in a worker instead, the views showing
+// "analysing" meanwhile, and a result for a design that has changed since is dropped. Maps and CAD
+// run in workers too.
 #pragma once
 
 #include <QObject>
@@ -9,6 +12,7 @@
 #include <QUndoStack>
 #include <cstdint>
 #include <optional>
+#include <thread>
 
 #include "gerotor/design.hpp"
 #include "gerotor/pump.hpp"
@@ -22,9 +26,12 @@ class Controller : public QObject {
 
  public:
   explicit Controller(QObject* parent = nullptr);
+  ~Controller() override;
 
   [[nodiscard]] const Design& design() const { return design_; }
   [[nodiscard]] bool isValid() const { return analysis_.has_value(); }
+  /// True while a valid but expensive design is being analysed in the worker (no analysis yet).
+  [[nodiscard]] bool isBusy() const { return busy_; }
   /// Empty when the design is valid; otherwise every violated rule with its values.
   [[nodiscard]] const Diagnostics& diagnostics() const { return diagnostics_; }
   [[nodiscard]] const PumpAnalysis* analysis() const { return analysis_ ? &*analysis_ : nullptr; }
@@ -61,6 +68,8 @@ class Controller : public QObject {
 
  private:
   void recompute();
+  void startAnalysisWorker();
+  void noteGeometry();
   QString loadText(const std::string& text, const QString& label);
 
   Design design_;
@@ -72,6 +81,10 @@ class Controller : public QObject {
   QString file_path_;
   std::uint64_t geometry_generation_ = 0;
   std::optional<Design> built_geometry_;
+  bool busy_ = false;
+  bool worker_running_ = false;
+  std::uint64_t analysis_generation_ = 0;
+  std::thread worker_;
 };
 
 }  // namespace gerotor::gui

@@ -179,6 +179,11 @@ void DesignPanel::refresh() {
 }
 
 void DesignPanel::refreshStatus() {
+  if (controller_->isBusy()) {
+    status_->setText(QStringLiteral("valid design; analysing (fine resolution) in the background…"));
+    status_->setStyleSheet(QString());
+    return;
+  }
   if (controller_->isValid()) {
     status_->setText(QStringLiteral("<span style='color:#1a7f37'>&#10004; valid design</span>"));
     status_->setStyleSheet(QString());

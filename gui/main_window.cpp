@@ -149,8 +149,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), controller_(new C
   connect(controller_->undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
   connect(controller_, &Controller::analysisChanged, this, [this] {
     if (controller_->isValid()) statusBar()->showMessage(QStringLiteral("valid design"));
-    else statusBar()->showMessage(QStringLiteral("invalid design: ") +
-                                  QString::fromStdString(controller_->diagnostics().front().rule));
+    else if (controller_->isBusy() || controller_->diagnostics().empty()) statusBar()->showMessage(QStringLiteral("analysing…"));
+    else statusBar()->showMessage(QStringLiteral("invalid design: ") + QString::fromStdString(controller_->diagnostics().front().rule));
   });
   connect(occt_view_, &OcctView::buildFailed, this, [this](const QString& message) {
     statusBar()->showMessage(QStringLiteral("3D: ") + message);
@@ -276,6 +276,7 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
   const double angle = controller_->shaftAngle();
   const bool needs_analysis = kind != ExportKind::plot_png && kind != ExportKind::plot_svg && kind != ExportKind::view2d_png &&
                               kind != ExportKind::view2d_svg;
+  if (needs_analysis && controller_->isBusy()) return QStringLiteral("the analysis is still running; try again when it is done");
   if (needs_analysis && (analysis == nullptr || rotors == nullptr)) {
     return QStringLiteral("the design is invalid: ") + QString::fromStdString(format_diagnostics(controller_->diagnostics()));
   }

@@ -183,7 +183,7 @@ void MapView::compute() {
   joinWorker();  // a cancelled sweep stops within one batch of points
   if (!controller_->isValid()) {
     running_ = false;
-    info_->setText(QStringLiteral("invalid design: no map"));
+    info_->setText(controller_->isBusy() ? QStringLiteral("analysing the design: the map follows") : QStringLiteral("invalid design: no map"));
     return;
   }
   const Design design = controller_->design();

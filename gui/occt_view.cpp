@@ -229,6 +229,8 @@ void OcctView::showOrHideSolids() {
     if (!valid) occt_->context->Erase(*shape, false);
     else if (!occt_->context->IsDisplayed(*shape)) occt_->context->Display(*shape, false);
   }
+  invalid_label_->setText(controller_->isBusy() ? QStringLiteral("Analysing the design…")
+                                                : QStringLiteral("Invalid design: no solids (the design panel names the rules)"));
   invalid_label_->setVisible(!valid);
   occt_->view->Invalidate();
   update();

@@ -158,7 +158,8 @@ void PlotsPanel::refreshData() {
       Plot& plot = plots_[static_cast<std::size_t>(i)];
       for (QLineSeries* series : plot.series) series->clear();
       plot.crosshair->clear();
-      plot.chart->setTitle(plotTitle(static_cast<PlotKind>(i)) + QStringLiteral(" — invalid design"));
+      plot.chart->setTitle(plotTitle(static_cast<PlotKind>(i)) +
+                           (controller_->isBusy() ? QStringLiteral(" — analysing…") : QStringLiteral(" — invalid design")));
     }
     return;
   }
@@ -324,6 +325,10 @@ ResultPanel::ResultPanel(Controller* controller, QWidget* parent) : QTextBrowser
 
 void ResultPanel::refresh() {
   const PumpAnalysis* a = controller_->analysis();
+  if (a == nullptr && controller_->isBusy()) {
+    setHtml(QStringLiteral("<h3>Analysing…</h3><p>The design's resolution makes the analysis slow; it runs in the background.</p>"));
+    return;
+  }
   if (a == nullptr) {
     QString html = QStringLiteral("<h3 style='color:#a40000'>Invalid design</h3><ul>");
     for (const Diagnostic& d : controller_->diagnostics()) {

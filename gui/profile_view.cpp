@@ -70,6 +70,11 @@ void ProfileView::paintEvent(QPaintEvent*) {
   const Design& design = controller_->design();
   const RotorPair* rotors = controller_->rotors();
   const PumpAnalysis* analysis = controller_->analysis();
+  if ((rotors == nullptr || analysis == nullptr) && controller_->isBusy()) {
+    painter.setPen(QColor(80, 80, 80));
+    painter.drawText(rect(), Qt::AlignCenter, QStringLiteral("Analysing the design (fine resolution) in the background…"));
+    return;
+  }
   if (rotors == nullptr || analysis == nullptr) {
     painter.setPen(QColor(164, 0, 0));
     QFont font = painter.font();

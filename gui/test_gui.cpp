@@ -206,6 +206,28 @@ class GuiTest : public QObject {
     QVERIFY(controller()->isValid());
   }
 
+  void expensiveResolutionIsAnalysedInTheBackground() {
+    set_spin(window_->designPanel()->editor("angular_step"), 0.05);  // deg: 7200 angles
+    QVERIFY(controller()->isBusy());
+    QVERIFY(!controller()->isValid());
+    QVERIFY(window_->designPanel()->statusLabel()->text().contains(QStringLiteral("analysing")));
+    QVERIFY(window_->resultPanel()->toPlainText().contains(QStringLiteral("Analysing")));
+    QVERIFY(wait_for([this] { return !controller()->isBusy(); }, 60000));
+    QVERIFY(controller()->isValid());
+    QCOMPARE(controller()->analysis()->geometry.revolution.angle_count(), std::size_t{7200});
+    QCOMPARE(window_->plotsPanel()->seriesPoints(PlotKind::volumes, 0).size(), 7200);
+    // A result for a design that changed meanwhile is dropped: go fine, then straight back.
+    controller()->undoStack()->undo();
+    QCOMPARE(controller()->analysis()->geometry.revolution.angle_count(), std::size_t{360});
+    set_spin(window_->designPanel()->editor("angular_step"), 0.05);
+    QVERIFY(controller()->isBusy());
+    controller()->undoStack()->undo();
+    QVERIFY(!controller()->isBusy());
+    QTest::qWait(1500);  // the worker finishes meanwhile
+    QVERIFY(!controller()->isBusy());
+    QCOMPARE(controller()->analysis()->geometry.revolution.angle_count(), std::size_t{360});
+  }
+
   void saveThenLoadGivesTheSameDesign() {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
