@@ -7,12 +7,12 @@ add_executable(gerotor_tests
   test_chambers.cpp
   test_analysis.cpp
   test_design_io.cpp
+  test_data_import.cpp
   test_cli.cpp
   test_ports.cpp
   test_flow.cpp
   test_sweep.cpp
   test_torque.cpp
-  test_data_import.cpp
 )
 target_link_libraries(gerotor_tests PRIVATE gerotor_core gerotor_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})
