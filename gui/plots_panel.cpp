@@ -30,7 +30,7 @@ QString PlotsPanel::plotTitle(PlotKind kind) {
     case PlotKind::volumes: return QStringLiteral("Chamber volumes");
     case PlotKind::ports: return QStringLiteral("Port overlap of chamber 0");
     case PlotKind::flow: return QStringLiteral("Instantaneous flow");
-    case PlotKind::torque: return QStringLiteral("Shaft pressure torque");
+    case PlotKind::torque: return QStringLiteral("Pressure torques (opposing the rotation)");
   }
   return {};
 }
@@ -206,10 +206,14 @@ void PlotsPanel::refreshData() {
   flow.series[1]->setPen(QPen(chamber_colours[1], 1.6));
 
   Plot& torque = plots_[static_cast<std::size_t>(PlotKind::torque)];
-  setSeriesCount(torque, 2, {QStringLiteral("shaft pressure torque"), QStringLiteral("ideal ΔP·D/2π")});
+  setSeriesCount(torque, 4, {QStringLiteral("shaft M_i + (Z−1)/Z·M_o"), QStringLiteral("inner rotor M_i"),
+                             QStringLiteral("outer rotor M_o"), QStringLiteral("ideal ΔP·D/2π")});
   const MechanicalResult& mech = analysis->mechanical;
   fill(torque.series[0], [&](std::size_t j) { return mech.shaft_pressure_torque_Nm_per_angle[j]; });
-  fill(torque.series[1], [&](std::size_t) { return mech.ideal_shaft_pressure_torque_Nm; });
+  fill(torque.series[1], [&](std::size_t j) { return mech.inner_pressure_torque_Nm_per_angle[j]; });
+  fill(torque.series[2], [&](std::size_t j) { return mech.outer_pressure_torque_Nm_per_angle[j]; });
+  fill(torque.series[3], [&](std::size_t) { return mech.ideal_shaft_pressure_torque_Nm; });
+  torque.series[3]->setPen(QPen(QColor(90, 90, 90), 1.5, Qt::DotLine));
 
   for (Plot& plot : plots_) fitAxes(plot);
   refreshAngle();

@@ -135,7 +135,16 @@ TEST(PressureTorque, TableAtAnAngleAgreesWithTheRevolutionIncludingSealedChamber
       EXPECT_NEAR(table.shaft_pressure_torque_Nm, pump.mechanical.shaft_pressure_torque_Nm_per_angle[j],
                   1e-9 * std::abs(pump.mechanical.ideal_shaft_pressure_torque_Nm))
           << d.name << " at " << phi / units::degree << " deg";
+      // Each rotor's own torque per angle (shown by the GUI's torque plot) agrees with the table too.
+      EXPECT_NEAR(table.inner_sum_Nm, pump.mechanical.inner_pressure_torque_Nm_per_angle[j],
+                  1e-9 * std::abs(pump.mechanical.ideal_shaft_pressure_torque_Nm));
+      EXPECT_NEAR(table.outer_sum_Nm, pump.mechanical.outer_pressure_torque_Nm_per_angle[j],
+                  1e-9 * std::abs(pump.mechanical.ideal_shaft_pressure_torque_Nm));
     }
+    double inner_sum = 0;
+    for (double t : pump.mechanical.inner_pressure_torque_Nm_per_angle) inner_sum += t;
+    EXPECT_NEAR(inner_sum / static_cast<double>(pump.mechanical.inner_pressure_torque_Nm_per_angle.size()),
+                pump.mechanical.mean_inner_pressure_torque_Nm, 1e-12);
     if (&d == &designs.back()) {
       EXPECT_GT(sealed_seen, 0);
     }

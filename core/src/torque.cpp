@@ -135,12 +135,20 @@ MechanicalResult evaluate_mechanical(const FaceGeometry& faces, const RotorGeome
   // Pressure torques (opposing the rotation): −H·ΔP·moment, averaged over the revolution.
   const std::size_t n = faces.inner_outlet_moment_m2.size();
   double inner = 0, outer = 0;
-  if (per_angle) m.shaft_pressure_torque_Nm_per_angle.resize(n);
+  if (per_angle) {
+    m.shaft_pressure_torque_Nm_per_angle.resize(n);
+    m.inner_pressure_torque_Nm_per_angle.resize(n);
+    m.outer_pressure_torque_Nm_per_angle.resize(n);
+  }
   for (std::size_t j = 0; j < n; ++j) {
     const double mi = -H * dp * faces.inner_outlet_moment_m2[j], mo = -H * dp * faces.outer_outlet_moment_m2[j];
     inner += mi;
     outer += mo;
-    if (per_angle) m.shaft_pressure_torque_Nm_per_angle[j] = mi + (Z - 1.0) / Z * mo;
+    if (per_angle) {
+      m.shaft_pressure_torque_Nm_per_angle[j] = mi + (Z - 1.0) / Z * mo;
+      m.inner_pressure_torque_Nm_per_angle[j] = mi;
+      m.outer_pressure_torque_Nm_per_angle[j] = mo;
+    }
   }
   const double count = n > 0 ? static_cast<double>(n) : 1.0;
   m.mean_inner_pressure_torque_Nm = inner / count;

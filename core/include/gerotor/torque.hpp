@@ -93,6 +93,8 @@ struct MechanicalResult {
   double total_efficiency = 0;                               ///< η_vol(headline)·η_hm(refined viscous)
   double shaft_power_W = 0;                                  ///< ω·M_p + W_vt(refined)
   std::vector<double> shaft_pressure_torque_Nm_per_angle;
+  /// Per angle, the pressure torque on each rotor about its own centre (opposing the rotation).
+  std::vector<double> inner_pressure_torque_Nm_per_angle, outer_pressure_torque_Nm_per_angle;
 };
 
 /// Geometry-only parts of the torque models, computed once per rotor pair and ports.
