@@ -5,6 +5,8 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
+#include <QProgressDialog>
+#include <QTimer>
 #include <QLineSeries>
 #include <QSignalSpy>
 #include <QSlider>
@@ -404,6 +406,15 @@ class GuiTest : public QObject {
     QVERIFY(!plot.isNull() && plot.width() > 100);
     QVERIFY(window_->exportTo(ExportKind::plot_svg, dir.filePath(QStringLiteral("plot.svg"))).isEmpty());
     QVERIFY(read(dir.filePath(QStringLiteral("plot.svg"))).contains("<svg"));
+    // Cancel during the CAD build: nothing is written, no partial file is left.
+    QTimer::singleShot(5, [] {
+      for (QWidget* w : QApplication::topLevelWidgets()) {
+        if (auto* progress = qobject_cast<QProgressDialog*>(w)) progress->cancel();
+      }
+    });
+    QCOMPARE(window_->exportTo(ExportKind::stl, dir.filePath(QStringLiteral("c.stl")), true), QStringLiteral("cancelled: nothing written"));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("c.stl"))));
+    QVERIFY(!QFile::exists(dir.filePath(QStringLiteral("c.stl.part"))));
     // An invalid design exports nothing and says why.
     set_spin(window_->designPanel()->editor("S"), 30.0);
     QVERIFY(window_->exportTo(ExportKind::dxf, dir.filePath(QStringLiteral("bad.dxf"))).contains(QStringLiteral("invalid")));
