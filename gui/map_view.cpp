@@ -164,23 +164,32 @@ MapView::MapView(Controller* controller, QWidget* parent) : QWidget(parent), con
 }
 
 MapView::~MapView() {
-  if (cancel_flag_) cancel_flag_->store(true);
-  joinWorker();
+  for (Worker& w : workers_) w.cancel->store(true);
+  for (Worker& w : workers_) {
+    if (w.thread.joinable()) w.thread.join();
+  }
 }
 
-void MapView::joinWorker() {
-  if (worker_.joinable()) worker_.join();
+void MapView::joinFinishedWorkers() {
+  for (auto it = workers_.begin(); it != workers_.end();) {
+    if (it->done->load()) {
+      if (it->thread.joinable()) it->thread.join();
+      it = workers_.erase(it);
+    } else {
+      ++it;
+    }
+  }
 }
 
 QString MapView::metric() const { return metric_box_->currentText(); }
 
 void MapView::cancel() {
-  if (cancel_flag_) cancel_flag_->store(true);
+  for (Worker& w : workers_) w.cancel->store(true);
 }
 
 void MapView::compute() {
   cancel();
-  joinWorker();  // a cancelled sweep stops within one batch of points
+  joinFinishedWorkers();
   if (!controller_->isValid()) {
     running_ = false;
     info_->setText(controller_->isBusy() ? QStringLiteral("analysing the design: the map follows") : QStringLiteral("invalid design: no map"));
@@ -191,23 +200,24 @@ void MapView::compute() {
   axes[0] = SweepAxis{"jp", "um", units::um, axis_values(design.geometry.profile_clearance_m / units::um)};
   axes[1] = SweepAxis{"jc", "um", units::um, axis_values(design.geometry.axial_clearance_m / units::um)};
   auto flag = std::make_shared<std::atomic<bool>>(false);
-  cancel_flag_ = flag;
+  auto done = std::make_shared<std::atomic<bool>>(false);
   const std::uint64_t generation = ++generation_;
   running_ = true;
   cancel_button_->setEnabled(true);
   progress_->setValue(0);
   info_->setText(QStringLiteral("computing %1 × %2 map…").arg(map_size).arg(map_size));
-  worker_ = std::thread([this, design, axes, flag, generation] {
+  std::thread thread([this, design, axes, flag, done, generation] {
     SweepOptions options;
     options.threads = 1;
     options.cancel = flag.get();
-    options.progress = [this, generation](std::size_t done, std::size_t total) {
-      QMetaObject::invokeMethod(this, [this, generation, done, total] {
-        if (generation == generation_) progress_->setValue(static_cast<int>(100 * done / std::max<std::size_t>(total, 1)));
+    options.progress = [this, generation](std::size_t evaluated, std::size_t total) {
+      QMetaObject::invokeMethod(this, [this, generation, evaluated, total] {
+        if (generation == generation_) progress_->setValue(static_cast<int>(100 * evaluated / std::max<std::size_t>(total, 1)));
       }, Qt::QueuedConnection);
     };
     auto result = std::make_shared<Result<SweepResult>>(run_sweep(design, axes, options));
     QMetaObject::invokeMethod(this, [this, generation, result] {
+      joinFinishedWorkers();
       if (generation != generation_) return;  // a newer map was asked for: drop this one
       running_ = false;
       cancel_button_->setEnabled(false);
@@ -226,7 +236,9 @@ void MapView::compute() {
       }
       emit finished();
     }, Qt::QueuedConnection);
+    done->store(true);
   });
+  workers_.push_back(Worker{std::move(thread), flag, done});
 }
 
 std::vector<double> MapView::metricValues() const {

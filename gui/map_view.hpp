@@ -66,7 +66,14 @@ class MapView : public QWidget {
 
  private:
   void showResult();
-  void joinWorker();
+  /// Joins the retired workers that have finished (never waits for a running one).
+  void joinFinishedWorkers();
+
+  struct Worker {
+    std::thread thread;
+    std::shared_ptr<std::atomic<bool>> cancel;
+    std::shared_ptr<std::atomic<bool>> done;
+  };
 
   Controller* controller_;
   HeatMapCanvas* canvas_;
@@ -75,8 +82,9 @@ class MapView : public QWidget {
   QPushButton* cancel_button_;
   QProgressBar* progress_;
   QLabel* info_;
-  std::thread worker_;
-  std::shared_ptr<std::atomic<bool>> cancel_flag_;
+  /// The current map's worker and the cancelled ones still finishing (a cancelled sweep may still be
+  /// building its shared geometry; the UI never waits for it).
+  std::vector<Worker> workers_;
   std::uint64_t generation_ = 0;
   bool running_ = false;
   std::optional<SweepResult> result_;
