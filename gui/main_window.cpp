@@ -304,7 +304,9 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
   }
 
   // CAD: build and write in a worker to a temporary file, renamed over the target unless cancelled.
+  if (export_running_) return QStringLiteral("another export is still running");
   if (export_worker_.joinable()) export_worker_.join();
+  export_running_ = true;
   auto cancel = std::make_shared<std::atomic<bool>>(false);
   export_cancel_ = cancel;
   auto outcome = std::make_shared<QString>();
@@ -338,7 +340,8 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
     if (progress.wasCanceled()) cancel->store(true);
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  export_worker_.join();
+  if (export_worker_.joinable()) export_worker_.join();
+  export_running_ = false;
   progress.reset();
   const QString part = path + QStringLiteral(".part");
   if (cancel->load()) {

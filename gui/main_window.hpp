@@ -67,6 +67,7 @@ class MainWindow : public QMainWindow {
   QAction* play_action_ = nullptr;
   QTimer* timer_ = nullptr;
   std::thread export_worker_;
+  bool export_running_ = false;  ///< exportTo's event loop must not start a second CAD export
   std::shared_ptr<std::atomic<bool>> export_cancel_;
 };
 
