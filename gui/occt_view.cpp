@@ -116,7 +116,7 @@ OcctView::OcctView(Controller* controller, QWidget* parent)
   occt_->view->SetImmediateUpdate(false);
   occt_->section = new Graphic3d_ClipPlane(gp_Pln(gp_Pnt(0, 0, 0), gp_Dir(0, 1, 0)));
   occt_->section->SetCapping(true);
-  occt_->section->SetCappingColor(Quantity_Color(0.75, 0.1, 0.1, Quantity_TOC_RGB));
+  occt_->section->SetUseObjectMaterial(true);  // each cut face in its part's colour
   occt_->section->SetOn(false);
   occt_->view->AddClipPlane(occt_->section);
 
