@@ -243,7 +243,7 @@ void OcctView::resizeEvent(QResizeEvent* event) {
 
 void OcctView::requestRebuild() {
   if (!controller_->isValid()) return;  // keep the last good solids on screen; the panel names the rule
-  if (controller_->geometryGeneration() == shown_generation_) return;
+  if (controller_->geometryGeneration() == shown_generation_ || controller_->geometryGeneration() == failed_generation_) return;
   if (building_) return;  // the running build's result will be checked against the generation
   startWorker();
 }
@@ -294,6 +294,7 @@ void OcctView::startWorker() {
       building_ = false;
       if (worker_.joinable()) worker_.join();
       if (!parts->ok) {
+        failed_generation_ = parts->generation;  // not retried until the geometry changes again
         emit buildFailed(parts->error);
       } else if (parts->generation == controller_->geometryGeneration()) {
         Handle(AIS_InteractiveContext)& context = occt_->context;
@@ -322,7 +323,10 @@ void OcctView::startWorker() {
         emit solidsShown();
       }
       // Geometry changed again while building: build the newest one.
-      if (controller_->isValid() && controller_->geometryGeneration() != shown_generation_) startWorker();
+      if (controller_->isValid() && controller_->geometryGeneration() != shown_generation_ &&
+          controller_->geometryGeneration() != failed_generation_) {
+        startWorker();
+      }
     }, Qt::QueuedConnection);
   });
 }

@@ -66,6 +66,7 @@ class OcctView : public QOpenGLWidget {
   bool building_ = false;
   std::uint64_t shown_generation_ = 0;
   std::uint64_t building_generation_ = 0;
+  std::uint64_t failed_generation_ = 0;  ///< a geometry whose solids OCCT could not build
   bool first_fit_done_ = false;
   std::uint64_t frame_count_ = 0;
 };
