@@ -137,6 +137,8 @@ AnalysisOutcome analyse(const Design& design) {
 }  // namespace
 
 Controller::~Controller() {
+  // ~QUndoStack emits cleanChanged; its receivers (the main window's title) are being destroyed.
+  undo_stack_.blockSignals(true);
   if (worker_.joinable()) worker_.join();
 }
 

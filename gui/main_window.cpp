@@ -88,12 +88,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), controller_(new C
   central->setStretchFactor(1, 2);
   setCentralWidget(central);
 
-  auto* design_dock = new QDockWidget(QStringLiteral("Design"), this);
+  design_dock_ = new QDockWidget(QStringLiteral("Design"), this);
+  auto* design_dock = design_dock_;
   design_dock->setObjectName(QStringLiteral("designDock"));
   design_dock->setWidget(design_panel_);
   design_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
   addDockWidget(Qt::LeftDockWidgetArea, design_dock);
-  auto* result_dock = new QDockWidget(QStringLiteral("Results"), this);
+  result_dock_ = new QDockWidget(QStringLiteral("Results"), this);
+  auto* result_dock = result_dock_;
   result_dock->setObjectName(QStringLiteral("resultDock"));
   result_dock->setWidget(results_);
   result_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -161,6 +163,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), controller_(new C
 }
 
 MainWindow::~MainWindow() {
+  // Delete the views while the controller they point to is alive (children are otherwise deleted in
+  // creation order, the controller first), and let nothing call back into this half-destroyed window.
+  timer_->stop();
+  controller_->undoStack()->disconnect(this);
+  controller_->disconnect(this);
+  delete takeCentralWidget();
+  delete design_dock_;
+  delete result_dock_;
   if (export_cancel_) export_cancel_->store(true);
   if (export_worker_.joinable()) export_worker_.join();
 }

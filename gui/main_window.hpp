@@ -8,6 +8,7 @@
 #include <thread>
 
 class QAction;
+class QDockWidget;
 class QLabel;
 class QSlider;
 class QTimer;
@@ -66,6 +67,8 @@ class MainWindow : public QMainWindow {
   QLabel* angle_label_ = nullptr;
   QAction* play_action_ = nullptr;
   QTimer* timer_ = nullptr;
+  QDockWidget* design_dock_ = nullptr;
+  QDockWidget* result_dock_ = nullptr;
   std::thread export_worker_;
   bool export_running_ = false;  ///< exportTo's event loop must not start a second CAD export
   std::shared_ptr<std::atomic<bool>> export_cancel_;

@@ -98,7 +98,8 @@ PlotsPanel::PlotsPanel(Controller* controller, QWidget* parent) : QTabWidget(par
     refreshAngle();
     if (currentWidget() == torque_table_) refreshTorqueTable();
   });
-  connect(this, &QTabWidget::currentChanged, this, [this] {
+  connect(this, &QTabWidget::currentChanged, this, [this](int index) {
+    if (index >= 0 && index < plot_kind_count) ensureFresh(static_cast<PlotKind>(index));
     if (currentWidget() == torque_table_) refreshTorqueTable();
   });
   refreshData();
@@ -145,86 +146,104 @@ void PlotsPanel::fitAxes(Plot& plot) {
   plot.y_axis->setRange(low - margin, high + margin);
 }
 
-QList<QPointF> PlotsPanel::seriesPoints(PlotKind kind, int series) const {
+QList<QPointF> PlotsPanel::seriesPoints(PlotKind kind, int series) {
+  ensureFresh(kind);
   const Plot& plot = plots_[static_cast<std::size_t>(kind)];
   if (series < 0 || series >= static_cast<int>(plot.series.size())) return {};
   return plot.series[static_cast<std::size_t>(series)]->points();
 }
 
 void PlotsPanel::refreshData() {
+  // Only the plot on screen is refilled now (a drag refills one chart, not four); the others are
+  // refilled when their tab is shown or their data is asked for.
+  stale_.fill(true);
+  const int current = currentIndex();
+  if (current >= 0 && current < plot_kind_count) refreshPlot(static_cast<PlotKind>(current));
+}
+
+void PlotsPanel::refreshPlot(PlotKind kind) {
+  const auto index = static_cast<std::size_t>(kind);
+  stale_[index] = false;
+  Plot& plot = plots_[index];
   const PumpAnalysis* analysis = controller_->analysis();
   if (analysis == nullptr) {
-    for (int i = 0; i < plot_kind_count; ++i) {
-      Plot& plot = plots_[static_cast<std::size_t>(i)];
-      for (QLineSeries* series : plot.series) series->clear();
-      plot.crosshair->clear();
-      plot.chart->setTitle(plotTitle(static_cast<PlotKind>(i)) +
-                           (controller_->isBusy() ? QStringLiteral(" — analysing…") : QStringLiteral(" — invalid design")));
-    }
+    for (QLineSeries* series : plot.series) series->clear();
+    plot.crosshair->clear();
+    plot.chart->setTitle(plotTitle(kind) + (controller_->isBusy() ? QStringLiteral(" — analysing…") : QStringLiteral(" — invalid design")));
     return;
   }
+  plot.chart->setTitle(plotTitle(kind));
   const RevolutionTable& rev = analysis->geometry.revolution;
   const int Z = rev.chamber_count;
   const std::size_t n = rev.angle_count();
   QList<QPointF> points;
   points.reserve(static_cast<qsizetype>(n));
-  const auto fill = [&](QLineSeries* series, auto value_at) {
+  const auto fill = [&](std::size_t series, auto value_at) {
     points.clear();
     // Not closed at 360°: after one shaft turn the chambers have moved on by one gap.
     for (std::size_t j = 0; j < n; ++j) points.append(QPointF(rev.shaft_angle_rad[j] / deg, value_at(j)));
-    series->replace(points);
+    plot.series[series]->replace(points);
   };
-
-  for (int i = 0; i < plot_kind_count; ++i) {
-    plots_[static_cast<std::size_t>(i)].chart->setTitle(plotTitle(static_cast<PlotKind>(i)));
+  switch (kind) {
+    case PlotKind::volumes: {
+      QStringList names;
+      for (int k = 0; k < Z; ++k) names << QStringLiteral("V%1").arg(k);
+      setSeriesCount(plot, Z, names);
+      for (int k = 0; k < Z; ++k) fill(static_cast<std::size_t>(k), [&](std::size_t j) { return rev.volume(j, k) / units::mm3; });
+      break;
+    }
+    case PlotKind::ports: {
+      setSeriesCount(plot, 2, {QStringLiteral("inlet overlap"), QStringLiteral("outlet overlap")});
+      const PortTable& table = analysis->flow.port_table;
+      fill(0, [&](std::size_t j) { return table.inlet_overlap_m2[table.index(j, 0)] / units::mm2; });
+      fill(1, [&](std::size_t j) { return table.outlet_overlap_m2[table.index(j, 0)] / units::mm2; });
+      plot.series[0]->setPen(QPen(QColor(0, 90, 200), 2));
+      plot.series[1]->setPen(QPen(QColor(200, 0, 0), 2));
+      break;
+    }
+    case PlotKind::flow: {
+      setSeriesCount(plot, 3, {QStringLiteral("ideal ports"), QStringLiteral("theoretical, real ports"),
+                               QStringLiteral("real (") + QString::fromUtf8(to_string(analysis->volumetric.headline)) + ")"});
+      const VolumetricResult& vol = analysis->volumetric;
+      fill(0, [&](std::size_t j) { return rev.ideal_flow_m3_s[j] / units::litre_per_min; });
+      fill(1, [&](std::size_t j) { return vol.theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min; });
+      fill(2, [&](std::size_t j) { return vol.real_flow_m3_s_per_angle[j] / units::litre_per_min; });
+      // Ideal and real-port flow coincide where the ports switch at the extremes: draw the ideal one
+      // wide and dashed under the other so both stay visible.
+      plot.series[0]->setPen(QPen(chamber_colours[0], 4, Qt::DashLine));
+      plot.series[1]->setPen(QPen(chamber_colours[1], 1.6));
+      break;
+    }
+    case PlotKind::torque: {
+      setSeriesCount(plot, 4, {QStringLiteral("shaft M_i + (Z−1)/Z·M_o"), QStringLiteral("inner rotor M_i"),
+                               QStringLiteral("outer rotor M_o"), QStringLiteral("ideal ΔP·D/2π")});
+      const MechanicalResult& mech = analysis->mechanical;
+      fill(0, [&](std::size_t j) { return mech.shaft_pressure_torque_Nm_per_angle[j]; });
+      fill(1, [&](std::size_t j) { return mech.inner_pressure_torque_Nm_per_angle[j]; });
+      fill(2, [&](std::size_t j) { return mech.outer_pressure_torque_Nm_per_angle[j]; });
+      fill(3, [&](std::size_t) { return mech.ideal_shaft_pressure_torque_Nm; });
+      plot.series[3]->setPen(QPen(QColor(90, 90, 90), 1.5, Qt::DotLine));
+      break;
+    }
   }
+  fitAxes(plot);
+  refreshCrosshair(plot);
+}
 
-  Plot& volumes = plots_[static_cast<std::size_t>(PlotKind::volumes)];
-  QStringList names;
-  for (int k = 0; k < Z; ++k) names << QStringLiteral("V%1").arg(k);
-  setSeriesCount(volumes, Z, names);
-  for (int k = 0; k < Z; ++k) fill(volumes.series[static_cast<std::size_t>(k)], [&](std::size_t j) { return rev.volume(j, k) / units::mm3; });
-
-  Plot& ports = plots_[static_cast<std::size_t>(PlotKind::ports)];
-  setSeriesCount(ports, 2, {QStringLiteral("inlet overlap"), QStringLiteral("outlet overlap")});
-  const PortTable& table = analysis->flow.port_table;
-  fill(ports.series[0], [&](std::size_t j) { return table.inlet_overlap_m2[table.index(j, 0)] / units::mm2; });
-  fill(ports.series[1], [&](std::size_t j) { return table.outlet_overlap_m2[table.index(j, 0)] / units::mm2; });
-  ports.series[0]->setPen(QPen(QColor(0, 90, 200), 2));
-  ports.series[1]->setPen(QPen(QColor(200, 0, 0), 2));
-
-  Plot& flow = plots_[static_cast<std::size_t>(PlotKind::flow)];
-  setSeriesCount(flow, 3, {QStringLiteral("ideal ports"), QStringLiteral("theoretical, real ports"),
-                           QStringLiteral("real (") + QString::fromUtf8(to_string(analysis->volumetric.headline)) + ")"});
-  const VolumetricResult& vol = analysis->volumetric;
-  fill(flow.series[0], [&](std::size_t j) { return rev.ideal_flow_m3_s[j] / units::litre_per_min; });
-  fill(flow.series[1], [&](std::size_t j) { return vol.theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min; });
-  fill(flow.series[2], [&](std::size_t j) { return vol.real_flow_m3_s_per_angle[j] / units::litre_per_min; });
-  // Ideal and real-port flow coincide where the ports switch at the extremes: draw the ideal one
-  // wide and dashed under the other so both stay visible.
-  flow.series[0]->setPen(QPen(chamber_colours[0], 4, Qt::DashLine));
-  flow.series[1]->setPen(QPen(chamber_colours[1], 1.6));
-
-  Plot& torque = plots_[static_cast<std::size_t>(PlotKind::torque)];
-  setSeriesCount(torque, 4, {QStringLiteral("shaft M_i + (Z−1)/Z·M_o"), QStringLiteral("inner rotor M_i"),
-                             QStringLiteral("outer rotor M_o"), QStringLiteral("ideal ΔP·D/2π")});
-  const MechanicalResult& mech = analysis->mechanical;
-  fill(torque.series[0], [&](std::size_t j) { return mech.shaft_pressure_torque_Nm_per_angle[j]; });
-  fill(torque.series[1], [&](std::size_t j) { return mech.inner_pressure_torque_Nm_per_angle[j]; });
-  fill(torque.series[2], [&](std::size_t j) { return mech.outer_pressure_torque_Nm_per_angle[j]; });
-  fill(torque.series[3], [&](std::size_t) { return mech.ideal_shaft_pressure_torque_Nm; });
-  torque.series[3]->setPen(QPen(QColor(90, 90, 90), 1.5, Qt::DotLine));
-
-  for (Plot& plot : plots_) fitAxes(plot);
-  refreshAngle();
+void PlotsPanel::refreshCrosshair(Plot& plot) {
+  if (controller_->analysis() == nullptr) return;
+  const double x = controller_->shaftAngle() / deg;
+  plot.crosshair->replace(QList<QPointF>{QPointF(x, plot.y_axis->min()), QPointF(x, plot.y_axis->max())});
 }
 
 void PlotsPanel::refreshAngle() {
-  if (controller_->analysis() == nullptr) return;
-  const double x = controller_->shaftAngle() / deg;
-  for (Plot& plot : plots_) {
-    plot.crosshair->replace(QList<QPointF>{QPointF(x, plot.y_axis->min()), QPointF(x, plot.y_axis->max())});
+  for (std::size_t i = 0; i < plots_.size(); ++i) {
+    if (!stale_[i]) refreshCrosshair(plots_[i]);
   }
+}
+
+void PlotsPanel::ensureFresh(PlotKind kind) {
+  if (stale_[static_cast<std::size_t>(kind)]) refreshPlot(kind);
 }
 
 void PlotsPanel::refreshTorqueTable() {
@@ -288,6 +307,7 @@ void PlotsPanel::refreshTorqueTable() {
 }
 
 void PlotsPanel::setOverlay(PlotKind kind, const QString& name, const QList<QPointF>& points) {
+  ensureFresh(kind);
   Plot& plot = plots_[static_cast<std::size_t>(kind)];
   QScatterSeries* series = nullptr;
   for (QScatterSeries* s : plot.overlays) {

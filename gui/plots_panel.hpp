@@ -35,8 +35,8 @@ class PlotsPanel : public QTabWidget {
   [[nodiscard]] QChartView* chartView(PlotKind kind) const { return plots_[static_cast<std::size_t>(kind)].view; }
   [[nodiscard]] QTableWidget* torqueTable() const { return torque_table_; }
   [[nodiscard]] MapView* mapView() const { return map_view_; }
-  /// Number of points the model series of a plot holds (tests: the plots changed).
-  [[nodiscard]] QList<QPointF> seriesPoints(PlotKind kind, int series) const;
+  /// The points of a model series of a plot (refilled first if stale), e.g. for tests.
+  [[nodiscard]] QList<QPointF> seriesPoints(PlotKind kind, int series);
   /// Overlays imported data (display units of the plot: deg on x) as a scatter series; replaces an
   /// overlay of the same name.
   void setOverlay(PlotKind kind, const QString& name, const QList<QPointF>& points);
@@ -58,12 +58,16 @@ class PlotsPanel : public QTabWidget {
   Plot makePlot(const QString& title, const QString& y_title);
   void setSeriesCount(Plot& plot, int count, const QStringList& names);
   void refreshData();
+  void refreshPlot(PlotKind kind);
+  void ensureFresh(PlotKind kind);
+  void refreshCrosshair(Plot& plot);
   void refreshAngle();
   void refreshTorqueTable();
   void fitAxes(Plot& plot);
 
   Controller* controller_;
   std::array<Plot, plot_kind_count> plots_;
+  std::array<bool, plot_kind_count> stale_{};  ///< data older than the analysis (refilled when shown)
   QTableWidget* torque_table_ = nullptr;
   MapView* map_view_ = nullptr;
 };
