@@ -2,7 +2,8 @@
 // OCCT, Qt's FBO wrapped in paintGL), showing the rotors, the port plate and the housing. The rotors
 // turn with the shaft angle by their AIS local transformations (no solid is rebuilt to animate); the
 // solids are rebuilt in a worker thread when the geometry changes, stale results being dropped by a
-// generation counter. While the design is invalid the solids are hidden and a label says so. Left drag orbits, right/middle drag pans, the wheel zooms; a clip plane through
+// generation counter. While the design is invalid the solids are hidden and a label says so. Left
+// drag orbits, middle drag pans, the wheel zooms (AIS_ViewController); a clip plane through
 // the line of centres gives the section view.
 #pragma once
 
