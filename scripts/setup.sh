@@ -8,7 +8,7 @@ packages=(
   cmake ninja-build g++ pkgconf git
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libeigen3-dev libpolyclipping-dev
-  qt6-base-dev libqt6opengl6-dev qt6-charts-dev
+  qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev
   libocct-data-exchange-dev libtbb-dev libfontconfig-dev
   clang-14 clang libclang-rt-14-dev
   xvfb xauth libgl1-mesa-dri fonts-dejavu-core imagemagick librsvg2-bin
@@ -35,7 +35,13 @@ cd "$project_dir"
 cmake --preset release
 cmake --build --preset release
 
+# An interactive session with a display starts the desktop application; CI and headless runs (no
+# display or no terminal, or GEROTOR_NO_GUI=1) get the CLI report.
+if [ -n "${DISPLAY:-}" ] && [ -t 0 ] && [ -t 1 ] && [ -z "${GEROTOR_NO_GUI:-}" ] && [ -x ./build/release/gui/gerotor-studio ]; then
+  echo "setup: built. A display is available: starting the desktop application gerotor-studio"
+  exec ./build/release/gui/gerotor-studio
+fi
 echo
-echo "setup: built. The main job, on the embedded example design:"
+echo "setup: built. No display: the main job, on the embedded example design:"
 echo
 ./build/release/cli/gerotor analyze

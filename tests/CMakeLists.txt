@@ -7,6 +7,7 @@ add_executable(gerotor_tests
   test_chambers.cpp
   test_analysis.cpp
   test_design_io.cpp
+  test_data_import.cpp
   test_cli.cpp
   test_ports.cpp
   test_flow.cpp
