@@ -23,6 +23,12 @@
 
 #include "occt_view.hpp"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 #include <QApplication>
 #include <QLabel>
 #include <QMouseEvent>
@@ -39,6 +45,13 @@
 namespace gerotor::gui {
 
 namespace {
+
+/// The solids are built beside an interactive UI: the UI thread (and the X server) go first. Linux
+/// threads have their own nice value; nothing happens where that is not allowed.
+void lower_this_threads_priority() {
+  errno = 0;
+  (void)::setpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)), 10);
+}
 
 Quantity_Color to_occt(const QColor& c) {
   return Quantity_Color(c.redF(), c.greenF(), c.blueF(), Quantity_TOC_sRGB);
@@ -224,16 +237,30 @@ void OcctView::onAnalysisChanged() {
 
 void OcctView::showOrHideSolids() {
   const bool valid = controller_->isValid();
+  bool changed = false;
   for (const Handle(AIS_Shape)* shape : {&occt_->inner, &occt_->outer, &occt_->plate, &occt_->housing}) {
     if (shape->IsNull()) continue;
-    if (!valid) occt_->context->Erase(*shape, false);
-    else if (!occt_->context->IsDisplayed(*shape)) occt_->context->Display(*shape, false);
+    if (!valid && occt_->context->IsDisplayed(*shape)) {
+      occt_->context->Erase(*shape, false);
+      changed = true;
+    } else if (valid && !occt_->context->IsDisplayed(*shape)) {
+      occt_->context->Display(*shape, false);
+      changed = true;
+    }
   }
-  invalid_label_->setText(controller_->isBusy() ? QStringLiteral("Analysing the design…")
-                                                : QStringLiteral("Invalid design: no solids (the design panel names the rules)"));
-  invalid_label_->setVisible(!valid);
-  occt_->view->Invalidate();
-  update();
+  const QString label = controller_->isBusy() ? QStringLiteral("Analysing the design…")
+                                              : QStringLiteral("Invalid design: no solids (the design panel names the rules)");
+  if (invalid_label_->text() != label) invalid_label_->setText(label);
+  if (invalid_label_->isVisible() == valid) {
+    invalid_label_->setVisible(!valid);
+    changed = true;
+  }
+  // The solids on screen only change when they are shown or hidden here, or when a rebuild arrives:
+  // a valid edit does not repaint the 3D view (a frame costs ~18 ms under software GL) until then.
+  if (changed) {
+    occt_->view->Invalidate();
+    update();
+  }
 }
 
 void OcctView::resizeEvent(QResizeEvent* event) {
@@ -256,6 +283,7 @@ void OcctView::startWorker() {
   building_ = true;
   building_generation_ = generation;
   worker_ = std::thread([this, design, ports, generation] {
+    lower_this_threads_priority();
     auto parts = std::make_shared<BuiltParts>();
     parts->generation = generation;
     try {
@@ -265,6 +293,7 @@ void OcctView::startWorker() {
       // The housing parts on a second thread while this one builds the rotors; each meshed here, off
       // the UI thread, so that the AIS shapes use the triangulation as it is.
       auto housing_job = std::async(std::launch::async, [&rotors, &ports, deflection] {
+        lower_this_threads_priority();
         auto built = cad::build_housing_parts(*rotors, ports);
         if (built) {
           BRepMesh_IncrementalMesh plate_mesh(built.value().port_plate, deflection, false, 0.35, false);
@@ -296,7 +325,9 @@ void OcctView::startWorker() {
       if (!parts->ok) {
         failed_generation_ = parts->generation;  // not retried until the geometry changes again
         emit buildFailed(parts->error);
-      } else if (parts->generation == controller_->geometryGeneration()) {
+      } else if (parts->generation > shown_generation_) {
+        // The newest solids built so far, even if the geometry moved on meanwhile (a slider drag): the
+        // view follows the drag one build behind instead of freezing until it stops.
         Handle(AIS_InteractiveContext)& context = occt_->context;
         for (Handle(AIS_Shape)* shape : {&occt_->inner, &occt_->outer, &occt_->plate, &occt_->housing}) {
           if (!shape->IsNull()) context->Remove(*shape, false);

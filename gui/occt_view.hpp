@@ -1,8 +1,9 @@
 // The 3D view: OpenCASCADE rendering inside a QOpenGLWidget (STACK.md: Qt's GL context wrapped for
 // OCCT, Qt's FBO wrapped in paintGL), showing the rotors, the port plate and the housing. The rotors
 // turn with the shaft angle by their AIS local transformations (no solid is rebuilt to animate); the
-// solids are rebuilt in a worker thread when the geometry changes, stale results being dropped by a
-// generation counter. While the design is invalid the solids are hidden and a label says so. Left
+// solids are rebuilt in a worker thread when the geometry changes, one build at a time: a result
+// newer than the one on screen is shown (during a drag the view follows one build behind) and the
+// newest geometry is built next (generation counter). While the design is invalid the solids are hidden and a label says so. Left
 // drag orbits, middle drag pans, the wheel zooms (AIS_ViewController); a clip plane through
 // the line of centres gives the section view.
 #pragma once
