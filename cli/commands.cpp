@@ -386,7 +386,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         }
         return exit_invalid;
       }
-      const SweepResult& s = *result;
+      SweepResult s = std::move(result).value();
+      s.metric = metric->name;
       if (!sweep_csv.empty()) write_text_file(sweep_csv, sweep_to_csv(s));
       if (!sweep_json.empty()) write_text_file(sweep_json, sweep_to_json(s));
       if (!sweep_svg.empty()) {

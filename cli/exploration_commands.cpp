@@ -27,6 +27,7 @@ struct ExplorationCommands {
   CLI::App* tolerance = nullptr;
   CLI::App* optimize = nullptr;
   CLI::App* merge = nullptr;
+  CLI::Option* merge_metric = nullptr;
   // shared
   std::string design_path;
   std::string shard_text;
@@ -115,15 +116,33 @@ int finish_map(const SweepResult& s, const ExplorationCommands& c, std::ostream&
     }
     return text;
   };
-  std::string text = strprintf("map: %zu of %zu points%s, %zu valid (%.1f %%), %zu invalid; %.3f s\n", s.points.size(), s.total_points,
+  std::string text = strprintf("map: %zu of %zu points%s, %zu valid (%.1f %%), %zu invalid%s\n", s.points.size(), s.total_points,
                                whole ? "" : strprintf(" (shard %zu/%zu)", s.shard.index, s.shard.count).c_str(), valid,
                                s.points.empty() ? 0.0 : 100.0 * static_cast<double>(valid) / static_cast<double>(s.points.size()),
-                               s.points.size() - valid, s.seconds);
-  if (!rules.empty()) {
-    text += "the valid region is bounded by (first rule broken, number of points):\n";
-    std::sort(rules.begin(), rules.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
-    for (const auto& [r, n] : rules) text += strprintf("  %-26s %zu\n", r.c_str(), n);
+                               s.points.size() - valid, s.seconds > 0 ? strprintf("; %.3f s", s.seconds).c_str() : "");
+  // Which rules bound the valid region: those of invalid cells next to a valid one (whole 2-D maps).
+  std::vector<std::string> bounding;
+  if (whole && s.axes.size() == 2) {
+    const std::size_t nx = s.axes[1].values.size(), ny = s.axes[0].values.size();
+    for (std::size_t iy = 0; iy < ny; ++iy) {
+      for (std::size_t ix = 0; ix < nx; ++ix) {
+        const SweepPoint& p = s.points[iy * nx + ix];
+        if (p.valid || std::find(bounding.begin(), bounding.end(), p.rule) != bounding.end()) continue;
+        const bool next_to_valid = (ix > 0 && s.points[iy * nx + ix - 1].valid) || (ix + 1 < nx && s.points[iy * nx + ix + 1].valid) ||
+                                   (iy > 0 && s.points[(iy - 1) * nx + ix].valid) || (iy + 1 < ny && s.points[(iy + 1) * nx + ix].valid);
+        if (next_to_valid) bounding.push_back(p.rule);
+      }
+    }
   }
+  if (!rules.empty()) {
+    text += "invalid points by the first rule they break (* = the rule also bounds the valid region):\n";
+    std::sort(rules.begin(), rules.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    for (const auto& [r, n] : rules) {
+      const bool bounds = std::find(bounding.begin(), bounding.end(), r) != bounding.end();
+      text += strprintf("  %-26s %zu%s\n", r.c_str(), n, bounds ? "  *" : "");
+    }
+  }
+  if (valid == 0) text += "no valid design in the map: every point breaks a rule\n";
   if (best != nullptr) {
     const StudyMetric& m = study_metrics()[static_cast<std::size_t>(column)];
     text += strprintf("%s [%s] inside the valid region: highest %.6g at %s; lowest %.6g at %s\n", m.name, m.unit,
@@ -148,8 +167,9 @@ int finish_tolerance(const ToleranceRun& run, const ExplorationCommands& c, std:
   }
   std::string text = tolerance_report(run, *summary);
   if (!run.shard.whole()) {
-    text = strprintf("(shard %zu/%zu: samples %zu to %zu of %zu; merge the shards' --run files with 'gerotor merge')\n", run.shard.index,
-                     run.shard.count, run.shard.begin(run.total_samples), run.shard.end(run.total_samples), run.total_samples) +
+    text = strprintf("(shard %zu/%zu: samples %zu to %zu of %zu, counted from 0; merge the shards' --run files with 'gerotor merge')\n",
+                     run.shard.index, run.shard.count, run.shard.begin(run.total_samples), run.shard.end(run.total_samples) - 1,
+                     run.total_samples) +
            text;
   }
   return emit(out, err, text);
@@ -167,6 +187,23 @@ int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c
   if (!c.csv.empty()) write_text_file(c.csv, pareto_csv(run, *pareto));
   if (!c.svg.empty()) write_text_file(c.svg, pareto_svg(run, *pareto, title_of(run.design_json, "Pareto front")));
   std::string text = optimization_report(run, *pareto);
+  if (pareto->front.empty()) {
+    // Nothing feasible: say why (what the final population breaks) and fail, so a script notices.
+    std::vector<std::pair<std::string, std::size_t>> reasons;
+    std::size_t too_large = 0;
+    for (const auto& member : run.population) {
+      if (member.violation > 0 && member.violation < 10) ++too_large;
+    }
+    if (too_large > 0) reasons.emplace_back(strprintf("outer diameter above %g mm", run.settings.max_outer_diameter_m / units::mm), too_large);
+    const std::size_t invalid = run.population.size() - too_large;
+    if (invalid > 0) reasons.emplace_back("a validity rule broken (see 'gerotor map' over the same bounds)", invalid);
+    std::string why;
+    for (const auto& [what, n] : reasons) why += strprintf("%s%zu with %s", why.empty() ? "" : "; ", n, what.c_str());
+    emit(out, err, text);
+    err << "error: optimisation: no feasible design in the final population (" << why
+        << "): widen the bounds, raise --max-od or lower --target-displacement\n";
+    return exit_invalid;
+  }
   if (!run.settings.shard.whole()) {
     text = strprintf("(island %zu/%zu: merge the islands' --run files with 'gerotor merge' for the joint front)\n",
                      run.settings.shard.index, run.settings.shard.count) + text;
@@ -203,7 +240,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   ExplorationCommandsPtr c(new ExplorationCommands);
   std::string parameter_help;
   for (const auto& p : design_parameters()) {
-    if (p.changes_geometry) parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
+    if (p.changes_geometry && std::string(p.name) != "H") parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
   }
   std::string metric_help;
   for (const auto& m : study_metrics()) metric_help += strprintf("\n  %-20s %s [%s]", m.name, m.description, m.unit);
@@ -214,7 +251,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
                                      "region, and a metric inside it (CSV/JSON and SVG).");
   c->map->add_option("design", c->design_path, "design file (JSON); default: the embedded example");
   c->map->add_option("--vary", c->axes, "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT], exactly twice. Any sweep parameter; "
-                                        "the geometry ones:" + parameter_help)
+                                        "the geometry ones (and H):" + parameter_help)
       ->required()
       ->expected(2, 2);
   c->map->add_option("--metric", c->metric, "metric coloured inside the valid region (default displacement):" + metric_help);
@@ -267,7 +304,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->merge = app.add_subcommand("merge", "Join the shards of a sweep, map, tolerance study or optimisation (their JSON files, any order) "
                                          "and write the outputs of the whole study.");
   c->merge->add_option("files", c->files, "the shards' JSON files (sweep/map --json, tolerance/optimize --run)")->required();
-  c->merge->add_option("--metric", c->metric, "metric of a merged sweep or map (default displacement)");
+  c->merge_metric = c->merge->add_option("--metric", c->metric, "metric of a merged sweep or map (default: the one its shards were run with)");
   c->merge->add_option("--csv", c->csv, "CSV of the whole study (as the unsharded command writes it)");
   c->merge->add_option("--json", c->json, "JSON of the whole study (sweep/map: points; tolerance: summary)");
   c->merge->add_option("--svg", c->svg, "SVG of the whole study");
@@ -332,6 +369,7 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     }
     SweepResult s = std::move(result).value();
     s.study = "map";
+    s.metric = c.metric;
     return finish_map(s, c, out, err);
   }
 
@@ -410,6 +448,8 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
   } catch (const nlohmann::json::exception&) {
     format.clear();
   }
+  std::string files_label;
+  for (const auto& f : c.files) files_label += (files_label.empty() ? "" : ", ") + f;
   auto report = [&](const std::string& file, const Diagnostics& d) {
     print_diagnostics(err, file, d, "error");
     return exit_invalid;
@@ -421,8 +461,12 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
       if (!s) return report(c.files[i], s.diagnostics());
       shards.push_back(std::move(s).value());
     }
-    auto merged = merge_sweeps(std::move(shards));
-    if (!merged) return report("merge", merged.diagnostics());
+    auto merged_result = merge_sweeps(std::move(shards));
+    if (!merged_result) return report(files_label, merged_result.diagnostics());
+    SweepResult whole = std::move(merged_result).value();
+    if (c.merge_metric->count() == 0 && !whole.metric.empty()) c.metric = whole.metric;
+    whole.metric = c.metric;
+    const SweepResult* merged = &whole;
     if (merged->study == "map" && merged->axes.size() == 2) return finish_map(*merged, c, out, err);
     if (!c.csv.empty()) write_text_file(c.csv, sweep_to_csv(*merged));
     if (!c.json.empty()) write_text_file(c.json, sweep_to_json(*merged));
@@ -437,7 +481,7 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
       shards.push_back(std::move(r).value());
     }
     auto merged = merge_tolerance_runs(std::move(shards));
-    if (!merged) return report("merge", merged.diagnostics());
+    if (!merged) return report(files_label, merged.diagnostics());
     return finish_tolerance(*merged, c, out, err);
   }
   if (format == "gerotor-studio-optimization-run") {
@@ -448,7 +492,7 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
       islands.push_back(std::move(r).value());
     }
     auto merged = merge_optimization_runs(std::move(islands));
-    if (!merged) return report("merge", merged.diagnostics());
+    if (!merged) return report(files_label, merged.diagnostics());
     return finish_optimization(*merged, c, study, out, err);
   }
   err << "error: " << c.files.front()

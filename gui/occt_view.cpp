@@ -28,6 +28,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 
 #include <QApplication>
 #include <QLabel>
@@ -349,6 +350,13 @@ void OcctView::startWorker() {
         show(occt_->plate, Quantity_Color(0.62, 0.64, 0.66, Quantity_TOC_RGB), 0);
         show(occt_->housing, Quantity_Color(0.55, 0.57, 0.6, Quantity_TOC_RGB), 0.55);
         shown_generation_ = parts->generation;
+        // Fit again when the pump's size changed much (another design opened, a preset): small edits
+        // keep the user's view.
+        const double size = controller_->design().geometry.outer_diameter_m;
+        if (fitted_size_m_ <= 0 || std::abs(size / fitted_size_m_ - 1) > 0.25) {
+          fitted_size_m_ = size;
+          first_fit_done_ = false;
+        }
         applyAngle();
         showOrHideSolids();  // the design may have become invalid while the solids were built
         emit solidsShown();

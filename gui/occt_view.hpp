@@ -70,6 +70,7 @@ class OcctView : public QOpenGLWidget {
   std::uint64_t building_generation_ = 0;
   std::uint64_t failed_generation_ = 0;  ///< a geometry whose solids OCCT could not build
   bool first_fit_done_ = false;
+  double fitted_size_m_ = 0;  ///< outside diameter of the design the view was last fitted to
   std::uint64_t frame_count_ = 0;
 };
 

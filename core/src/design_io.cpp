@@ -272,8 +272,8 @@ Result<Design> parse_design_json(std::string_view text) {
         const DesignParameter* parameter = find_design_parameter(t.parameter);
         if (parameter == nullptr || t.parameter == "Z") {
           if (!t.parameter.empty()) {
-            problems.push_back({rule::tolerances, strprintf("'%sparameter' is \"%s\": not a parameter that can vary continuously (use one of: %s; not Z)",
-                                                            path.c_str(), t.parameter.c_str(), design_parameter_names().c_str())});
+            problems.push_back({rule::tolerances, strprintf("'%sparameter' is \"%s\": not a parameter that can vary continuously (use one of: %s)",
+                                                            path.c_str(), t.parameter.c_str(), tolerable_parameter_names().c_str())});
           }
           continue;
         }

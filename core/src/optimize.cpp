@@ -338,7 +338,9 @@ Result<OptimizationRun> merge_optimization_runs(std::vector<OptimizationRun> isl
   std::sort(islands.begin(), islands.end(),
             [](const OptimizationRun& a, const OptimizationRun& b) { return a.settings.shard.index < b.settings.shard.index; });
   const std::size_t count = islands.front().settings.shard.count;
-  if (islands.size() != count) return bad(strprintf("%zu island(s) given, the study has %zu", islands.size(), count));
+  std::vector<std::size_t> given;
+  for (const auto& island : islands) given.push_back(island.settings.shard.index);
+  if (islands.size() != count) return bad(shard_count_message(given, count));
   OptimizationRun merged = islands.front();
   merged.population.clear();
   merged.feasible_history.clear();
@@ -359,7 +361,7 @@ Result<OptimizationRun> merge_optimization_runs(std::vector<OptimizationRun> isl
   };
   for (std::size_t i = 0; i < count; ++i) {
     OptimizationRun& r = islands[i];
-    if (r.settings.shard.count != count || r.settings.shard.index != i) return bad(strprintf("island %zu/%zu is missing or given twice", i, count));
+    if (r.settings.shard.count != count || r.settings.shard.index != i) return bad(shard_count_message(given, count));
     if (r.design_json != merged.design_json || !same_settings(r.settings, merged.settings)) {
       return bad(strprintf("island %zu/%zu is from a different study (design or settings)", i, count));
     }

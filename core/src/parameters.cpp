@@ -36,6 +36,14 @@ std::string design_parameter_names() {
   return names;
 }
 
+std::string tolerable_parameter_names() {
+  std::string names;
+  for (const auto& p : design_parameters()) {
+    if (std::string(p.name) != "Z") names += (names.empty() ? "" : ", ") + std::string(p.name);
+  }
+  return names;
+}
+
 std::vector<UnitFactor> units_like(const std::string& default_unit) {
   if (default_unit == "um" || default_unit == "mm") return {{"um", units::um}, {"mm", units::mm}, {"m", 1.0}};
   if (default_unit == "bar") return {{"bar", units::bar}, {"kPa", 1e3}, {"MPa", 1e6}, {"Pa", 1.0}};

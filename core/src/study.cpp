@@ -98,6 +98,19 @@ Resolution exploration_resolution(const RotorGeometry& geometry) {
   return r;
 }
 
+std::string shard_count_message(const std::vector<std::size_t>& given, std::size_t count) {
+  std::string missing, doubled;
+  for (std::size_t i = 0; i < count && missing.size() < 200; ++i) {
+    const auto n = std::count(given.begin(), given.end(), i);
+    if (n == 0) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
+    if (n > 1) doubled += (doubled.empty() ? "" : ", ") + std::to_string(i);
+  }
+  std::string text = strprintf("%zu shard file(s) given for a study of %zu shards", given.size(), count);
+  if (!missing.empty()) text += "; missing: " + missing;
+  if (!doubled.empty()) text += "; given twice: " + doubled;
+  return text;
+}
+
 Result<Shard> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
   auto whole_number = [](const std::string& s, std::size_t& out) {

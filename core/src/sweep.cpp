@@ -159,6 +159,7 @@ std::string sweep_to_json(const SweepResult& sweep) {
   root["format"] = "gerotor-studio-sweep";
   root["version"] = 1;
   root["study"] = sweep.study;
+  if (!sweep.metric.empty()) root["metric"] = sweep.metric;
   root["shared_geometry"] = sweep.shared_geometry;
   root["cancelled"] = sweep.cancelled;
   root["total_points"] = sweep.total_points;
@@ -257,6 +258,8 @@ Result<SweepResult> sweep_from_json(const std::string& text) {
     if (root.value("version", 0) != 1) return bad("unsupported sweep file version");
     SweepResult sweep;
     sweep.study = root.value("study", "sweep");
+    sweep.metric = root.value("metric", "");
+    if (!sweep.metric.empty() && find_study_metric(sweep.metric) < 0) return bad("unknown metric '" + sweep.metric + "'");
     sweep.shared_geometry = root.at("shared_geometry").get<bool>();
     sweep.cancelled = root.at("cancelled").get<bool>();
     sweep.total_points = root.at("total_points").get<std::size_t>();
@@ -327,7 +330,9 @@ Result<SweepResult> merge_sweeps(std::vector<SweepResult> shards) {
   std::sort(shards.begin(), shards.end(), [](const SweepResult& a, const SweepResult& b) { return a.shard.index < b.shard.index; });
   const SweepResult& first = shards.front();
   const std::size_t count = first.shard.count;
-  if (shards.size() != count) return bad(strprintf("%zu shard(s) given, the study has %zu", shards.size(), count));
+  std::vector<std::size_t> given;
+  for (const auto& shard : shards) given.push_back(shard.shard.index);
+  if (shards.size() != count) return bad(shard_count_message(given, count));
   SweepResult merged = first;
   merged.points.clear();
   merged.shard = Shard{};
@@ -335,8 +340,9 @@ Result<SweepResult> merge_sweeps(std::vector<SweepResult> shards) {
   merged.seconds = 0;
   for (std::size_t i = 0; i < shards.size(); ++i) {
     SweepResult& s = shards[i];
-    if (s.shard.count != count || s.shard.index != i) return bad(strprintf("shard %zu/%zu is missing or given twice", i, count));
-    if (s.total_points != first.total_points || s.design_json != first.design_json || s.study != first.study || s.axes.size() != first.axes.size()) {
+    if (s.shard.count != count || s.shard.index != i) return bad(shard_count_message(given, count));
+    if (s.total_points != first.total_points || s.design_json != first.design_json || s.study != first.study ||
+        s.metric != first.metric || s.axes.size() != first.axes.size()) {
       return bad(strprintf("shard %zu/%zu is from a different study (design or grid)", i, count));
     }
     for (std::size_t a = 0; a < s.axes.size(); ++a) {

@@ -257,18 +257,22 @@ Result<ToleranceRun> merge_tolerance_runs(std::vector<ToleranceRun> shards) {
   if (shards.empty()) return bad("nothing to merge");
   std::sort(shards.begin(), shards.end(), [](const ToleranceRun& a, const ToleranceRun& b) { return a.shard.index < b.shard.index; });
   const std::size_t count = shards.front().shard.count;
-  if (shards.size() != count) return bad(strprintf("%zu shard(s) given, the study has %zu", shards.size(), count));
+  std::vector<std::size_t> given;
+  for (const auto& shard : shards) given.push_back(shard.shard.index);
+  if (shards.size() != count) return bad(shard_count_message(given, count));
   ToleranceRun merged = shards.front();
   merged.samples.clear();
   merged.shard = Shard{};
   merged.seconds = 0;
   for (std::size_t i = 0; i < count; ++i) {
     ToleranceRun& s = shards[i];
-    if (s.shard.count != count || s.shard.index != i) return bad(strprintf("shard %zu/%zu is missing or given twice", i, count));
-    if (s.design_json != merged.design_json || s.seed != merged.seed || s.total_samples != merged.total_samples ||
-        s.exploration_resolution != merged.exploration_resolution) {
-      return bad(strprintf("shard %zu/%zu is from a different study (design, seed, samples or resolution)", i, count));
-    }
+    if (s.shard.count != count || s.shard.index != i) return bad(shard_count_message(given, count));
+    const char* differs = s.design_json != merged.design_json                       ? "its design"
+                          : s.seed != merged.seed                                     ? "its seed"
+                          : s.total_samples != merged.total_samples                   ? "its number of samples"
+                          : s.exploration_resolution != merged.exploration_resolution ? "its resolution"
+                                                                                      : nullptr;
+    if (differs != nullptr) return bad(strprintf("shard %zu/%zu is from a different study (%s differs from shard 0's)", i, count, differs));
     merged.cancelled = merged.cancelled || s.cancelled;
     merged.seconds += s.seconds;
     for (auto& sample : s.samples) merged.samples.push_back(std::move(sample));

@@ -274,8 +274,8 @@ Diagnostics validate_tolerances(const std::vector<Tolerance>& tolerances) {
     const Tolerance& t = tolerances[i];
     const DesignParameter* parameter = find_design_parameter(t.parameter);
     if (parameter == nullptr || t.parameter == "Z") {
-      add(out, rule::tolerances, strprintf("tolerance %zu: '%s' is not a parameter that can vary continuously (use one of: %s; not Z)",
-                                           i + 1, t.parameter.c_str(), design_parameter_names().c_str()));
+      add(out, rule::tolerances, strprintf("tolerances[%zu]: '%s' is not a parameter that can vary continuously (use one of: %s)",
+                                           i, t.parameter.c_str(), tolerable_parameter_names().c_str()));
       continue;
     }
     if (!std::isfinite(t.plus_minus_si) || t.plus_minus_si < 0) {
@@ -286,7 +286,7 @@ Diagnostics validate_tolerances(const std::vector<Tolerance>& tolerances) {
       const bool pressure_conflict = (t.parameter == "dp" && tolerances[j].parameter == "outlet_pressure") ||
                                      (t.parameter == "outlet_pressure" && tolerances[j].parameter == "dp");
       if (tolerances[j].parameter == t.parameter || pressure_conflict) {
-        add(out, rule::tolerances, strprintf("tolerances %zu and %zu both set %s", j + 1, i + 1, t.parameter.c_str()));
+        add(out, rule::tolerances, strprintf("tolerances[%zu] and tolerances[%zu] both set %s", j, i, t.parameter.c_str()));
       }
     }
   }

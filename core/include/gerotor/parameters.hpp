@@ -22,6 +22,8 @@ const std::vector<DesignParameter>& design_parameters();
 const DesignParameter* find_design_parameter(const std::string& name);
 /// "jp, jc, speed, …": for messages.
 std::string design_parameter_names();
+/// The same without Z (what a tolerance may name).
+std::string tolerable_parameter_names();
 
 struct UnitFactor {
   const char* unit;

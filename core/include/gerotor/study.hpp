@@ -77,6 +77,9 @@ struct Shard {
   [[nodiscard]] std::size_t end(std::size_t total) const { return total * (index + 1) / count; }
   [[nodiscard]] bool whole() const { return count == 1; }
 };
+/// "shards given: 3 of 4; missing: 1" for a merge's message (indices as given).
+std::string shard_count_message(const std::vector<std::size_t>& given, std::size_t count);
+
 /// Parses "i/N" with 0 ≤ i < N ≤ 100000 (studies hold at most 10⁹ items, so the products cannot overflow).
 Result<Shard> parse_shard(const std::string& text);
 

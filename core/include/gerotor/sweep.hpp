@@ -61,6 +61,7 @@ struct SweepResult {
   std::size_t total_points = 0;    ///< points in the whole grid
   Shard shard;
   std::string study = "sweep";     ///< "sweep" or "map" (a feasible-region map), for merging and drawing
+  std::string metric;              ///< the metric the command plots (kept in shard files for the merge)
   std::string design_json;         ///< the base design (canonical text), so shards can be checked before merging
   bool shared_geometry = false;    ///< true when one geometry served every point
   bool cancelled = false;
