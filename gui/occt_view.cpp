@@ -88,6 +88,7 @@ struct BuiltParts {
   QString error;
   TopoDS_Shape inner, outer, plate, housing;
   double eccentricity_mm = 0;
+  double outer_diameter_m = 0;  ///< of the design these solids were built for
   int tooth_count = 0;
 };
 
@@ -315,6 +316,7 @@ void OcctView::startWorker() {
       parts->plate = housing->port_plate;
       parts->housing = housing->housing;
       parts->eccentricity_mm = design.geometry.eccentricity_m * 1e3;
+      parts->outer_diameter_m = design.geometry.outer_diameter_m;
       parts->tooth_count = design.geometry.tooth_count;
       parts->ok = true;
     } catch (const std::exception& error) {
@@ -352,7 +354,7 @@ void OcctView::startWorker() {
         shown_generation_ = parts->generation;
         // Fit again when the pump's size changed much (another design opened, a preset): small edits
         // keep the user's view.
-        const double size = controller_->design().geometry.outer_diameter_m;
+        const double size = parts->outer_diameter_m;  // the solids shown, which may lag the design
         if (fitted_size_m_ <= 0 || std::abs(size / fitted_size_m_ - 1) > 0.25) {
           fitted_size_m_ = size;
           first_fit_done_ = false;
