@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "gerotor/design_io.hpp"
+#include "gerotor/file_io.hpp"
 
 namespace gerotor::cli {
 
@@ -25,24 +26,10 @@ std::optional<LoadedDesign> load(const std::string& path, std::ostream& err, int
 }
 
 
-void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-  out << text;
-  if (!out.flush()) throw std::runtime_error("cannot write '" + path.string() + "'");
-}
+void write_text_file(const std::filesystem::path& path, const std::string& text) { write_file_atomically(path, text); }
 
 std::string read_text_file(const std::filesystem::path& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw std::runtime_error("'" + path.string() + "' is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open '" + path.string() + "'");
-  const auto size = std::filesystem::file_size(path, error);
-  if (!error && size > (std::uintmax_t{1} << 30)) throw std::runtime_error("'" + path.string() + "' is larger than 1 GiB");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw std::runtime_error("cannot read '" + path.string() + "'");
-  return text.str();
+  return read_file_bounded(path, std::size_t{1} << 30, "file");
 }
 
 /// Writes the text to the command's standard output; a failed write (a full disk, a closed pipe) is an

@@ -3,6 +3,7 @@ add_library(gerotor_core
   src/analysis.cpp
   src/data_import.cpp
   src/design_io.cpp
+  src/file_io.cpp
   src/profile.cpp
   src/flow.cpp
   src/ports.cpp

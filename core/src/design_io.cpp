@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gerotor/file_io.hpp"
 #include "gerotor/parameters.hpp"
 #include "gerotor/text.hpp"
 #include "gerotor/validation.hpp"
@@ -392,41 +393,21 @@ std::string design_to_json(const Design& design) {
 }
 
 Result<Design> read_design_file(const std::filesystem::path& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) {
-    throw std::runtime_error("'" + path.string() + "' is a directory, not a design file");
+  std::string text;
+  try {
+    text = read_file_bounded(path, max_design_file_bytes, "design file");
+  } catch (const FileError& error) {
+    // Too large is a property of the content (a diagnostic); anything else is an I/O failure.
+    if (error.kind() == FileError::Kind::too_large) {
+      return Result<Design>::failure(rule::file_too_large, error.what());
+    }
+    throw;
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open design file '" + path.string() + "'");
-  const auto size = std::filesystem::file_size(path, error);
-  if (!error && size > max_design_file_bytes) {
-    return Result<Design>::failure(rule::file_too_large, strprintf("'%s' has %ju bytes; a design file has at most %zu",
-                                                                   path.string().c_str(), static_cast<std::uintmax_t>(size),
-                                                                   max_design_file_bytes));
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw std::runtime_error("cannot read design file '" + path.string() + "'");
-  return parse_design_json(buffer.str());
+  return parse_design_json(text);
 }
 
 void write_design_file(const std::filesystem::path& path, const Design& design) {
-  const std::string text = design_to_json(design);
-  std::filesystem::path temporary = path;
-  temporary += ".saving";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write '" + temporary.string() + "'");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error("cannot write '" + temporary.string() + "'");
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error("cannot replace '" + path.string() + "': " + error.message());
-  }
+  write_file_atomically(path, design_to_json(design));
 }
 
 }  // namespace gerotor

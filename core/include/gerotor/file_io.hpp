@@ -1,0 +1,61 @@
+// Whole-file reading and writing that never hangs, never grows without bound and never loses a file.
+//
+// Reading caps what is *read*, not what stat() says, so /dev/zero, a FIFO or a growing file ends with
+// a clear error; a FIFO is opened without blocking (no writer: an empty read, not a hang); directories
+// and other non-readable kinds are refused by name.
+//
+// Writing goes to a unique temporary file beside the target (`<target>.XXXXXX.saving`), is flushed to
+// disk, and is renamed over the target: a kill -9 or a full disk leaves the old file intact; a failure
+// removes the temporary file and names the OS reason. A new file gets the usual permissions (0666 less
+// the umask); a replaced file keeps its own.
+//
+// All failures throw gerotor::FileError (a std::runtime_error) whose message names the file and the
+// OS reason; the CLI turns it into exit code 1, the GUI into a message box.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace gerotor {
+
+class FileError : public std::runtime_error {
+ public:
+  enum class Kind { io, too_large };
+  explicit FileError(const std::string& message, Kind kind = Kind::io) : std::runtime_error(message), kind_(kind) {}
+  /// too_large: the content is over the cap (a property of the file, not of the system).
+  [[nodiscard]] Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
+/// Reads a whole file of at most max_bytes bytes. `what` names the kind of file in messages
+/// ("design file", "data file", …). Throws FileError.
+std::string read_file_bounded(const std::filesystem::path& path, std::size_t max_bytes,
+                              std::string_view what = "file");
+
+/// Writes `text` atomically to `path` (temporary file beside it, fsync, rename). Throws FileError.
+void write_file_atomically(const std::filesystem::path& path, std::string_view text);
+
+/// Suffix of the temporary files write_file_atomically() makes (and removes on failure).
+inline constexpr const char* temporary_file_suffix = ".saving";
+
+/// True when both paths name the same file: the same inode if both exist, else the same absolute
+/// normalised path (so "out.csv" and "./out.csv" match before either exists).
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
+
+/// A path that one command reads or writes, with the role shown in messages ("--csv", "design file").
+struct NamedPath {
+  std::string role;
+  std::filesystem::path path;
+};
+
+/// Checks that no output is one of the inputs and that no two outputs are the same file; empty paths
+/// are ignored. Returns one message per clash (empty: none), naming both roles and the path.
+std::vector<std::string> output_path_clashes(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
+
+}  // namespace gerotor
