@@ -33,9 +33,7 @@ namespace {
 std::optional<RotorPair> build(const LoadedDesign& loaded, std::ostream& err, int& exit_code) {
   Result<RotorPair> rotors = RotorPair::build(loaded.design);
   if (!rotors) {
-    for (const Diagnostic& d : rotors.diagnostics()) {
-      err << "invalid design: " << loaded.label << ": " << d.rule << ": " << d.message << '\n';
-    }
+    report_diagnostics(err, "invalid design", loaded.label, rotors.diagnostics());
     exit_code = exit_invalid;
     return std::nullopt;
   }
@@ -46,9 +44,7 @@ std::optional<PumpAnalysis> analyze_loaded(const LoadedDesign& loaded, const Rot
                                     int& exit_code) {
   Result<PumpAnalysis> pump = analyze_pump(rotors, loaded.design);
   if (!pump) {
-    for (const Diagnostic& d : pump.diagnostics()) {
-      err << "invalid design: " << loaded.label << ": " << d.rule << ": " << d.message << '\n';
-    }
+    report_diagnostics(err, "invalid design", loaded.label, pump.diagnostics());
     exit_code = exit_invalid;
     return std::nullopt;
   }
@@ -80,7 +76,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
                                                 "revolution, displacement, theoretical flow and ripple.");
   auto* analyze_design = analyze->add_option("design", design_path, "design file (JSON); default: the embedded example");
   analyze->add_flag("--json", json_output, "print the results as JSON (summary and per-angle table) instead of the report");
-  analyze->add_option("--csv", csv_path,
+  auto* analyze_csv_option = analyze->add_option("--csv", csv_path,
                       "write the per-angle chamber volume table to FILE and the summary to FILE-summary.csv");
   bool torque_output = false;
   double analyze_angle_deg = 0;
@@ -99,7 +95,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   auto* profile = app.add_subcommand("profile", "Draw both rotors, the chambers coloured by volume and the "
                                                 "contact points at one shaft angle, as SVG.");
   auto* profile_design = profile->add_option("design", profile_path, "design file (JSON); default: the embedded example");
-  profile->add_option("--svg", svg_path, "output SVG file")->required();
+  auto* profile_svg_option = profile->add_option("--svg", svg_path, "output SVG file")->required();
   profile->add_option("--angle", angle_deg, "shaft angle in degrees (default 0)");
 
   // A first word that is neither an option nor a command gets its own message (CLI11 would only say
@@ -165,27 +161,30 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   try {
     app.parse(reversed);
   } catch (const CLI::CallForHelp&) {
-    out << app.help();
-    return exit_ok;
+    return emit(out, err, app.help());  // help that cannot be written (a full disk) is not a success
   } catch (const CLI::CallForAllHelp&) {
-    out << app.help("", CLI::AppFormatMode::All);
-    return exit_ok;
+    return emit(out, err, app.help("", CLI::AppFormatMode::All));
   } catch (const CLI::CallForVersion&) {
-    out << "gerotor 0.1.0\n";
-    return exit_ok;
+    return emit(out, err, "gerotor 0.1.0\n");
   } catch (const CLI::ParseError& error) {
     // A subcommand's --help arrives here as CallForHelp too; everything else is a usage error.
     if (error.get_exit_code() == 0) {
-      out << (app.get_subcommands().empty() ? app.help() : app.get_subcommands().front()->help());
-      return exit_ok;
+      return emit(out, err, app.get_subcommands().empty() ? app.help() : app.get_subcommands().front()->help());
     }
-    err << "error: " << error.what() << "\nRun 'gerotor --help' for usage.\n";
+    err << "error: argument: " << one_line_excerpt(error.what(), 4096) << "\nRun 'gerotor --help' for usage.\n";
     return exit_invalid;
   }
 
   for (const auto* option : {analyze_design, check_design, profile_design, sweep_design, export_design}) {
     if (option->count() > 0 && option->as<std::string>().empty()) {
-      err << "error: the design file name is empty\n";
+      err << "error: argument: the design file name is empty\n";
+      return exit_invalid;
+    }
+  }
+  // An output named explicitly but empty is a mistake, not a request to write nothing.
+  for (const auto* option : {analyze_csv_option, profile_svg_option}) {
+    if (option->count() > 0 && option->as<std::string>().empty()) {
+      err << "error: argument: " << option->get_name() << " needs a file name, not an empty one\n";
       return exit_invalid;
     }
   }
@@ -203,7 +202,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       const PumpAnalysis& analysis = *pump;
       if (torque_output) {
         if (!std::isfinite(analyze_angle_deg)) {
-          err << "error: --angle must be a finite number of degrees\n";
+          err << "error: argument: --angle must be a finite number of degrees\n";
           return exit_invalid;
         }
         const double reduced = std::fmod(std::fmod(analyze_angle_deg, 360.0) + 360.0, 360.0);
@@ -211,6 +210,10 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         return emit(out, err, json_output ? torque_table_json(table) : torque_table_text(table));
       }
       if (!csv_path.empty()) {
+        if (!outputs_are_distinct(err, {{"design file", design_path}},
+                                  {{"--csv", csv_path}, {"--csv summary", summary_path_for(csv_path)}})) {
+          return exit_invalid;
+        }
         write_text_file(csv_path, revolution_to_csv(analysis));
         write_text_file(summary_path_for(csv_path), summary_to_csv(loaded->design, analysis));
       }
@@ -233,11 +236,12 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
     }
     if (profile->parsed()) {
       if (!std::isfinite(angle_deg)) {
-        err << "error: --angle must be a finite number of degrees\n";
+        err << "error: argument: --angle must be a finite number of degrees\n";
         return exit_invalid;
       }
       angle_deg = std::fmod(angle_deg, 360.0);  // the mesh repeats every turn; keeps the angle precise
       if (angle_deg < 0) angle_deg += 360.0;
+      if (!outputs_are_distinct(err, {{"design file", profile_path}}, {{"--svg", svg_path}})) return exit_invalid;
       auto loaded = load(profile_path, err, exit_code);
       if (!loaded) return exit_code;
       auto rotors = build(*loaded, err, exit_code);

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/file_io.hpp"
+#include "gerotor/text.hpp"
 
 namespace gerotor::cli {
 
@@ -17,7 +18,7 @@ std::optional<LoadedDesign> load(const std::string& path, std::ostream& err, int
   loaded.label = path.empty() ? default_design_name() : path;
   Result<Design> parsed = path.empty() ? parse_design_json(default_design_json()) : read_design_file(path);
   if (!parsed) {
-    for (const Diagnostic& d : parsed.diagnostics()) err << "error: " << loaded.label << ": " << d.rule << ": " << d.message << '\n';
+    report_diagnostics(err, "error", loaded.label, parsed.diagnostics());
     exit_code = exit_invalid;
     return std::nullopt;
   }
@@ -25,6 +26,19 @@ std::optional<LoadedDesign> load(const std::string& path, std::ostream& err, int
   return loaded;
 }
 
+
+void report_diagnostics(std::ostream& err, const std::string& prefix, const std::string& label, const Diagnostics& diagnostics) {
+  for (const Diagnostic& d : diagnostics) {
+    err << prefix << ": " << one_line_excerpt(label, 4096) << ": " << one_line_excerpt(d.rule, 200) << ": "
+        << one_line_excerpt(d.message, 4096) << '\n';
+  }
+}
+
+bool outputs_are_distinct(std::ostream& err, const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs) {
+  const std::vector<std::string> clashes = output_path_clashes(inputs, outputs);
+  for (const std::string& clash : clashes) err << "error: argument: " << one_line_excerpt(clash, 4096) << '\n';
+  return clashes.empty();
+}
 
 void write_text_file(const std::filesystem::path& path, const std::string& text) { write_file_atomically(path, text); }
 

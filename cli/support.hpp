@@ -7,8 +7,11 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "gerotor/design.hpp"
+#include "gerotor/file_io.hpp"
+#include "gerotor/result.hpp"
 
 namespace gerotor::cli {
 
@@ -21,6 +24,14 @@ struct LoadedDesign {
 /// Loads `path` (or the embedded default when empty). Reports problems to err and returns nullopt,
 /// setting exit_code.
 std::optional<LoadedDesign> load(const std::string& path, std::ostream& err, int& exit_code);
+
+/// Prints one line per diagnostic, "<prefix>: <label>: <rule>: <message>", with any line break or
+/// control character in the label or message escaped (a diagnostic is always one line).
+void report_diagnostics(std::ostream& err, const std::string& prefix, const std::string& label, const Diagnostics& diagnostics);
+
+/// Checks the outputs of one command before anything is written: none is an input, no two are the
+/// same file. Prints one line per clash and returns false when there is any.
+bool outputs_are_distinct(std::ostream& err, const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs);
 
 /// Writes a whole text file; throws std::runtime_error (exit code 1) when it cannot.
 void write_text_file(const std::filesystem::path& path, const std::string& text);

@@ -7,6 +7,7 @@ add_executable(gerotor_tests
   test_chambers.cpp
   test_analysis.cpp
   test_design_io.cpp
+  test_file_io.cpp
   test_data_import.cpp
   test_cli.cpp
   test_ports.cpp
@@ -44,3 +45,17 @@ add_test(NAME cli_missing_file_exit_1
          COMMAND sh -c "\"$0\" check /nonexistent/design.json 2>/dev/null; test $? -eq 1" $<TARGET_FILE:gerotor>)
 set_tests_properties(cli_analyze_default cli_check_example cli_invalid_design_exit_2 cli_missing_file_exit_1
                      PROPERTIES LABELS cli)
+
+# Output that cannot be written is an I/O error (exit 1), never a silent success or a SIGPIPE death
+# (141): a reader that closes the pipe early, and help text sent to a full disk.
+add_test(NAME cli_closed_pipe_exit_1
+         COMMAND bash -c "\"$0\" analyze --json 2>/dev/null | head -c 1 >/dev/null; test \${PIPESTATUS[0]} -eq 1"
+                 $<TARGET_FILE:gerotor>)
+add_test(NAME cli_help_to_full_disk_exit_1
+         COMMAND sh -c "\"$0\" --help >/dev/full 2>/dev/null; test $? -eq 1" $<TARGET_FILE:gerotor>)
+# Reading a device or a FIFO without a writer ends at once with a message, never hangs.
+add_test(NAME cli_device_and_fifo_inputs_end
+         COMMAND sh -c "\"$0\" check /dev/zero 2>/dev/null; test $? -eq 1 || exit 1; f=$(mktemp -u); mkfifo \"$f\"; \"$0\" check \"$f\" 2>/dev/null; s=$?; rm -f \"$f\"; test $s -eq 2"
+                 $<TARGET_FILE:gerotor>)
+set_tests_properties(cli_closed_pipe_exit_1 cli_help_to_full_disk_exit_1 cli_device_and_fifo_inputs_end
+                     PROPERTIES LABELS cli TIMEOUT 20)

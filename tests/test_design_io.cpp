@@ -10,6 +10,12 @@
 #include <random>
 #include <sstream>
 
+#include <csignal>
+
+#include <nlohmann/json.hpp>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "commands.hpp"
@@ -173,6 +179,143 @@ TEST(DesignFile, NonUtf8TextIsASyntaxErrorNotACrash) {
   const auto result = parse_design_json(text);
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.diagnostics().front().rule, rule::file_syntax);
+}
+
+
+// Hostile files: nothing may crash, hang or echo unbounded input; every message is one short line.
+void expect_short_single_line(const Diagnostics& diagnostics) {
+  for (const Diagnostic& d : diagnostics) {
+    EXPECT_EQ(d.message.find('\n'), std::string::npos) << d.message;
+    EXPECT_LT(d.message.size(), 600u) << d.message.substr(0, 600);
+  }
+}
+
+TEST(DesignFile, DeepNestingIsRefusedWithoutRecursion) {
+  // 200 000 levels where a number is expected: the old reader overflowed the stack printing it.
+  const std::string deep = std::string(200000, '[') + "1" + std::string(200000, ']');
+  const auto result = parse_design_json(example_with("\"width_mm\": 10.0", "\"width_mm\": " + deep));
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.diagnostics().front().rule, rule::file_syntax);
+  EXPECT_NE(result.diagnostics().front().message.find("nested deeper"), std::string::npos) << result.diagnostics().front().message;
+  expect_short_single_line(result.diagnostics());
+  // Shallow enough to be read, but not a number: described by its size, not dumped.
+  const std::string nested = std::string(20, '[') + "7" + std::string(20, ']');
+  const auto shallow = parse_design_json(example_with("\"tooth_count\": 9", "\"tooth_count\": " + nested));
+  ASSERT_FALSE(shallow.ok());
+  EXPECT_EQ(shallow.diagnostics().front().rule, rule::wrong_type);
+  EXPECT_NE(shallow.diagnostics().front().message.find("an array of 1 value"), std::string::npos) << shallow.diagnostics().front().message;
+  expect_short_single_line(shallow.diagnostics());
+}
+
+TEST(DesignFile, LongOrMultiLineTextIsQuotedAsAShortFlatExcerpt) {
+  const std::string huge(1 << 20, 'q');
+  for (const std::string& text : {example_with("\"circular_arc\"", "\"" + huge + "\""),
+                                  example_with("\"width_mm\"", "\"wid\\nth\\r\\n_mm\\u0000" + huge + "\""),
+                                  example_with("\"lobe_radius_mm\": 4.0", "\"lobe_radius_mm\": \"" + huge + "\""),
+                                  example_with("gerotor-studio-design", "line one\\nline two" + huge)}) {
+    const auto result = parse_design_json(text);
+    ASSERT_FALSE(result.ok());
+    expect_short_single_line(result.diagnostics());
+  }
+  const auto multi_line_key = parse_design_json(example_with("\"width_mm\"", "\"wid\\nth_mm\""));
+  ASSERT_FALSE(multi_line_key.ok());
+  EXPECT_EQ(multi_line_key.diagnostics().front().rule, rule::unknown_key);
+  EXPECT_NE(multi_line_key.diagnostics().front().message.find("geometry.wid\\nth_mm"), std::string::npos)
+      << multi_line_key.diagnostics().front().message;
+}
+
+TEST(DesignFile, DuplicateKeysAreAnErrorNamingThePath) {
+  const auto result = parse_design_json(example_with("\"eccentricity_mm\": 1.2,", "\"eccentricity_mm\": 1.2, \"eccentricity_mm\": 1.3,"));
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.diagnostics().front().rule, rule::duplicate_key);
+  EXPECT_NE(result.diagnostics().front().message.find("'geometry.eccentricity_mm'"), std::string::npos)
+      << result.diagnostics().front().message;
+  const auto top = parse_design_json(example_with("\"version\": 1", "\"version\": 1, \"version\": 1"));
+  ASSERT_FALSE(top.ok());
+  EXPECT_EQ(top.diagnostics().front().rule, rule::duplicate_key);
+  // The same key in two different objects is fine.
+  EXPECT_TRUE(parse_design_json(read_text(std::string(GEROTOR_EXAMPLES_DIR) + "/automotive-lube-pump.json")).ok());
+}
+
+TEST(DesignFile, AnythingAfterTheValueIsASyntaxError) {
+  const std::string text = read_text(std::string(GEROTOR_EXAMPLES_DIR) + "/aerospace-fuel-pump.json");
+  for (const std::string& tail : {std::string("x"), std::string("{}"), std::string(1, '\0'), std::string("\0garbage", 8),
+                                  std::string("\n\0", 2)}) {
+    const auto result = parse_design_json(text + tail);
+    ASSERT_FALSE(result.ok()) << "tail of " << tail.size() << " bytes accepted";
+    EXPECT_EQ(result.diagnostics().front().rule, rule::file_syntax);
+  }
+  EXPECT_TRUE(parse_design_json(text + "\n  \t\n").ok());  // trailing white space is fine
+}
+
+TEST(DesignFile, NumbersComeBackExactlyAsTyped) {
+  // Several decimals convert to the same SI double (x * 1e-3 rounds); the one in the file is kept.
+  std::string text = read_text(std::string(GEROTOR_EXAMPLES_DIR) + "/aerospace-fuel-pump.json");
+  nlohmann::ordered_json file = nlohmann::ordered_json::parse(text);
+  std::mt19937_64 random(20261215);
+  int replaced = 0;
+  for (auto& [section, object] : file.items()) {
+    if (!object.is_object()) continue;
+    for (auto& [key, value] : object.items()) {
+      if (!value.is_number_float()) continue;
+      // 16-17 significant digits, as a spreadsheet or a script writes them.
+      const double typed = value.get<double>() * (1.0 + static_cast<double>(random() % 1000000) * 1e-9);
+      value = typed;
+      ++replaced;
+    }
+  }
+  ASSERT_GT(replaced, 20);
+  const std::string typed_text = file.dump(2) + "\n";
+  const Design design = parse_design_json(typed_text).value();
+  EXPECT_EQ(design_to_json(design), typed_text);
+  // The documented example of the issue: 96.47966105213861 deg must not come back as ...62.
+  const Design degrees = parse_design_json(example_with("\"extra_land_deg\": 0.0", "\"extra_land_deg\": 96.47966105213861")).value();
+  EXPECT_NE(design_to_json(degrees).find("96.47966105213861"), std::string::npos);
+  // A value changed after reading is written afresh (shortest decimal), not as the stale typed one.
+  Design changed = design;
+  changed.geometry.eccentricity_m = 1.25 * units::mm;
+  EXPECT_NE(design_to_json(changed).find("\"eccentricity_mm\": 1.25,"), std::string::npos);
+}
+
+TEST(DesignFile, NonRegularFilesNeitherHangNorGrow) {
+  // /dev/zero is endless: refused by kind, not read until memory runs out.
+  EXPECT_THROW(read_design_file("/dev/zero"), std::runtime_error);
+  // A FIFO without a writer: an immediate "not valid JSON", not a hang.
+  const auto fifo = std::filesystem::temp_directory_path() / ("gerotor-fifo-" + std::to_string(::getpid()));
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto result = read_design_file(fifo);
+  std::filesystem::remove(fifo);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.diagnostics().front().rule, rule::file_syntax);
+}
+
+TEST(DesignFile, FailedSaveKeepsTheOldFileAndLeavesNoTemporary) {
+  const auto directory = std::filesystem::temp_directory_path() / ("gerotor-failed-save-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(directory);
+  const auto path = directory / "design.json";
+  write_design_file(path, testing::example_design("automotive-lube-pump.json"));
+  const std::string before = read_text(path);
+  // Failure injected in a child: a file size limit below the design's size (a stand-in for a full disk).
+  const pid_t child = ::fork();
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{64, 64};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    try {
+      write_design_file(path, testing::example_design("aerospace-fuel-pump.json"));
+    } catch (const std::runtime_error&) {
+      ::_exit(3);
+    }
+    ::_exit(0);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 3);
+  EXPECT_EQ(read_text(path), before);
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(directory)) names.push_back(entry.path().filename().string());
+  EXPECT_EQ(names, std::vector<std::string>{"design.json"});
+  std::filesystem::remove_all(directory);
 }
 
 }  // namespace

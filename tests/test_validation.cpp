@@ -6,7 +6,9 @@
 #include <limits>
 #include <numbers>
 
+#include "gerotor/design_io.hpp"
 #include "gerotor/rotor_pair.hpp"
+#include "gerotor/text.hpp"
 #include "gerotor/validation.hpp"
 #include "test_designs.hpp"
 
@@ -169,6 +171,83 @@ TEST(Validation, StrictInequalitiesRejectTheBoundaryItself) {
   d = base();
   d.geometry.eccentricity_m = d.geometry.lobe_centre_radius_m / 9;  // R2 = Z·e exactly
   EXPECT_TRUE(has_rule(validate(d), rule::arc_centre_path_loop));
+}
+
+
+/// A design file's text with the geometry values typed as decimals (what a user writes).
+Design typed_design(const std::string& R2, const std::string& e, const std::string& S, const std::string& G,
+                    const std::string& jp = "20.0") {
+  Design d = base();
+  std::string text = design_to_json(d);
+  auto set = [&text](const std::string& key, const std::string& value) {
+    const auto at = text.find("\"" + key + "\": ");
+    const auto start = at + key.size() + 4;
+    const auto end = text.find_first_of(",\n", start);
+    text.replace(start, end - start, value);
+  };
+  set("lobe_centre_radius_mm", R2);
+  set("eccentricity_mm", e);
+  set("lobe_radius_mm", S);
+  set("root_radius_mm", G);
+  set("profile_clearance_um", jp);
+  return parse_design_json(text).value();
+}
+
+TEST(Validation, InclusiveBoundsHoldForExactDecimalInputs) {
+  // G typed exactly as R2+2e-S or R2+S (decimal arithmetic on integers of 0.001 mm): never refused
+  // for the rounding of mm -> m and of the bound's sums. Many combinations, since only some round badly.
+  int checked = 0;
+  for (int e_um = 1000; e_um <= 1400; e_um += 7) {
+    for (int S_um = 3000; S_um <= 4200; S_um += 13) {
+      const int R2_um = 15000;
+      auto mm = [](int um) { return strprintf("%d.%03d", um / 1000, um % 1000); };
+      for (const int G_um : {R2_um + 2 * e_um - S_um, R2_um + S_um}) {
+        const Design d = typed_design(mm(R2_um), mm(e_um), mm(S_um), mm(G_um));
+        const Diagnostics problems = validate_geometry(d.geometry);
+        EXPECT_FALSE(has_rule(problems, rule::root_circle_range))
+            << "R2 " << mm(R2_um) << " e " << mm(e_um) << " S " << mm(S_um) << " G " << mm(G_um) << ": "
+            << format_diagnostics(problems);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 10000);
+  // One step of 1 nm beyond either bound is still refused: the tolerance is rounding, not slack.
+  EXPECT_TRUE(has_rule(validate_geometry(typed_design("15.0", "1.2", "4.0", "13.399999").geometry), rule::root_circle_range));
+  EXPECT_TRUE(has_rule(validate_geometry(typed_design("15.0", "1.2", "4.0", "19.000001").geometry), rule::root_circle_range));
+  // The clearance limit (a fraction of R2) typed exactly.
+  const double limit_um = max_clearance_fraction_of_R2 * 15.0e3;
+  EXPECT_FALSE(has_rule(validate_geometry(typed_design("15.0", "1.2", "4.0", "14.5", strprintf("%.12g", limit_um)).geometry),
+                        rule::clearance_range));
+}
+
+TEST(Validation, ABadSizeDoesNotHideIndependentRules) {
+  Design d = base();
+  d.geometry.width_m = -1e-3;           // positive_size
+  d.geometry.lobe_radius_m = 5.5e-3;    // arcs overlap: independent of the width
+  d.geometry.bore_diameter_m = 30e-3;   // bore too large: independent of the width
+  d.geometry.profile_clearance_m = 1;   // clearance out of range
+  Diagnostics problems = validate(d);
+  EXPECT_TRUE(has_rule(problems, rule::positive_size)) << format_diagnostics(problems);
+  EXPECT_TRUE(has_rule(problems, rule::outer_arcs_overlap)) << format_diagnostics(problems);
+  EXPECT_TRUE(has_rule(problems, rule::bore_inside_inner_root)) << format_diagnostics(problems);
+  EXPECT_TRUE(has_rule(problems, rule::clearance_range)) << format_diagnostics(problems);
+  // An out-of-range R2 does not hide the other rules either.
+  d = base();
+  d.geometry.lobe_centre_radius_m = 10;  // 10 m: size_range
+  d.geometry.width_m = 0;                // positive_size
+  problems = validate(d);
+  EXPECT_TRUE(has_rule(problems, rule::size_range)) << format_diagnostics(problems);
+  EXPECT_TRUE(has_rule(problems, rule::positive_size)) << format_diagnostics(problems);
+  EXPECT_TRUE(has_rule(problems, rule::root_circle_range)) << format_diagnostics(problems);
+  // A non-positive S stops the rules that involve S, without a NaN in any message.
+  d = base();
+  d.geometry.lobe_radius_m = -2e-3;
+  d.geometry.outer_diameter_clearance_m = 5e-3;
+  problems = validate(d);
+  EXPECT_TRUE(has_rule(problems, rule::positive_size));
+  EXPECT_TRUE(has_rule(problems, rule::clearance_range)) << format_diagnostics(problems);
+  EXPECT_EQ(format_diagnostics(problems).find("nan"), std::string::npos) << format_diagnostics(problems);
 }
 
 }  // namespace

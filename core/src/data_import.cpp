@@ -1,5 +1,6 @@
 // Import of comparison data (CSV/JSON columns), column mapping and error metrics; see data_import.hpp.
 #include "gerotor/data_import.hpp"
+#include "gerotor/text.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -24,9 +25,7 @@ std::string unquote(std::string_view s) {
 }
 
 /// Shortened copy of a cell for messages (a cell may be megabytes long).
-std::string excerpt(std::string_view s) {
-  return s.size() <= 40 ? std::string(s) : std::string(s.substr(0, 40)) + "...";
-}
+std::string excerpt(std::string_view s) { return one_line_excerpt(s, 40); }
 
 bool parse_number(std::string_view cell, bool decimal_comma, double& value) {
   std::string buffer;

@@ -4,8 +4,10 @@
 #include <charconv>
 #include <cstdint>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +16,7 @@
 #include "gerotor/parameters.hpp"
 #include "gerotor/text.hpp"
 #include "gerotor/validation.hpp"
+#include "strict_json.hpp"
 
 namespace gerotor {
 namespace {
@@ -22,7 +25,7 @@ using nlohmann::json;
 
 class Reader {
  public:
-  explicit Reader(Diagnostics& out) : out_(out) {}
+  Reader(Diagnostics& out, std::map<std::string, double>& numbers_as_read) : out_(out), numbers_as_read_(numbers_as_read) {}
 
   /// Reports keys of `object` not in `allowed`.
   void check_keys(const json& object, const std::string& path, std::initializer_list<const char*> allowed) {
@@ -31,7 +34,7 @@ class Reader {
       for (const char* name : allowed) known = known || key == name;
       if (!known) {
         out_.push_back({rule::unknown_key, strprintf("unknown key '%s%s' (misspelt? allowed here: %s)", path.c_str(),
-                                                      key.c_str(), join(allowed).c_str())});
+                                                      one_line_excerpt(key).c_str(), join(allowed).c_str())});
       }
     }
   }
@@ -52,10 +55,12 @@ class Reader {
     if (value == nullptr) return;
     if (!value->is_number()) {
       out_.push_back({rule::wrong_type, strprintf("'%s%s' must be a number, found %s", path.c_str(), key,
-                                                   value->type_name())});
+                                                   describe_json_value(*value).c_str())});
       return;
     }
-    target = value->get<double>() * factor;
+    const double as_read = value->get<double>();
+    numbers_as_read_[path + key] = as_read;
+    target = as_read * factor;
   }
 
   void integer(const json& object, const std::string& path, const char* key, int& target, bool required = true) {
@@ -64,12 +69,12 @@ class Reader {
     const double number = value->is_number() ? value->get<double>() : std::numeric_limits<double>::quiet_NaN();
     if (!value->is_number() || number != std::floor(number)) {
       out_.push_back({rule::wrong_type, strprintf("'%s%s' must be an integer, found %s", path.c_str(), key,
-                                                   value->dump().c_str())});
+                                                   describe_json_value(*value).c_str())});
       return;
     }
     if (std::abs(number) > 1e9) {
       out_.push_back({rule::wrong_type, strprintf("'%s%s' = %s is out of range (at most 1e9 in magnitude)",
-                                                   path.c_str(), key, value->dump().c_str())});
+                                                   path.c_str(), key, describe_json_value(*value).c_str())});
       return;
     }
     target = static_cast<int>(number);
@@ -80,7 +85,7 @@ class Reader {
     if (value == nullptr) return;
     if (!value->is_string()) {
       out_.push_back({rule::wrong_type, strprintf("'%s%s' must be a string, found %s", path.c_str(), key,
-                                                   value->type_name())});
+                                                   describe_json_value(*value).c_str())});
       return;
     }
     target = value->get<std::string>();
@@ -90,7 +95,7 @@ class Reader {
     const json* value = member(parent, path, key, required);
     if (value != nullptr && !value->is_object()) {
       out_.push_back({rule::wrong_type, strprintf("'%s%s' must be an object, found %s", path.c_str(), key,
-                                                   value->type_name())});
+                                                   describe_json_value(*value).c_str())});
       return nullptr;
     }
     return value;
@@ -103,6 +108,7 @@ class Reader {
     return text;
   }
   Diagnostics& out_;
+  std::map<std::string, double>& numbers_as_read_;
 };
 
 std::string shortest_text(double value) {
@@ -140,17 +146,16 @@ Result<Design> parse_design_json(std::string_view text) {
     return Result<Design>::failure(rule::file_too_large, strprintf("%zu bytes is not a design file (at most %zu bytes)",
                                                                    text.size(), max_design_file_bytes));
   }
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::exception& error) {  // syntax errors, bad UTF-8, numbers beyond double range
-    return Result<Design>::failure(rule::file_syntax, strprintf("not valid JSON: %s", error.what()));
-  }
+  Result<json> parsed = parse_strict_json(text, rule::file_syntax);
+  if (!parsed) return parsed.diagnostics();
+  const json root = std::move(parsed).value();
   Diagnostics problems;
   if (!root.is_object()) {
-    return Result<Design>::failure(rule::file_format, "a design file must be a JSON object");
+    return Result<Design>::failure(rule::file_format, "a design file must be a JSON object, found " +
+                                                          describe_json_value(root));
   }
-  Reader reader(problems);
+  Design design;
+  Reader reader(problems, design.numbers_as_read);
   std::string format;
   reader.text(root, "", "format", format, true);
   int version = 0;
@@ -158,7 +163,7 @@ Result<Design> parse_design_json(std::string_view text) {
   if (!problems.empty()) return problems;
   if (format != design_file_format) {
     return Result<Design>::failure(rule::file_format, strprintf("'format' is \"%s\", expected \"%s\"",
-                                                                format.c_str(), design_file_format));
+                                                                one_line_excerpt(format).c_str(), design_file_format));
   }
   if (version > design_file_version || version < 1) {
     return Result<Design>::failure(
@@ -169,7 +174,6 @@ Result<Design> parse_design_json(std::string_view text) {
   reader.check_keys(root, "", {"format", "version", "name", "description", "geometry", "operating_point", "resolution",
                                "ports", "leakage", "tolerances"});
 
-  Design design;
   reader.text(root, "", "name", design.name, false);
   reader.text(root, "", "description", design.description, false);
 
@@ -192,7 +196,7 @@ Result<Design> parse_design_json(std::string_view text) {
       geometry.outer_kind = OuterRotorKind::conjugate;
     } else {
       problems.push_back({rule::wrong_type, strprintf("'geometry.outer_rotor' is \"%s\"; it must be "
-                                                      "\"circular_arc\" or \"conjugate\"", kind.c_str())});
+                                                      "\"circular_arc\" or \"conjugate\"", one_line_excerpt(kind).c_str())});
     }
     reader.number(*g, path, "root_radius_mm", units::mm, geometry.root_radius_m,
                   geometry.outer_kind == OuterRotorKind::circular_arc);
@@ -251,7 +255,7 @@ Result<Design> parse_design_json(std::string_view text) {
       leakage.model = LeakageModel::refined;
     } else {
       problems.push_back({rule::wrong_type, strprintf("'leakage.model' is \"%s\"; it must be \"paper\" or \"refined\"",
-                                                      model.c_str())});
+                                                      one_line_excerpt(model).c_str())});
     }
     reader.number(*l, path, "contraction_coefficient", 1.0, leakage.contraction_coefficient, false);
     reader.number(*l, path, "tip_inertial_loss", 1.0, leakage.tip_inertial_loss, false);
@@ -259,13 +263,13 @@ Result<Design> parse_design_json(std::string_view text) {
   }
   if (const json* list = reader.member(root, "", "tolerances", false)) {
     if (!list->is_array()) {
-      problems.push_back({rule::wrong_type, strprintf("'tolerances' must be an array, found %s", list->type_name())});
+      problems.push_back({rule::wrong_type, strprintf("'tolerances' must be an array, found %s", describe_json_value(*list).c_str())});
     } else {
       for (std::size_t i = 0; i < list->size(); ++i) {
         const json& entry = (*list)[i];
         const std::string path = strprintf("tolerances[%zu].", i);
         if (!entry.is_object()) {
-          problems.push_back({rule::wrong_type, strprintf("'tolerances[%zu]' must be an object, found %s", i, entry.type_name())});
+          problems.push_back({rule::wrong_type, strprintf("'tolerances[%zu]' must be an object, found %s", i, describe_json_value(entry).c_str())});
           continue;
         }
         Tolerance t;
@@ -274,7 +278,7 @@ Result<Design> parse_design_json(std::string_view text) {
         if (parameter == nullptr || t.parameter == "Z") {
           if (!t.parameter.empty()) {
             problems.push_back({rule::tolerances, strprintf("'%sparameter' is \"%s\": not a parameter that can vary continuously (use one of: %s)",
-                                                            path.c_str(), t.parameter.c_str(), tolerable_parameter_names().c_str())});
+                                                            path.c_str(), one_line_excerpt(t.parameter).c_str(), tolerable_parameter_names().c_str())});
           }
           continue;
         }
@@ -289,7 +293,7 @@ Result<Design> parse_design_json(std::string_view text) {
           t.distribution = ToleranceDistribution::uniform;
         } else {
           problems.push_back({rule::wrong_type, strprintf("'%sdistribution' is \"%s\"; it must be \"normal\" or \"uniform\"",
-                                                          path.c_str(), distribution.c_str())});
+                                                          path.c_str(), one_line_excerpt(distribution).c_str())});
         }
         reader.number(entry, path, amount_key.c_str(), default_unit_factor(*parameter), t.plus_minus_si, true);
         design.tolerances.push_back(std::move(t));
@@ -304,92 +308,100 @@ std::string design_to_json(const Design& design) {
   const RotorGeometry& g = design.geometry;
   const OperatingPoint& o = design.operating;
   const Resolution& r = design.resolution;
-  json geometry = json::object();
+  // The number to write for `key`: the one read from the file if it still gives the same SI value,
+  // else the shortest decimal that does.
+  auto file_value = [&design](const std::string& key, double value_in_si, double factor) {
+    const auto typed = design.numbers_as_read.find(key);
+    if (typed != design.numbers_as_read.end()) {
+      const double typed_si = typed->second * factor;
+      if (std::memcmp(&typed_si, &value_in_si, sizeof typed_si) == 0) return typed->second;
+    }
+    return to_file_units(value_in_si, factor);
+  };
+  using ordered = nlohmann::ordered_json;
+  // object[key] = the file value of an SI number; `section` is the object's key in the file.
+  auto put = [&file_value](ordered& object, const char* section, const char* key, double value_in_si, double factor) {
+    object[key] = file_value(std::string(section) + "." + key, value_in_si, factor);
+  };
+  ordered geometry = ordered::object();
+  auto put_geometry = [&](const char* key, double value_in_si, double factor) {
+    put(geometry, "geometry", key, value_in_si, factor);
+  };
   geometry["tooth_count"] = g.tooth_count;
-  geometry["lobe_centre_radius_mm"] = to_file_units(g.lobe_centre_radius_m, units::mm);
-  geometry["eccentricity_mm"] = to_file_units(g.eccentricity_m, units::mm);
-  geometry["lobe_radius_mm"] = to_file_units(g.lobe_radius_m, units::mm);
+  put_geometry("lobe_centre_radius_mm", g.lobe_centre_radius_m, units::mm);
+  put_geometry("eccentricity_mm", g.eccentricity_m, units::mm);
+  put_geometry("lobe_radius_mm", g.lobe_radius_m, units::mm);
   geometry["outer_rotor"] = to_string(g.outer_kind);
   if (g.outer_kind == OuterRotorKind::circular_arc || g.root_radius_m != 0) {
-    geometry["root_radius_mm"] = to_file_units(g.root_radius_m, units::mm);
+    put_geometry("root_radius_mm", g.root_radius_m, units::mm);
   }
-  geometry["width_mm"] = to_file_units(g.width_m, units::mm);
-  geometry["bore_diameter_mm"] = to_file_units(g.bore_diameter_m, units::mm);
-  geometry["outer_diameter_mm"] = to_file_units(g.outer_diameter_m, units::mm);
-  geometry["profile_clearance_um"] = to_file_units(g.profile_clearance_m, units::um);
-  geometry["axial_clearance_um"] = to_file_units(g.axial_clearance_m, units::um);
-  geometry["outer_diameter_clearance_um"] = to_file_units(g.outer_diameter_clearance_m, units::um);
+  put_geometry("width_mm", g.width_m, units::mm);
+  put_geometry("bore_diameter_mm", g.bore_diameter_m, units::mm);
+  put_geometry("outer_diameter_mm", g.outer_diameter_m, units::mm);
+  put_geometry("profile_clearance_um", g.profile_clearance_m, units::um);
+  put_geometry("axial_clearance_um", g.axial_clearance_m, units::um);
+  put_geometry("outer_diameter_clearance_um", g.outer_diameter_clearance_m, units::um);
   if (g.keyway_width_m != 0 || g.keyway_depth_m != 0) {
-    geometry["keyway_width_mm"] = to_file_units(g.keyway_width_m, units::mm);
-    geometry["keyway_depth_mm"] = to_file_units(g.keyway_depth_m, units::mm);
+    put_geometry("keyway_width_mm", g.keyway_width_m, units::mm);
+    put_geometry("keyway_depth_mm", g.keyway_depth_m, units::mm);
   }
 
-  json operating = json::object();
-  operating["inlet_pressure_bar"] = to_file_units(o.inlet_pressure_Pa, units::bar);
-  operating["outlet_pressure_bar"] = to_file_units(o.outlet_pressure_Pa, units::bar);
-  operating["speed_rpm"] = to_file_units(o.speed_rad_s, units::rpm);
-  operating["viscosity_mPa_s"] = to_file_units(o.viscosity_Pa_s, units::mPa_s);
+  ordered operating = ordered::object();
+  put(operating, "operating_point", "inlet_pressure_bar", o.inlet_pressure_Pa, units::bar);
+  put(operating, "operating_point", "outlet_pressure_bar", o.outlet_pressure_Pa, units::bar);
+  put(operating, "operating_point", "speed_rpm", o.speed_rad_s, units::rpm);
+  put(operating, "operating_point", "viscosity_mPa_s", o.viscosity_Pa_s, units::mPa_s);
   operating["density_kg_m3"] = o.density_kg_m3;
 
-  json resolution = json::object();
-  resolution["angular_step_deg"] = to_file_units(r.angular_step_rad, units::degree);
+  ordered resolution = ordered::object();
+  resolution["angular_step_deg"] = file_value("resolution.angular_step_deg", r.angular_step_rad, units::degree);
   resolution["profile_samples_per_tooth"] = r.profile_samples_per_tooth;
   resolution["envelope_positions"] = r.envelope_positions;
   resolution["envelope_samples_per_tooth"] = r.envelope_samples_per_tooth;
 
-  // nlohmann's default object is sorted by key; build an ordered one for a readable file.
-  nlohmann::ordered_json root;
+  ordered root;
   root["format"] = design_file_format;
   root["version"] = design_file_version;
   root["name"] = design.name;
   if (!design.description.empty()) root["description"] = design.description;
-  auto ordered = [](const json& object, std::initializer_list<const char*> order) {
-    nlohmann::ordered_json out = nlohmann::ordered_json::object();
-    for (const char* key : order) {
-      if (object.contains(key)) out[key] = object.at(key);
-    }
-    return out;
-  };
-  root["geometry"] = ordered(geometry, {"tooth_count", "lobe_centre_radius_mm", "eccentricity_mm", "lobe_radius_mm",
-                                        "outer_rotor", "root_radius_mm", "width_mm", "bore_diameter_mm",
-                                        "outer_diameter_mm", "profile_clearance_um", "axial_clearance_um",
-                                        "outer_diameter_clearance_um", "keyway_width_mm", "keyway_depth_mm"});
-  root["operating_point"] = ordered(operating, {"inlet_pressure_bar", "outlet_pressure_bar", "speed_rpm",
-                                                "viscosity_mPa_s", "density_kg_m3"});
-  root["resolution"] = ordered(resolution, {"angular_step_deg", "profile_samples_per_tooth", "envelope_positions",
-                                            "envelope_samples_per_tooth"});
+  root["geometry"] = geometry;
+  root["operating_point"] = operating;
+  root["resolution"] = resolution;
   const PortSettings& p = design.ports;
-  nlohmann::ordered_json ports;
-  ports["extra_land_deg"] = to_file_units(p.extra_land_rad, units::degree);
-  ports["outlet_open_advance_deg"] = to_file_units(p.outlet_open_advance_rad, units::degree);
-  ports["outlet_close_delay_deg"] = to_file_units(p.outlet_close_delay_rad, units::degree);
-  ports["inlet_open_advance_deg"] = to_file_units(p.inlet_open_advance_rad, units::degree);
-  ports["inlet_close_delay_deg"] = to_file_units(p.inlet_close_delay_rad, units::degree);
-  ports["inner_radius_mm"] = to_file_units(p.inner_radius_m, units::mm);
-  ports["outer_radius_mm"] = to_file_units(p.outer_radius_m, units::mm);
+  ordered ports;
+  auto put_port = [&](const char* key, double value_in_si, double factor) { put(ports, "ports", key, value_in_si, factor); };
+  put_port("extra_land_deg", p.extra_land_rad, units::degree);
+  put_port("outlet_open_advance_deg", p.outlet_open_advance_rad, units::degree);
+  put_port("outlet_close_delay_deg", p.outlet_close_delay_rad, units::degree);
+  put_port("inlet_open_advance_deg", p.inlet_open_advance_rad, units::degree);
+  put_port("inlet_close_delay_deg", p.inlet_close_delay_rad, units::degree);
+  put_port("inner_radius_mm", p.inner_radius_m, units::mm);
+  put_port("outer_radius_mm", p.outer_radius_m, units::mm);
   root["ports"] = ports;
   const LeakageSettings& l = design.leakage;
-  nlohmann::ordered_json leakage;
+  ordered leakage;
   leakage["model"] = to_string(l.model);
   leakage["contraction_coefficient"] = l.contraction_coefficient;
   leakage["tip_inertial_loss"] = l.tip_inertial_loss;
   leakage["tip_transition_reynolds"] = l.tip_transition_reynolds;
   root["leakage"] = leakage;
   if (!design.tolerances.empty()) {
-    nlohmann::ordered_json tolerances = nlohmann::ordered_json::array();
-    for (const Tolerance& t : design.tolerances) {
+    ordered tolerances = ordered::array();
+    for (std::size_t i = 0; i < design.tolerances.size(); ++i) {
+      const Tolerance& t = design.tolerances[i];
       const DesignParameter* parameter = find_design_parameter(t.parameter);
       const std::string unit = parameter != nullptr ? parameter->default_unit : "";
-      nlohmann::ordered_json entry;
+      const std::string amount_key = unit.empty() ? "plus_minus" : "plus_minus_" + unit;
+      ordered entry;
       entry["parameter"] = t.parameter;
       entry["distribution"] = to_string(t.distribution);
-      entry[unit.empty() ? "plus_minus" : "plus_minus_" + unit] =
-          to_file_units(t.plus_minus_si, parameter != nullptr ? default_unit_factor(*parameter) : 1.0);
+      entry[amount_key] = file_value(strprintf("tolerances[%zu].", i) + amount_key, t.plus_minus_si,
+                                     parameter != nullptr ? default_unit_factor(*parameter) : 1.0);
       tolerances.push_back(entry);
     }
     root["tolerances"] = tolerances;
   }
-  return root.dump(2) + "\n";
+  return root.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 Result<Design> read_design_file(const std::filesystem::path& path) {

@@ -123,6 +123,49 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
     return;
   }
 
+  // Mode of the result: the replaced file's, or the usual one for a new file (0666 less the umask).
+  mode_t mode = 0;
+  if (exists) {
+    mode = existing.st_mode & 07777;
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = static_cast<mode_t>(0666 & ~mask);
+  }
+  const std::string directory = target.has_parent_path() ? target.parent_path().string() : std::string(".");
+
+  // First choice: an unnamed file in the target's directory (O_TMPFILE), given a name only once it is
+  // complete and on disk, so that even a kill -9 leaves nothing behind. Where the file system has no
+  // O_TMPFILE, a named temporary file that every failure path removes.
+  const int unnamed = ::open(directory.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, mode);
+  if (unnamed >= 0) {
+    Descriptor out(unnamed);
+    if (const int e = write_all(unnamed, text); e != 0) throw FileError("cannot write '" + path.string() + "': " + os_reason(e));
+    if (::fchmod(unnamed, mode) != 0 || ::fsync(unnamed) != 0) {
+      throw FileError("cannot write '" + path.string() + "': " + os_reason(errno));
+    }
+    const std::string fd_path = "/proc/self/fd/" + std::to_string(unnamed);
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const std::string temporary = target_name + strprintf(".%d-%d", static_cast<int>(::getpid()), attempt) +
+                                    temporary_file_suffix;
+      if (::linkat(AT_FDCWD, fd_path.c_str(), AT_FDCWD, temporary.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+        if (errno == EEXIST) continue;
+        break;  // no /proc, or linking not allowed here: fall back to a named temporary file
+      }
+      if (::rename(temporary.c_str(), target_name.c_str()) != 0) {
+        const int e = errno;
+        ::unlink(temporary.c_str());
+        throw FileError("cannot replace '" + path.string() + "': " + os_reason(e));
+      }
+      if (const int e = out.close_now(); e != 0) throw FileError("cannot write '" + path.string() + "': " + os_reason(e));
+      return;
+    }
+  } else if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL && errno != ENOENT) {
+    throw FileError("cannot write '" + path.string() + "': " + os_reason(errno));
+  } else if (errno == ENOENT) {
+    throw FileError("cannot write '" + path.string() + "': " + os_reason(ENOENT) + " (no directory '" + directory + "')");
+  }
+
   std::string temporary = target_name + ".XXXXXX" + temporary_file_suffix;
   const int suffix_length = static_cast<int>(std::strlen(temporary_file_suffix));
   const int fd = ::mkstemps(temporary.data(), suffix_length);
@@ -134,15 +177,6 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
     throw FileError("cannot write '" + path.string() + "': " + os_reason(error_number));
   };
   if (const int e = write_all(fd, text); e != 0) fail(e);
-  // mkstemps makes the file 0600; give it the mode the file had, or the usual one for a new file.
-  mode_t mode = 0;
-  if (exists) {
-    mode = existing.st_mode & 07777;
-  } else {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    mode = static_cast<mode_t>(0666 & ~mask);
-  }
   if (::fchmod(fd, mode) != 0) fail(errno);
   if (::fsync(fd) != 0) fail(errno);
   if (const int e = out.close_now(); e != 0) {

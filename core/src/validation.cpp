@@ -18,6 +18,44 @@ void add(Diagnostics& out, const char* rule_name, std::string message) {
   out.push_back(Diagnostic{rule_name, std::move(message)});
 }
 
+/// Inclusive bounds compared with a tolerance relative to the lengths involved (`scale`), so that a
+/// value typed exactly at a bound (e.g. G = R2+2e-S in decimal millimetres) is not refused for the
+/// rounding of its conversion to metres and of the bound's arithmetic (a few ulps; 1e-12 is ample).
+inline constexpr double inclusive_bound_tolerance = 1e-12;
+bool at_least(double value, double bound, double scale) { return value >= bound - inclusive_bound_tolerance * std::abs(scale); }
+bool at_most(double value, double bound, double scale) { return value <= bound + inclusive_bound_tolerance * std::abs(scale); }
+
+/// The clearances against R2 and the film minimum (they involve R2 only).
+void check_clearances(const RotorGeometry& g, Diagnostics& out) {
+  struct NamedSize {
+    const char* name;
+    double value;
+  };
+  const double R2 = g.lobe_centre_radius_m;
+  const double clearance_limit = max_clearance_fraction_of_R2 * R2;
+  const NamedSize clearances[] = {{"profile clearance jp", g.profile_clearance_m},
+                                  {"axial clearance jc", g.axial_clearance_m},
+                                  {"outer diameter clearance", g.outer_diameter_clearance_m}};
+  for (const auto& clearance : clearances) {
+    if (!(clearance.value >= 0 && at_most(clearance.value, clearance_limit, clearance_limit))) {
+      add(out, rule::clearance_range,
+          strprintf("%s = %g um must be between 0 and %.6g um (%g %% of R2)", clearance.name,
+                      clearance.value / units::um, clearance_limit / units::um,
+                      100 * max_clearance_fraction_of_R2));
+    }
+  }
+  if (g.axial_clearance_m >= 0 && g.axial_clearance_m < min_film_clearance_m) {
+    add(out, rule::clearance_range,
+        strprintf("axial clearance jc = %g um: below %g um the rotor faces would run dry (no film, unbounded shear)",
+                  g.axial_clearance_m / units::um, min_film_clearance_m / units::um));
+  }
+  if (g.outer_diameter_clearance_m > 0 && g.outer_diameter_clearance_m < min_film_clearance_m) {
+    add(out, rule::clearance_range,
+        strprintf("outer diameter clearance %g um must be 0 (not modelled) or at least %g um",
+                  g.outer_diameter_clearance_m / units::um, min_film_clearance_m / units::um));
+  }
+}
+
 }  // namespace
 
 double minimum_convex_curvature_radius_m(const RotorGeometry& g) {
@@ -62,49 +100,49 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
     const char* name;
     double value;
   };
-  bool sizes_ok = true;
-  const NamedSize sizes[] = {{"lobe centre radius R2", g.lobe_centre_radius_m},
-                             {"eccentricity e", g.eccentricity_m},
-                             {"lobe radius S", g.lobe_radius_m},
-                             {"width H", g.width_m},
-                             {"bore diameter", g.bore_diameter_m},
-                             {"outer diameter", g.outer_diameter_m}};
-  for (const auto& size : sizes) {
-    if (!(size.value > 0)) {
-      add(out, rule::positive_size, strprintf("%s = %g mm must be positive", size.name, in_mm(size.value)));
-      sizes_ok = false;
-    }
-  }
-  if (g.outer_kind == OuterRotorKind::circular_arc && !(g.root_radius_m > 0)) {
-    add(out, rule::positive_size, strprintf("root radius G = %g mm must be positive", in_mm(g.root_radius_m)));
-    sizes_ok = false;
-  }
-  if (!sizes_ok) return out;
-  {
+  // A rule is evaluated whenever the sizes it involves are positive, so that one bad value never hides
+  // an independent rule (e.g. a negative width does not hide an overlap of the lobe arcs).
+  auto positive = [&out](const char* name, double value) {
+    if (value > 0) return true;
+    add(out, rule::positive_size, strprintf("%s = %g mm must be positive", name, in_mm(value)));
+    return false;
+  };
+  const bool R2_ok = positive("lobe centre radius R2", g.lobe_centre_radius_m);
+  const bool e_ok = positive("eccentricity e", g.eccentricity_m);
+  const bool S_ok = positive("lobe radius S", g.lobe_radius_m);
+  const bool H_ok = positive("width H", g.width_m);
+  const bool bore_ok = positive("bore diameter", g.bore_diameter_m);
+  const bool OD_ok = positive("outer diameter", g.outer_diameter_m);
+  const bool arc_outer = g.outer_kind == OuterRotorKind::circular_arc;
+  const bool G_ok = !arc_outer || positive("root radius G", g.root_radius_m);
+  if (R2_ok) {
     const double R2 = g.lobe_centre_radius_m;
     if (!(R2 >= min_lobe_centre_radius_m && R2 <= max_lobe_centre_radius_m)) {
       add(out, rule::size_range, strprintf("lobe centre radius R2 = %g mm must be between %g mm and %g mm", in_mm(R2),
                                            in_mm(min_lobe_centre_radius_m), in_mm(max_lobe_centre_radius_m)));
-      return out;
     }
-    const NamedSize relative[] = {{"eccentricity e", g.eccentricity_m},
-                                  {"lobe radius S", g.lobe_radius_m},
-                                  {"width H", g.width_m},
-                                  {"bore diameter", g.bore_diameter_m}};
+    const NamedSize relative[] = {{"eccentricity e", e_ok ? g.eccentricity_m : 0.0},
+                                  {"lobe radius S", S_ok ? g.lobe_radius_m : 0.0},
+                                  {"width H", H_ok ? g.width_m : 0.0},
+                                  {"bore diameter", bore_ok ? g.bore_diameter_m : 0.0}};
     for (const auto& size : relative) {
-      if (!(size.value >= min_fraction_of_R2 * R2)) {
+      if (size.value > 0 && !at_least(size.value, min_fraction_of_R2 * R2, R2)) {
         add(out, rule::size_range, strprintf("%s = %g mm must be at least %g mm (%g x R2)", size.name, in_mm(size.value),
                                              in_mm(min_fraction_of_R2 * R2), min_fraction_of_R2));
       }
     }
-    if (!(g.width_m <= max_width_m)) {
-      add(out, rule::size_range, strprintf("width H = %g mm must not exceed %g mm", in_mm(g.width_m), in_mm(max_width_m)));
-    }
-    if (!(g.outer_diameter_m <= max_outer_diameter_over_R2 * R2)) {
+    if (OD_ok && !at_most(g.outer_diameter_m, max_outer_diameter_over_R2 * R2, g.outer_diameter_m)) {
       add(out, rule::size_range, strprintf("outer diameter %g mm must not exceed %g mm (%g x R2)", in_mm(g.outer_diameter_m),
                                            in_mm(max_outer_diameter_over_R2 * R2), max_outer_diameter_over_R2));
     }
-    if (!out.empty()) return out;
+  }
+  if (H_ok && !(g.width_m <= max_width_m)) {
+    add(out, rule::size_range, strprintf("width H = %g mm must not exceed %g mm", in_mm(g.width_m), in_mm(max_width_m)));
+  }
+  if (!(R2_ok && e_ok && S_ok)) {
+    // Every remaining rule involves R2, e and S; only the clearances and the outer wall can still be judged.
+    if (R2_ok) check_clearances(g, out);
+    return out;
   }
 
   const int Z = g.tooth_count;
@@ -138,38 +176,27 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
   if (g.outer_kind == OuterRotorKind::circular_arc) {
     const double g_low = deepest_inner_tip_radius;
     const double g_high = R2 + S;
-    if (!(g.root_radius_m >= g_low && g.root_radius_m <= g_high)) {
+    if (G_ok && !(at_least(g.root_radius_m, g_low, R2 + S) && at_most(g.root_radius_m, g_high, R2 + S))) {
       add(out, rule::root_circle_range,
           strprintf("root circle G = %g mm must satisfy R2+2e-S = %.6g mm <= G <= R2+S = %.6g mm "
                       "(clear the inner tips and still cut the lobe arcs)",
                       in_mm(g.root_radius_m), in_mm(g_low), in_mm(g_high)));
     }
   }
-  if (!(0.5 * g.bore_diameter_m < inner_root_radius)) {
+  if (bore_ok && !(0.5 * g.bore_diameter_m < inner_root_radius)) {
     add(out, rule::bore_inside_inner_root,
         strprintf("shaft bore diameter %g mm must be smaller than the inner root diameter 2*(R2-e-S) = %.6g mm",
                     in_mm(g.bore_diameter_m), in_mm(2 * inner_root_radius)));
   }
   const double outer_profile_radius =
       g.outer_kind == OuterRotorKind::circular_arc ? g.root_radius_m : deepest_inner_tip_radius;
-  if (!(0.5 * g.outer_diameter_m > outer_profile_radius)) {
+  if (OD_ok && G_ok && !(0.5 * g.outer_diameter_m > outer_profile_radius)) {
     add(out, rule::outer_rotor_wall,
         strprintf("outer diameter %g mm must exceed the outer rotor's root diameter %.6g mm",
                     in_mm(g.outer_diameter_m), in_mm(2 * outer_profile_radius)));
   }
-  const double clearance_limit = max_clearance_fraction_of_R2 * R2;
-  const NamedSize clearances[] = {{"profile clearance jp", g.profile_clearance_m},
-                                  {"axial clearance jc", g.axial_clearance_m},
-                                  {"outer diameter clearance", g.outer_diameter_clearance_m}};
-  for (const auto& clearance : clearances) {
-    if (!(clearance.value >= 0 && clearance.value <= clearance_limit)) {
-      add(out, rule::clearance_range,
-          strprintf("%s = %g um must be between 0 and %.6g um (%g %% of R2)", clearance.name,
-                      clearance.value / units::um, clearance_limit / units::um,
-                      100 * max_clearance_fraction_of_R2));
-    }
-  }
-  if (g.keyway_width_m != 0 || g.keyway_depth_m != 0) {
+  check_clearances(g, out);
+  if (bore_ok && (g.keyway_width_m != 0 || g.keyway_depth_m != 0)) {
     const double room = 0.5 * (inner_root_radius - 0.5 * g.bore_diameter_m);
     if (!(g.keyway_width_m > 0 && g.keyway_width_m < g.bore_diameter_m && g.keyway_depth_m > 0 && g.keyway_depth_m < room)) {
       add(out, rule::keyway,
@@ -177,16 +204,6 @@ Diagnostics validate_geometry(const RotorGeometry& g) {
                     "depth positive and below half the wall under the teeth, %.4g mm",
                     in_mm(g.keyway_width_m), in_mm(g.keyway_depth_m), in_mm(g.bore_diameter_m), in_mm(room)));
     }
-  }
-  if (g.axial_clearance_m >= 0 && g.axial_clearance_m < min_film_clearance_m) {
-    add(out, rule::clearance_range,
-        strprintf("axial clearance jc = %g um: below %g um the rotor faces would run dry (no film, unbounded shear)",
-                  g.axial_clearance_m / units::um, min_film_clearance_m / units::um));
-  }
-  if (g.outer_diameter_clearance_m > 0 && g.outer_diameter_clearance_m < min_film_clearance_m) {
-    add(out, rule::clearance_range,
-        strprintf("outer diameter clearance %g um must be 0 (not modelled) or at least %g um",
-                  g.outer_diameter_clearance_m / units::um, min_film_clearance_m / units::um));
   }
   return out;
 }

@@ -6,6 +6,7 @@
 //   - both rotors turn counterclockwise seen from +z (the port-plate side), ω_ext = (Z−1)/Z · ω_int.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -104,6 +105,11 @@ struct Design {
   PortSettings ports;
   LeakageSettings leakage;
   std::vector<Tolerance> tolerances;  ///< used by the tolerance analysis only
+  /// Each number exactly as the design file gave it, in file units, by key path
+  /// ("geometry.eccentricity_mm"). Several decimals can convert to the same SI double; the writer
+  /// writes the one that was read while the SI value is still the one it gave, so that saving never
+  /// changes what the user typed. Not a parameter: nothing else reads it.
+  std::map<std::string, double> numbers_as_read;
 };
 
 const char* to_string(LeakageModel model);

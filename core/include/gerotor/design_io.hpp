@@ -25,6 +25,7 @@ inline constexpr const char* unknown_key = "unknown_key";
 inline constexpr const char* missing_key = "missing_key";
 inline constexpr const char* wrong_type = "wrong_type";
 inline constexpr const char* file_too_large = "file_too_large";
+inline constexpr const char* duplicate_key = "duplicate_key";
 }  // namespace rule
 
 /// Largest design file accepted (a design is a few kB; anything this big is not one).

@@ -4,9 +4,10 @@
 // a clear error; a FIFO is opened without blocking (no writer: an empty read, not a hang); directories
 // and other non-readable kinds are refused by name.
 //
-// Writing goes to a unique temporary file beside the target (`<target>.XXXXXX.saving`), is flushed to
-// disk, and is renamed over the target: a kill -9 or a full disk leaves the old file intact; a failure
-// removes the temporary file and names the OS reason. A new file gets the usual permissions (0666 less
+// Writing goes to an unnamed temporary file in the target's directory (Linux O_TMPFILE), is flushed to
+// disk, given a name and renamed over the target: a kill -9 or a full disk leaves the old file intact
+// and nothing else behind. Where the file system has no O_TMPFILE, the temporary file is named
+// `<target>.XXXXXX.saving` and every failure removes it. Errors name the file and the OS reason. A new file gets the usual permissions (0666 less
 // the umask); a replaced file keeps its own.
 //
 // All failures throw gerotor::FileError (a std::runtime_error) whose message names the file and the
