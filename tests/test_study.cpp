@@ -4,6 +4,8 @@
 // constraints, and the commands' exit codes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -14,9 +16,12 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "gerotor/analysis.hpp"
 #include "gerotor/design_io.hpp"
+#include "gerotor/pump.hpp"
 #include "gerotor/optimize.hpp"
 #include "gerotor/parameters.hpp"
 #include "gerotor/sweep.hpp"
@@ -534,6 +539,72 @@ TEST(ExplorationCli, CtrlCStopsAStudyWhichReportsWhatItReachedAndExits130) {
   EXPECT_NE(r.out.find("not evaluated: cancelled"), std::string::npos) << r.out;
   EXPECT_NE(contents(scratch("cancelled.json")).find("\"not_evaluated_samples\""), std::string::npos);
   EXPECT_EQ(std::signal(SIGINT, SIG_DFL), SIG_DFL) << "the default handler is back";
+}
+
+
+// ---- issue 11.1: a shared geometry must not refuse a valid design with a small R2 ----
+
+/// The aerospace example scaled down to R2 = 0.4 mm (valid: the clearances scaled into their range).
+Design small_design() {
+  Design d = example_design("aerospace-fuel-pump.json");
+  const double s = 0.4 / 15.0;
+  RotorGeometry& g = d.geometry;
+  for (double* v : {&g.lobe_centre_radius_m, &g.eccentricity_m, &g.lobe_radius_m, &g.root_radius_m, &g.width_m, &g.bore_diameter_m,
+                    &g.outer_diameter_m}) {
+    *v *= s;
+  }
+  g.profile_clearance_m = 2 * units::um;
+  g.axial_clearance_m = 2 * units::um;
+  g.outer_diameter_clearance_m = 0;
+  d.name = "Small pump";
+  d.tolerances = {{"jc", ToleranceDistribution::uniform, 1 * units::um}, {"speed", ToleranceDistribution::normal, 100 * units::rpm}};
+  return d;
+}
+
+/// A design file in the scratch folder.
+std::string design_file(const std::string& name, const Design& d) {
+  const std::string path = scratch(name);
+  write_design_file(path, d);
+  return path;
+}
+
+TEST(Study, SharedGeometryAcceptsAValidDesignWithASmallR2) {
+  const Design d = small_design();
+  ASSERT_LT(d.geometry.lobe_centre_radius_m, 0.5 * units::mm);
+  ASSERT_TRUE(validate(d).empty()) << format_diagnostics(validate(d));
+  ASSERT_TRUE(analyze_pump(d).ok()) << "the design is valid for 'gerotor check'";
+  const auto speed = evaluate_variants(d, {"speed"}, {1000 * units::rpm}, StudyOptions{});
+  ASSERT_TRUE(speed.ok()) << format_diagnostics(speed.diagnostics());
+  EXPECT_TRUE(speed->front().valid) << speed->front().message;
+  const auto sweep = run_sweep(d, {parse_sweep_axis("jc=1,2,4um").value()}, {});
+  ASSERT_TRUE(sweep.ok()) << format_diagnostics(sweep.diagnostics());
+  for (const auto& p : sweep->points) EXPECT_TRUE(p.valid) << p.rule << ": " << p.message;
+  // The shared geometry gives the same metrics as a full analysis of the design.
+  const auto full = analyze_pump(d).value();
+  const auto nominal = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
+  ASSERT_TRUE(nominal.valid) << nominal.message;
+  EXPECT_NEAR(nominal.metrics[metric("eta_vol")], full.volumetric.headline_breakdown().volumetric_efficiency, 1e-12);
+  ToleranceOptions options;
+  options.samples = 20;
+  const auto run = run_tolerance_study(d, options);
+  ASSERT_TRUE(run.ok()) << format_diagnostics(run.diagnostics());
+  EXPECT_EQ(summarise_tolerance_run(*run).value().valid_samples, 20u);
+}
+
+// ---- issue 11.1 (CLI) ----
+
+TEST(ExplorationCli, StudiesOverOperatingValuesAcceptEveryDesignThatCheckAccepts) {
+  const std::string small = design_file("small.json", small_design());
+  ASSERT_EQ(gerotor({"check", small}).exit_code, 0) << gerotor({"check", small}).err;
+  const CliRun sweep = gerotor({"sweep", small, "--vary", "speed=1000,2000rpm"});
+  EXPECT_EQ(sweep.exit_code, 0) << sweep.err;
+  EXPECT_NE(sweep.out.find("2 valid"), std::string::npos) << sweep.out;
+  const CliRun map = gerotor({"map", small, "--vary", "speed=1000,2000rpm", "--vary", "jc=1,2um"});
+  EXPECT_EQ(map.exit_code, 0) << map.err;
+  EXPECT_NE(map.out.find("4 valid"), std::string::npos) << map.out;
+  const CliRun tolerance = gerotor({"tolerance", small, "--samples", "10"});
+  EXPECT_EQ(tolerance.exit_code, 0) << tolerance.err;
+  EXPECT_NE(tolerance.out.find("Valid samples: 10 of 10"), std::string::npos) << tolerance.out;
 }
 
 }  // namespace

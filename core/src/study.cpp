@@ -152,8 +152,11 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
     if (options.exploration_resolution) geometry_base.resolution = exploration_resolution(base.geometry);
     geometry_base.operating = OperatingPoint{};
     geometry_base.leakage = LeakageSettings{};
+    // The clearances must only satisfy clearance_range (nothing built here depends on them): no
+    // profile or outer clearance, and the thinnest axial film the rule allows — or 0.1 % of R2 if
+    // larger — which lies inside it for every R2 that size_range accepts (R2 >= 0.1 mm).
     geometry_base.geometry.profile_clearance_m = 0;
-    geometry_base.geometry.axial_clearance_m = 1e-3 * base.geometry.lobe_centre_radius_m;
+    geometry_base.geometry.axial_clearance_m = std::max(min_film_clearance_m, 1e-3 * base.geometry.lobe_centre_radius_m);
     geometry_base.geometry.outer_diameter_clearance_m = 0;
     auto built = RotorPair::build(geometry_base);
     if (!built) return built.diagnostics();
