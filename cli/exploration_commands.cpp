@@ -454,11 +454,24 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     print_diagnostics(err, file, d, "error");
     return exit_invalid;
   };
+  // A shard stopped by Ctrl-C makes the merged study partial: its outputs are written (marked as
+  // cancelled, like the study's own after a Ctrl-C) and the exit code is the same, 130, not 0.
+  std::vector<std::string> cancelled_files;
+  auto partial = [&](int code) {
+    if (cancelled_files.empty() || code != exit_ok) return code;
+    std::string names;
+    for (const auto& f : cancelled_files) names += (names.empty() ? "" : ", ") + f;
+    err << "partial: merged study incomplete: " << cancelled_files.size() << " of " << c.files.size()
+        << " shard file(s) were cancelled (stopped by Ctrl-C) before the end: " << names
+        << "; the outputs cover what they reached; rerun those shards for the whole study\n";
+    return exit_cancelled;
+  };
   if (format == "gerotor-studio-sweep") {
     std::vector<SweepResult> shards;
     for (std::size_t i = 0; i < texts.size(); ++i) {
       auto s = sweep_from_json(texts[i]);
       if (!s) return report(c.files[i], s.diagnostics());
+      if (s->cancelled) cancelled_files.push_back(c.files[i]);
       shards.push_back(std::move(s).value());
     }
     auto merged_result = merge_sweeps(std::move(shards));
@@ -467,33 +480,36 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     if (c.merge_metric->count() == 0 && !whole.metric.empty()) c.metric = whole.metric;
     whole.metric = c.metric;
     const SweepResult* merged = &whole;
-    if (merged->study == "map" && merged->axes.size() == 2) return finish_map(*merged, c, out, err);
+    if (merged->study == "map" && merged->axes.size() == 2) return partial(finish_map(*merged, c, out, err));
     if (!c.csv.empty()) write_text_file(c.csv, sweep_to_csv(*merged));
     if (!c.json.empty()) write_text_file(c.json, sweep_to_json(*merged));
     if (!c.svg.empty()) write_text_file(c.svg, sweep_to_svg(*merged, c.metric, title_of(merged->design_json, c.metric)).value());
-    return emit(out, err, strprintf("merged %zu shards: %zu points\n", c.files.size(), merged->points.size()));
+    return partial(emit(out, err, strprintf("merged %zu shards: %zu points%s\n", c.files.size(), merged->points.size(),
+                                            merged->cancelled ? " (partial: some shards were cancelled)" : "")));
   }
   if (format == "gerotor-studio-tolerance-run") {
     std::vector<ToleranceRun> shards;
     for (std::size_t i = 0; i < texts.size(); ++i) {
       auto r = tolerance_run_from_json(texts[i]);
       if (!r) return report(c.files[i], r.diagnostics());
+      if (r->cancelled) cancelled_files.push_back(c.files[i]);
       shards.push_back(std::move(r).value());
     }
     auto merged = merge_tolerance_runs(std::move(shards));
     if (!merged) return report(files_label, merged.diagnostics());
-    return finish_tolerance(*merged, c, out, err);
+    return partial(finish_tolerance(*merged, c, out, err));
   }
   if (format == "gerotor-studio-optimization-run") {
     std::vector<OptimizationRun> islands;
     for (std::size_t i = 0; i < texts.size(); ++i) {
       auto r = optimization_run_from_json(texts[i]);
       if (!r) return report(c.files[i], r.diagnostics());
+      if (r->cancelled) cancelled_files.push_back(c.files[i]);
       islands.push_back(std::move(r).value());
     }
     auto merged = merge_optimization_runs(std::move(islands));
     if (!merged) return report(files_label, merged.diagnostics());
-    return finish_optimization(*merged, c, study, out, err);
+    return partial(finish_optimization(*merged, c, study, out, err));
   }
   err << "error: " << c.files.front()
       << ": not a shard file of gerotor (expected the JSON of 'sweep --json', 'map --json', 'tolerance --run' or 'optimize --run')\n";

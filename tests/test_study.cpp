@@ -591,6 +591,50 @@ TEST(Study, SharedGeometryAcceptsAValidDesignWithASmallR2) {
   EXPECT_EQ(summarise_tolerance_run(*run).value().valid_samples, 20u);
 }
 
+// ---- issue 11.2: after a cancel, say what was not done ----
+
+TEST(Tolerance, CornersCutShortByACancelAreNotClaimed) {
+  const Design d = example_design("aerospace-fuel-pump.json");
+  ToleranceOptions options;
+  options.samples = 6;
+  options.exploration_resolution = true;
+  ToleranceRun run = run_tolerance_study(d, options).value();
+  ASSERT_FALSE(run.corners.empty());
+  // As a Ctrl-C leaves it: the samples done, the corners (evaluated last) only partly.
+  for (std::size_t i = run.corners.size() / 2; i < run.corners.size(); ++i) run.corners[i].evaluation = Evaluation{false, {"not_evaluated"}, "", {}};
+  run.cancelled = true;
+  const auto summary = summarise_tolerance_run(run).value();
+  const std::string report = tolerance_report(run, summary);
+  EXPECT_EQ(report.find("combinations of -t/+t evaluated"), std::string::npos) << report;
+  EXPECT_NE(report.find("Corners: not evaluated (cancelled"), std::string::npos) << report;
+  const auto json = nlohmann::json::parse(tolerance_summary_json(run, summary));
+  EXPECT_EQ(json["corners"], "not evaluated (cancelled)");
+  for (const auto& m : json["metrics"]) EXPECT_FALSE(m.contains("worst_corner")) << m["name"];
+  // Not cut short: the corners are counted and the worst one named.
+  const ToleranceRun whole = run_tolerance_study(d, options).value();
+  const auto complete = nlohmann::json::parse(tolerance_summary_json(whole, summarise_tolerance_run(whole).value()));
+  EXPECT_EQ(complete["corners"], 1u << d.tolerances.size());
+  EXPECT_TRUE(complete["metrics"][0].contains("worst_corner"));
+}
+
+TEST(Optimization, AFrontNotReCheckedAfterACancelIsNotReportedAsChecked) {
+  const Design base = example_design("aerospace-fuel-pump.json");
+  OptimizationSettings s = small_settings();
+  OptimizationRun run = run_optimization(base, s).value();
+  run.cancelled = true;
+  const std::atomic<bool> cancelled{true};  // Ctrl-C was pressed: the re-check cannot run
+  StudyOptions study;
+  study.cancel = &cancelled;
+  const ParetoResult pareto = pareto_designs(base, run, 3, study).value();
+  ASSERT_FALSE(pareto.front.empty());
+  const std::string report = optimization_report(run, pareto);
+  EXPECT_EQ(report.find("Checked at the design's resolution"), std::string::npos) << report;
+  EXPECT_NE(report.find("not re-checked"), std::string::npos) << report;
+  const ParetoResult checked = pareto_designs(base, run, 3).value();
+  EXPECT_NE(optimization_report(run, checked).find("Checked at the design's resolution"), std::string::npos);
+}
+
+
 // ---- issue 11.1 (CLI) ----
 
 TEST(ExplorationCli, StudiesOverOperatingValuesAcceptEveryDesignThatCheckAccepts) {
@@ -605,6 +649,61 @@ TEST(ExplorationCli, StudiesOverOperatingValuesAcceptEveryDesignThatCheckAccepts
   const CliRun tolerance = gerotor({"tolerance", small, "--samples", "10"});
   EXPECT_EQ(tolerance.exit_code, 0) << tolerance.err;
   EXPECT_NE(tolerance.out.find("Valid samples: 10 of 10"), std::string::npos) << tolerance.out;
+}
+
+// ---- issue 11.2 (CLI) ----
+
+TEST(ExplorationCli, MergingACancelledShardIsReportedAsPartialAndExits130) {
+  const std::string a = scratch("tc0.json"), b = scratch("tc1.json");
+  ASSERT_EQ(gerotor({"tolerance", "--samples", "6", "--fast", "--shard", "0/2", "--run", a}).exit_code, 0);
+  ASSERT_EQ(gerotor({"tolerance", "--samples", "6", "--fast", "--shard", "1/2", "--run", b}).exit_code, 0);
+  // Shard 1 as a Ctrl-C leaves it: its last sample not evaluated, the file marked cancelled.
+  auto shard = nlohmann::json::parse(contents(b));
+  shard["cancelled"] = true;
+  auto& last = shard["samples"].back();
+  last["valid"] = false;
+  last.erase("metrics");
+  last["rules"] = {"not_evaluated"};
+  last["message"] = "";
+  std::ofstream(b) << shard.dump(1);
+  const CliRun merged = gerotor({"merge", a, b, "--json", scratch("tc.json")});
+  EXPECT_EQ(merged.exit_code, cli::exit_cancelled) << merged.out << merged.err;
+  EXPECT_NE(merged.err.find("partial"), std::string::npos) << merged.err;
+  EXPECT_NE(merged.err.find(b), std::string::npos) << "names the cancelled shard: " << merged.err;
+  // Maps and sweeps too.
+  const std::vector<std::string> grid = {"--vary", "jp=10,20um", "--vary", "jc=10,20um"};
+  auto map = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"map"};
+    args.insert(args.end(), grid.begin(), grid.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    return gerotor(args);
+  };
+  ASSERT_EQ(map({"--shard", "0/2", "--json", scratch("mc0.json")}).exit_code, 0);
+  ASSERT_EQ(map({"--shard", "1/2", "--json", scratch("mc1.json")}).exit_code, 0);
+  auto points = nlohmann::json::parse(contents(scratch("mc1.json")));
+  points["cancelled"] = true;
+  points["points"].back() = {{"axis_values", points["points"].back()["axis_values"]}, {"valid", false}, {"rule", "not_evaluated"},
+                             {"rules", {"not_evaluated"}}, {"message", ""}};
+  std::ofstream(scratch("mc1.json")) << points.dump(1);
+  const CliRun merged_map = gerotor({"merge", scratch("mc0.json"), scratch("mc1.json")});
+  EXPECT_EQ(merged_map.exit_code, cli::exit_cancelled) << merged_map.out << merged_map.err;
+  EXPECT_NE(merged_map.err.find("partial"), std::string::npos) << merged_map.err;
+  // Complete shards still merge with 0.
+  ASSERT_EQ(map({"--shard", "1/2", "--json", scratch("mc1.json")}).exit_code, 0);
+  EXPECT_EQ(gerotor({"merge", scratch("mc0.json"), scratch("mc1.json")}).exit_code, 0);
+}
+
+TEST(ExplorationCli, CtrlCDuringAnOptimisationSaysTheFrontWasNotReChecked) {
+  std::thread interrupter([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::raise(SIGINT);
+  });
+  const CliRun r = gerotor({"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "100000",
+                            "--threads", "1"});
+  interrupter.join();
+  EXPECT_EQ(r.exit_code, cli::exit_cancelled) << r.err;
+  EXPECT_EQ(r.out.find("Checked at the design's resolution"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not re-checked"), std::string::npos) << r.out;
 }
 
 }  // namespace

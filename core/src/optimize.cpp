@@ -417,6 +417,8 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
     for (std::size_t i = 0; i < result.front.size(); ++i) {
       ParetoMember& m = result.front[i];
       if ((*checked)[i].valid) m.metrics_checked = (*checked)[i].metrics;
+      const auto& rules = (*checked)[i].rules;
+      if (!rules.empty() && rules.front() == "not_evaluated") ++result.not_rechecked;
       if (!m.metrics_checked.empty() && !m.metrics.empty()) {
         result.largest_eta_total_error = std::max(result.largest_eta_total_error, std::abs(m.metrics[eta] - m.metrics_checked[eta]));
         result.largest_irregularity_error =
@@ -504,7 +506,11 @@ std::string optimization_report(const OptimizationRun& run, const ParetoResult& 
   for (const auto& c : run.population) feasible += c.violation <= 0 ? 1 : 0;
   text += strprintf("Final population: %zu designs, %zu feasible; Pareto front: %zu designs\n", run.population.size(), feasible,
                     pareto.front.size());
-  if (!pareto.front.empty()) {
+  if (pareto.not_rechecked > 0) {
+    text += strprintf("Cancelled: %zu of the %zu front designs not re-checked at the design's resolution; their figures are the "
+                      "optimiser's (%s resolution)\n",
+                      pareto.not_rechecked, pareto.front.size(), s.exploration_resolution ? "exploration" : "the design's");
+  } else if (!pareto.front.empty()) {
     text += strprintf("Checked at the design's resolution: largest difference over the front %.2g in eta_total, %.2g in irregularity\n",
                       pareto.largest_eta_total_error, pareto.largest_irregularity_error);
   }

@@ -317,7 +317,13 @@ Result<ToleranceSummary> summarise_tolerance_run(const ToleranceRun& run) {
     }
   }
   summary.valid_samples = valid.size();
-  for (const auto& c : run.corners) summary.valid_corners += c.evaluation.valid ? 1 : 0;
+  for (const auto& c : run.corners) {
+    summary.valid_corners += c.evaluation.valid ? 1 : 0;
+    const bool reached = c.evaluation.valid || c.evaluation.rules.empty() || c.evaluation.rules.front() != "not_evaluated";
+    summary.not_evaluated_corners += reached ? 0 : 1;
+  }
+  // The worst of a part of the corners is not the worst corner: a corner study cut short gives none.
+  const bool corners_complete = summary.not_evaluated_corners == 0;
   const auto& metrics = study_metrics();
   for (std::size_t m = 0; m < metrics.size(); ++m) {
     MetricDistribution d;
@@ -362,7 +368,7 @@ Result<ToleranceSummary> summarise_tolerance_run(const ToleranceRun& run) {
       d.percentiles.assign(std::size(tolerance_percentile_levels), nan);
     }
     for (const auto& c : run.corners) {
-      if (!c.evaluation.valid) continue;
+      if (!corners_complete || !c.evaluation.valid) continue;
       const double v = c.evaluation.metrics[m];
       const bool worse = !d.corners_evaluated || (d.higher_is_better ? v < d.worst_corner_value : v > d.worst_corner_value);
       if (worse) {
@@ -427,7 +433,10 @@ std::string tolerance_report(const ToleranceRun& run, const ToleranceSummary& su
     if (d.corners_evaluated) text += strprintf(" / %.5g (%s)", shown(d, d.worst_corner_value), corner_text(summary, d.worst_corner).c_str());
     text += "\n";
   }
-  if (summary.corners > 0) {
+  if (summary.not_evaluated_corners > 0) {
+    text += strprintf("Corners: not evaluated (cancelled: %zu of the %zu combinations of -t/+t reached; no worst corner is given).\n",
+                      summary.corners - summary.not_evaluated_corners, summary.corners);
+  } else if (summary.corners > 0) {
     text += strprintf("Corners: all %zu combinations of -t/+t evaluated, %zu valid.\n", summary.corners, summary.valid_corners);
   } else if (summary.parameters.size() > max_corner_tolerances) {
     text += strprintf("Corners: not evaluated (more than %zu tolerances).\n", max_corner_tolerances);
@@ -457,8 +466,13 @@ std::string tolerance_summary_json(const ToleranceRun& run, const ToleranceSumma
   root["exploration_resolution"] = run.exploration_resolution;
   root["parameters"] = summary.parameters;
   root["percentile_levels"] = std::vector<double>(std::begin(tolerance_percentile_levels), std::end(tolerance_percentile_levels));
-  root["corners"] = summary.corners;
-  root["valid_corners"] = summary.valid_corners;
+  if (summary.not_evaluated_corners > 0) {
+    root["corners"] = "not evaluated (cancelled)";
+    root["valid_corners"] = nullptr;
+  } else {
+    root["corners"] = summary.corners;
+    root["valid_corners"] = summary.valid_corners;
+  }
   ordered_json metrics = ordered_json::array();
   for (const auto& d : summary.metrics) {
     ordered_json m;

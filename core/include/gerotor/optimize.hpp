@@ -84,8 +84,10 @@ struct ParetoMember {
 struct ParetoResult {
   std::vector<ParetoMember> front;      ///< by total efficiency, best first
   std::vector<std::size_t> picked;      ///< indices of the designs to write: spread along the front
-  double largest_eta_total_error = 0;   ///< |η_total(optimiser) − η_total(design resolution)| over the front
+  double largest_eta_total_error = 0;   ///< |η_total(optimiser) − η_total(design resolution)| over the re-checked members
   double largest_irregularity_error = 0;
+  /// Front members not re-checked because the study was cancelled (Ctrl-C) before the re-check.
+  std::size_t not_rechecked = 0;
 };
 /// The feasible non-dominated designs of a run, re-evaluated at the base design's resolution; `best`
 /// of them picked evenly along the front (both ends included).

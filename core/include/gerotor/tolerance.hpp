@@ -70,7 +70,7 @@ struct MetricDistribution {
   std::vector<double> percentiles;
   std::size_t worst_sample = 0;   ///< index of the worst sample (lowest when higher is better)
   double worst_value = 0;
-  bool corners_evaluated = false;
+  bool corners_evaluated = false; ///< the whole corner study ran and a corner was valid
   std::size_t worst_corner = 0;   ///< bit mask of the worst valid corner
   double worst_corner_value = 0;
   /// Pearson correlation of each tolerance's deviation with the metric (which tolerance drives the spread).
@@ -84,6 +84,8 @@ struct ToleranceSummary {
   std::size_t not_evaluated = 0;  ///< left after a cancel (not counted as invalid)
   std::vector<std::pair<std::string, std::size_t>> invalid_by_rule;
   std::size_t corners = 0, valid_corners = 0;
+  /// Corners left by a cancel: then the corner study is incomplete and no worst corner is given.
+  std::size_t not_evaluated_corners = 0;
   std::vector<MetricDistribution> metrics;  ///< every study metric, in study_metrics() order
 };
 
