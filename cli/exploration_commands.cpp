@@ -153,11 +153,35 @@ int finish_map(const SweepResult& s, const ExplorationCommands& c, std::ostream&
   return emit(out, err, text);
 }
 
+/// Why a tolerance run has no valid sample: "all 5 evaluated samples break a rule, most often
+/// clearance_range (5 of 5)", with the samples a cancel left.
+std::string no_valid_sample_reason(const ToleranceSummary& summary) {
+  const std::size_t evaluated = summary.samples - summary.not_evaluated;
+  std::string why;
+  if (evaluated == 0) {
+    why = summary.samples == 0 ? "the run holds no sample" : "cancelled before any sample was evaluated";
+  } else {
+    auto rules = summary.invalid_by_rule;
+    std::stable_sort(rules.begin(), rules.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    why = strprintf("all %zu evaluated samples break a rule, most often %s (%zu of %zu)", evaluated, rules.front().first.c_str(),
+                    rules.front().second, evaluated);
+    for (std::size_t i = 1; i < rules.size() && i < 4; ++i) why += strprintf(", then %s (%zu)", rules[i].first.c_str(), rules[i].second);
+    if (summary.not_evaluated > 0) why += strprintf("; %zu not evaluated (cancelled)", summary.not_evaluated);
+  }
+  return why;
+}
+
 int finish_tolerance(const ToleranceRun& run, const ExplorationCommands& c, std::ostream& out, std::ostream& err) {
   auto summary = summarise_tolerance_run(run);
   if (!summary) {
     print_diagnostics(err, "tolerance study", summary.diagnostics(), "error");
     return exit_invalid;
+  }
+  if (summary->valid_samples == 0 && run.shard.whole()) {
+    // No statistics to give: say why and write nothing (a written output goes with a success code).
+    err << "error: tolerance study: no valid sample: " << no_valid_sample_reason(*summary)
+        << "; nothing written (narrow the tolerances or check the nominal design)\n";
+    return summary->samples > summary->not_evaluated ? exit_invalid : exit_cancelled;
   }
   if (!c.run_file.empty()) write_text_file(c.run_file, tolerance_run_to_json(run));
   if (!c.json.empty()) write_text_file(c.json, tolerance_summary_json(run, *summary));
@@ -165,7 +189,14 @@ int finish_tolerance(const ToleranceRun& run, const ExplorationCommands& c, std:
   if (!c.svg.empty()) {
     write_text_file(c.svg, tolerance_histograms_svg(*summary, title_of(run.design_json, strprintf("%zu Monte Carlo samples", summary->samples))));
   }
-  std::string text = tolerance_report(run, *summary);
+  std::string text;
+  if (summary->valid_samples > 0) {
+    text = tolerance_report(run, *summary);
+  } else {
+    // A shard with no valid sample is still a part of the study: its samples are written for the merge.
+    text = strprintf("no valid sample in this shard: %s; 'gerotor merge' counts them with the other shards'\n",
+                     no_valid_sample_reason(*summary).c_str());
+  }
   if (!run.shard.whole()) {
     text = strprintf("(shard %zu/%zu: samples %zu to %zu of %zu, counted from 0; merge the shards' --run files with 'gerotor merge')\n",
                      run.shard.index, run.shard.count, run.shard.begin(run.total_samples), run.shard.end(run.total_samples) - 1,

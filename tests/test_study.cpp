@@ -706,5 +706,44 @@ TEST(ExplorationCli, CtrlCDuringAnOptimisationSaysTheFrontWasNotReChecked) {
   EXPECT_NE(r.out.find("not re-checked"), std::string::npos) << r.out;
 }
 
+// ---- issue 11.3: no valid sample, empty shards ----
+
+TEST(ExplorationCli, ToleranceStudyWithNoValidSampleSaysWhyAndExits2) {
+  Design d = example_design("aerospace-fuel-pump.json");
+  d.tolerances = {{"jc", ToleranceDistribution::uniform, 10000 * units::um}};  // far beyond jc's range on either side
+  const std::size_t samples = 5;
+  std::uint64_t seed = 1;
+  auto all_invalid = [&](std::uint64_t s) {
+    for (std::size_t i = 0; i < samples; ++i) {
+      const double jc = d.geometry.axial_clearance_m + tolerance_deviations(d.tolerances, s, i)[0];
+      if (jc >= min_film_clearance_m && jc <= max_clearance_fraction_of_R2 * d.geometry.lobe_centre_radius_m) return false;
+    }
+    return true;
+  };
+  while (!all_invalid(seed)) ++seed;
+  const std::string path = design_file("wide-jc.json", d);
+  const std::string json = scratch("no-valid.json");
+  std::filesystem::remove(json);
+  const CliRun r = gerotor({"tolerance", path, "--samples", std::to_string(samples), "--seed", std::to_string(seed), "--json", json});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("no valid sample"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("clearance_range"), std::string::npos) << "names the rule: " << r.err;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(json)) << "nothing written for a failed study";
+}
+
+TEST(ExplorationCli, AnEmptyShardIsRefused) {
+  const std::string run_file = scratch("empty-shard.json");
+  std::filesystem::remove(run_file);
+  const CliRun r = gerotor({"tolerance", "--samples", "1", "--fast", "--shard", "1/2", "--run", run_file});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("no sample"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("18446744073709551615"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(run_file));
+  const CliRun map = gerotor({"map", "--vary", "jp=10,20um", "--vary", "jc=10,20um", "--shard", "0/8", "--json", scratch("empty-map.json")});
+  EXPECT_EQ(map.exit_code, 2) << map.out << map.err;
+  EXPECT_NE(map.err.find("no point"), std::string::npos) << map.err;
+}
+
 }  // namespace
 }  // namespace gerotor

@@ -79,6 +79,12 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   if (options.shard.count == 0 || options.shard.index >= options.shard.count) {
     return Result<SweepResult>::failure("shard", strprintf("shard %zu/%zu does not exist (0 <= I < N)", options.shard.index, options.shard.count));
   }
+  if (options.shard.count > total) {
+    // Some shards would hold no point (and could not be merged): refuse every one of them alike.
+    return Result<SweepResult>::failure("shard", strprintf("--shard %zu/%zu: %zu shards of a grid of %zu points would leave shards with no "
+                                                           "point; use at most %zu shards",
+                                                           options.shard.index, options.shard.count, options.shard.count, total, total));
+  }
   std::vector<std::string> names;
   for (std::size_t a = 0; a < axes.size(); ++a) {
     names.push_back(axes[a].parameter);

@@ -100,6 +100,13 @@ Result<ToleranceRun> run_tolerance_study(const Design& design, const ToleranceOp
   if (options.shard.count == 0 || options.shard.count > 100000 || options.shard.index >= options.shard.count) {
     return Result<ToleranceRun>::failure("shard", "the shard does not exist (0 <= I < N <= 100000)");
   }
+  if (options.shard.count > options.samples) {
+    // Some shards would hold no sample (and could not be summarised or merged): refuse every one alike.
+    return Result<ToleranceRun>::failure("shard", strprintf("--shard %zu/%zu: %zu shards of %zu samples would leave shards with no sample; "
+                                                            "use at most %zu shards",
+                                                            options.shard.index, options.shard.count, options.shard.count,
+                                                            options.samples, options.samples));
+  }
   const std::size_t in_shard = options.shard.end(options.samples) - options.shard.begin(options.samples);
   if (in_shard > max_tolerance_samples_per_shard) {
     return Result<ToleranceRun>::failure("tolerance_samples", strprintf("%zu samples in one run is more than %zu: split the study with "

@@ -68,8 +68,9 @@ struct SweepResult {
   double seconds = 0;
 };
 
-/// Fails only when the base design itself cannot be analysed with a shared geometry (its rules are
-/// returned); invalid points are reported as invalid, never dropped.
+/// Fails when the axes or the shard are wrong (more shards than points among them: every shard holds
+/// a point) or when the base design cannot give a shared geometry (its rules are returned); invalid
+/// points are reported as invalid, never dropped.
 Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& axes, const SweepOptions& options);
 
 /// Joins the shards of one sweep (any order) into the whole sweep; fails unless they are shards of the

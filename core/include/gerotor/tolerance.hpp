@@ -54,7 +54,8 @@ struct ToleranceRun {
 /// Deviation of every tolerance for sample `index` (normal: σ = t/3; uniform on [−t, t]).
 std::vector<double> tolerance_deviations(const std::vector<Tolerance>& tolerances, std::uint64_t seed, std::size_t index);
 
-/// Fails when the design has no tolerances, breaks a rule, or the options are out of range.
+/// Fails when the design has no tolerances, breaks a rule, or the options are out of range (more
+/// shards than samples among them: every shard holds at least one sample).
 Result<ToleranceRun> run_tolerance_study(const Design& design, const ToleranceOptions& options);
 
 std::string tolerance_run_to_json(const ToleranceRun& run);
