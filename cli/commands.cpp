@@ -419,6 +419,17 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       if (best != nullptr) {
         text += strprintf("%s [%s]: highest %.6g at %s; lowest %.6g at %s\n", metric->name, metric->unit, best->metrics[column],
                           where(*best).c_str(), worst->metrics[column], where(*worst).c_str());
+      } else if (!s.points.empty()) {
+        // Still a result (which rule each point breaks), written and exit code 0, as for a map.
+        std::vector<std::pair<std::string, std::size_t>> rules;
+        for (const auto& p : s.points) {
+          auto it = std::find_if(rules.begin(), rules.end(), [&](const auto& r) { return r.first == p.rule; });
+          if (it == rules.end()) rules.emplace_back(p.rule, 1);
+          else ++it->second;
+        }
+        const auto most = std::max_element(rules.begin(), rules.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+        text += strprintf("no valid point in the sweep: every point breaks a rule (most often %s, %zu of %zu)\n", most->first.c_str(),
+                          most->second, s.points.size());
       }
       std::size_t shown = 0;
       for (const auto& p : s.points) {

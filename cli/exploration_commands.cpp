@@ -80,14 +80,14 @@ std::string title_of(const std::string& design_json, const std::string& what) {
 /// Outputs and summary of a feasible-region map (whole or one shard).
 int finish_map(const SweepResult& s, const ExplorationCommands& c, std::ostream& out, std::ostream& err) {
   const int column = find_study_metric(c.metric);
+  const bool whole = s.points.size() == s.total_points;
+  if (!c.svg.empty() && !whole) {  // checked before the study too; nothing is written before a failure
+    err << "error: argument: --svg needs the whole map: write each shard with --json and draw the merged map with 'gerotor merge'\n";
+    return exit_invalid;
+  }
   if (!c.csv.empty()) write_text_file(c.csv, sweep_to_csv(s));
   if (!c.json.empty()) write_text_file(c.json, sweep_to_json(s));
-  const bool whole = s.points.size() == s.total_points;
   if (!c.svg.empty()) {
-    if (!whole) {
-      err << "error: --svg needs the whole map: write each shard with --json and draw the merged map with 'gerotor merge'\n";
-      return exit_invalid;
-    }
     write_text_file(c.svg, sweep_to_feasibility_svg(s, c.metric, title_of(s.design_json, "feasible region and " + c.metric)).value());
   }
   std::size_t valid = 0;
@@ -142,7 +142,12 @@ int finish_map(const SweepResult& s, const ExplorationCommands& c, std::ostream&
       text += strprintf("  %-26s %zu%s\n", r.c_str(), n, bounds ? "  *" : "");
     }
   }
-  if (valid == 0) text += "no valid design in the map: every point breaks a rule\n";
+  if (valid == 0 && !s.points.empty()) {
+    // Still a result (where the rules fall), written and exit code 0, as for a sweep.
+    const auto most = std::max_element(rules.begin(), rules.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    text += strprintf("no valid point in the map: every point breaks a rule (most often %s, %zu of %zu)\n", most->first.c_str(),
+                      most->second, s.points.size());
+  }
   if (best != nullptr) {
     const StudyMetric& m = study_metrics()[static_cast<std::size_t>(column)];
     text += strprintf("%s [%s] inside the valid region: highest %.6g at %s; lowest %.6g at %s\n", m.name, m.unit,
@@ -209,15 +214,19 @@ int finish_tolerance(const ToleranceRun& run, const ExplorationCommands& c, std:
 int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c, const StudyOptions& study, std::ostream& out,
                         std::ostream& err) {
   const Design base = parse_design_json(run.design_json).value();
-  if (!c.run_file.empty()) write_text_file(c.run_file, optimization_run_to_json(run));
   auto pareto = pareto_designs(base, run, c.best, study);
   if (!pareto) {
     print_diagnostics(err, "optimisation", pareto.diagnostics(), "error");
     return exit_io_error;
   }
-  if (!c.csv.empty()) write_text_file(c.csv, pareto_csv(run, *pareto));
-  if (!c.svg.empty()) write_text_file(c.svg, pareto_svg(run, *pareto, title_of(run.design_json, "Pareto front")));
   std::string text = optimization_report(run, *pareto);
+  if (pareto->front.empty() && !run.settings.shard.whole()) {
+    // An island with nothing feasible is still a part of the study: its population is written for the merge.
+    if (!c.run_file.empty()) write_text_file(c.run_file, optimization_run_to_json(run));
+    text = strprintf("(island %zu/%zu: no feasible design in its final population; merge the islands' --run files with "
+                     "'gerotor merge' for the joint front)\n", run.settings.shard.index, run.settings.shard.count) + text;
+    return emit(out, err, text);
+  }
   if (pareto->front.empty()) {
     // Nothing feasible: say why (what the final population breaks) and fail, so a script notices.
     std::vector<std::pair<std::string, std::size_t>> reasons;
@@ -232,9 +241,12 @@ int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c
     for (const auto& [what, n] : reasons) why += strprintf("%s%zu with %s", why.empty() ? "" : "; ", n, what.c_str());
     emit(out, err, text);
     err << "error: optimisation: no feasible design in the final population (" << why
-        << "): widen the bounds, raise --max-od or lower --target-displacement\n";
+        << "): widen the bounds, raise --max-od or lower --target-displacement; nothing written\n";
     return exit_invalid;
   }
+  if (!c.run_file.empty()) write_text_file(c.run_file, optimization_run_to_json(run));
+  if (!c.csv.empty()) write_text_file(c.csv, pareto_csv(run, *pareto));
+  if (!c.svg.empty()) write_text_file(c.svg, pareto_svg(run, *pareto, title_of(run.design_json, "Pareto front")));
   if (!run.settings.shard.whole()) {
     text = strprintf("(island %zu/%zu: merge the islands' --run files with 'gerotor merge' for the joint front)\n",
                      run.settings.shard.index, run.settings.shard.count) + text;
@@ -375,6 +387,10 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
   int exit_code = exit_ok;
 
   if (c.map->parsed()) {
+    if (!shard.whole() && !c.svg.empty()) {
+      err << "error: argument: --svg needs the whole map: write each shard with --json and draw the merged map with 'gerotor merge'\n";
+      return exit_invalid;
+    }
     std::vector<SweepAxis> axes;
     for (const auto& text : c.axes) {
       auto axis = parse_sweep_axis(text);

@@ -745,5 +745,29 @@ TEST(ExplorationCli, AnEmptyShardIsRefused) {
   EXPECT_NE(map.err.find("no point"), std::string::npos) << map.err;
 }
 
+// ---- issue 11.4: an output written goes with a success code ----
+
+TEST(ExplorationCli, AMapShardWithSvgIsRefusedBeforeAnythingIsWritten) {
+  const std::string csv = scratch("shard-svg.csv");
+  std::filesystem::remove(csv);
+  const CliRun r = gerotor({"map", "--vary", "jp=10,20um", "--vary", "jc=10,20um", "--shard", "0/2", "--csv", csv, "--svg", scratch("shard.svg")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(csv)) << "an exit code 2 with a file written";
+}
+
+TEST(ExplorationCli, MapsAndSweepsWithNoValidPointWriteTheirOutputsSayItAndExit0) {
+  const std::string map_svg = scratch("all-invalid-map.svg"), sweep_csv = scratch("all-invalid-sweep.csv");
+  const CliRun map = gerotor({"map", "--vary", "jp=400,500um", "--vary", "jc=10,20um", "--svg", map_svg});
+  EXPECT_EQ(map.exit_code, 0) << map.err;
+  EXPECT_NE(map.out.find("no valid point"), std::string::npos) << map.out;
+  EXPECT_NE(map.out.find("clearance_range"), std::string::npos) << map.out;
+  EXPECT_EQ(contents(map_svg).find("nan"), std::string::npos);
+  const CliRun sweep = gerotor({"sweep", "--vary", "jp=400,500um", "--csv", sweep_csv});
+  EXPECT_EQ(sweep.exit_code, 0) << sweep.err;
+  EXPECT_NE(sweep.out.find("no valid point"), std::string::npos) << sweep.out;
+  EXPECT_NE(sweep.out.find("clearance_range"), std::string::npos) << sweep.out;
+  EXPECT_TRUE(std::filesystem::exists(sweep_csv));
+}
+
 }  // namespace
 }  // namespace gerotor
