@@ -71,6 +71,43 @@ void clear_progress(std::ostream& err, const std::function<void(std::size_t, std
   if (progress) err << "\r" << std::string(50, ' ') << "\r";
 }
 
+/// A file-name stem from a design name, safe on any file system: lower-case ASCII letters and digits,
+/// every other byte (a '/', a newline, UTF-8) as one '-' per run, none at either end ("design" if
+/// nothing is left); beyond 64 bytes cut, with 8 hex digits of a hash of the whole name so that long
+/// names which differ only at the end keep different files. At most 73 bytes.
+std::string file_stem_of(const std::string& name) {
+  constexpr std::size_t longest = 64;
+  std::string stem;
+  for (char ch : name) {
+    const auto byte = static_cast<unsigned char>(ch);
+    const bool keep = byte < 0x80 && std::isalnum(byte) != 0;
+    if (keep) {
+      stem += static_cast<char>(std::tolower(byte));
+    } else if (!stem.empty() && stem.back() != '-') {
+      stem += '-';
+    }
+  }
+  while (!stem.empty() && stem.back() == '-') stem.pop_back();
+  if (stem.empty()) return "design";
+  if (stem.size() <= longest) return stem;
+  std::uint64_t hash = 0xcbf29ce484222325ULL;  // FNV-1a, 64 bits
+  for (char ch : name) {
+    hash ^= static_cast<unsigned char>(ch);
+    hash *= 0x100000001b3ULL;
+  }
+  stem.resize(longest);
+  while (stem.back() == '-') stem.pop_back();
+  return stem + strprintf("-%08llx", static_cast<unsigned long long>(hash & 0xffffffffULL));
+}
+
+/// The design files `--out-dir` receives for the picked designs 1 … count of a base design.
+std::vector<std::filesystem::path> out_dir_files(const std::string& out_dir, const std::string& design_name, std::size_t count) {
+  std::vector<std::filesystem::path> paths;
+  const std::string stem = file_stem_of(design_name);
+  for (std::size_t p = 0; p < count; ++p) paths.push_back(std::filesystem::path(out_dir) / strprintf("%s-pareto-%zu.json", stem.c_str(), p + 1));
+  return paths;
+}
+
 std::string title_of(const std::string& design_json, const std::string& what) {
   const auto design = parse_design_json(design_json);
   const std::string name = design && !design->name.empty() ? design->name : std::string("design");
@@ -253,14 +290,10 @@ int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c
   }
   if (!c.out_dir.empty()) {
     std::filesystem::create_directories(c.out_dir);
-    std::string stem;
-    for (char ch : base.name.empty() ? std::string("design") : base.name) {
-      stem += std::isalnum(static_cast<unsigned char>(ch)) != 0 ? static_cast<char>(std::tolower(static_cast<unsigned char>(ch))) : '-';
-    }
+    const auto paths = out_dir_files(c.out_dir, base.name, pareto->picked.size());
     for (std::size_t p = 0; p < pareto->picked.size(); ++p) {
-      const auto path = std::filesystem::path(c.out_dir) / strprintf("%s-pareto-%zu.json", stem.c_str(), p + 1);
-      write_design_file(path, pareto->front[pareto->picked[p]].design);
-      text += "wrote " + path.string() + "\n";
+      write_design_file(paths[p], pareto->front[pareto->picked[p]].design);
+      text += "wrote " + paths[p].string() + "\n";
     }
   }
   return emit(out, err, text);

@@ -769,5 +769,45 @@ TEST(ExplorationCli, MapsAndSweepsWithNoValidPointWriteTheirOutputsSayItAndExit0
   EXPECT_TRUE(std::filesystem::exists(sweep_csv));
 }
 
+// ---- issue 11.5: safe, bounded file names for --out-dir ----
+
+TEST(ExplorationCli, OutDirFileNamesAreSafeAndBoundedForAnyDesignName) {
+  const std::string dir = scratch("long-names");
+  std::filesystem::remove_all(dir);
+  std::string prefix;
+  while (prefix.size() < 1000) prefix += "Pump/..\n\xc3\xa9t\xc3\xa9 ";  // '/', '..', a newline, non-ASCII (UTF-8 "été")
+  std::vector<std::vector<std::string>> written(2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    Design d = example_design("aerospace-fuel-pump.json");
+    d.name = prefix.substr(0, 999) + (k == 0 ? "A" : "B");
+    ASSERT_EQ(d.name.size(), 1000u);
+    const std::string path = design_file("long-name-" + std::to_string(k) + ".json", d);
+    const CliRun r = gerotor({"optimize", path, "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "3",
+                              "--best", "2", "--out-dir", dir});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("wrote ", 0) == 0) written[k].push_back(line.substr(6));
+    }
+    ASSERT_FALSE(written[k].empty()) << r.out;
+  }
+  for (const auto& path : written[0]) {
+    EXPECT_EQ(std::find(written[1].begin(), written[1].end(), path), written[1].end()) << "two names that differ only at the end share " << path;
+  }
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    EXPECT_TRUE(entry.is_regular_file()) << "nothing but files, no folder made from a '/': " << entry.path();
+    EXPECT_EQ(entry.path().parent_path(), std::filesystem::path(dir));
+    const std::string name = entry.path().filename().string();
+    EXPECT_LE(name.size(), 255u) << name;
+    EXPECT_EQ(name.find_first_of("/\n"), std::string::npos) << name;
+    EXPECT_TRUE(std::all_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; })) << name;
+    EXPECT_NE(name.front(), '.') << name;
+    EXPECT_TRUE(read_design_file(entry.path()).ok()) << name;
+    ++files;
+  }
+  EXPECT_EQ(files, written[0].size() + written[1].size());
+}
+
 }  // namespace
 }  // namespace gerotor
