@@ -134,7 +134,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   std::string sweep_metric = "eta_vol";
   std::string sweep_model;
   std::string sweep_csv, sweep_json, sweep_svg;
-  int sweep_threads = 0;
+  std::string sweep_threads_text = "0";
   std::string parameter_help;
   for (const auto& p : sweep_parameters()) {
     parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
@@ -150,10 +150,11 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       ->expected(1, 2);
   sweep->add_option("--metric", sweep_metric, "metric to plot and summarise (default eta_vol):" + metric_help);
   sweep->add_option("--model", sweep_model, "headline leakage model: paper or refined (default: the design's)");
-  sweep->add_option("--csv", sweep_csv, "write every point to this CSV file");
-  sweep->add_option("--json", sweep_json, "write every point to this JSON file");
-  sweep->add_option("--svg", sweep_svg, "write a heat map (two axes) or line plot (one axis) of the metric");
-  sweep->add_option("--threads", sweep_threads, "worker threads (default: all cores)");
+  const std::vector<const CLI::Option*> sweep_paths = {
+      sweep_design, sweep->add_option("--csv", sweep_csv, "write every point to this CSV file"),
+      sweep->add_option("--json", sweep_json, "write every point to this JSON file"),
+      sweep->add_option("--svg", sweep_svg, "write a heat map (two axes) or line plot (one axis) of the metric")};
+  sweep->add_option("--threads", sweep_threads_text, strprintf("worker threads, 0 to %d (default 0: all cores)", max_study_threads));
   std::string sweep_shard;
   sweep->add_option("--shard", sweep_shard, "evaluate only shard I of N (I from 0); write it with --json and join the shards with "
                                             "'gerotor merge'");
@@ -333,11 +334,15 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
 #endif
     }
     if (sweep->parsed()) {
+      // Argument checks shared with map, tolerance, optimize and merge (exploration_commands.hpp).
+      if (!refuse_empty_paths(sweep_paths, err)) return exit_invalid;
+      const auto sweep_threads = parse_threads_argument(sweep_threads_text, err);
+      if (!sweep_threads) return exit_invalid;
       std::vector<SweepAxis> axes;
       for (const auto& text : sweep_axes) {
         auto axis = parse_sweep_axis(text);
         if (!axis) {
-          err << "error: --vary " << text << ": " << axis.diagnostics().front().message << '\n';
+          err << "error: argument: --vary " << text << ": " << axis.diagnostics().front().message << '\n';
           return exit_invalid;
         }
         axes.push_back(std::move(axis).value());
@@ -345,7 +350,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       const auto& metrics = sweep_metrics();
       const auto metric = std::find_if(metrics.begin(), metrics.end(), [&](const SweepMetric& m) { return sweep_metric == m.name; });
       if (metric == metrics.end()) {
-        err << "error: unknown metric '" << sweep_metric << "'; see 'gerotor sweep --help'\n";
+        err << "error: argument: --metric: unknown metric '" << sweep_metric << "'; see 'gerotor sweep --help'\n";
         return exit_invalid;
       }
       auto loaded = load(sweep_path, err, exit_code);
@@ -355,19 +360,19 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       } else if (sweep_model == "refined") {
         loaded->design.leakage.model = LeakageModel::refined;
       } else if (!sweep_model.empty()) {
-        err << "error: --model must be paper or refined, not '" << sweep_model << "'\n";
+        err << "error: argument: --model must be paper or refined, not '" << sweep_model << "'\n";
         return exit_invalid;
       }
       SweepOptions options;
-      options.threads = sweep_threads;
+      options.threads = *sweep_threads;
       if (!sweep_shard.empty()) {
         auto shard = parse_shard(sweep_shard);
         if (!shard) {
-          err << "error: " << shard.diagnostics().front().message << '\n';
+          err << "error: argument: " << shard.diagnostics().front().message << '\n';
           return exit_invalid;
         }
         if (!sweep_svg.empty()) {
-          err << "error: --svg needs the whole sweep: write each shard with --json and draw the merged sweep with 'gerotor merge'\n";
+          err << "error: argument: --svg needs the whole sweep: write each shard with --json and draw the merged sweep with 'gerotor merge'\n";
           return exit_invalid;
         }
         options.shard = *shard;
@@ -381,9 +386,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       auto result = run_sweep(loaded->design, axes, options);
       if (options.progress) err << "\r" << std::string(40, ' ') << "\r";
       if (!result) {
-        for (const Diagnostic& d : result.diagnostics()) {
-          err << "invalid design: " << loaded->label << ": " << d.rule << ": " << d.message << '\n';
-        }
+        print_study_failure(err, loaded->label, result.diagnostics());
         return exit_invalid;
       }
       SweepResult s = std::move(result).value();
@@ -415,7 +418,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       };
       std::string text = strprintf("sweep: %zu points, %zu valid, %zu invalid; %s geometry; %.3f s on %s\n", s.points.size(), valid,
                                    s.points.size() - valid, s.shared_geometry ? "one shared" : "per-point", s.seconds,
-                                   sweep_threads > 0 ? std::to_string(sweep_threads).append(" thread(s)").c_str() : "all cores");
+                                   *sweep_threads > 0 ? std::to_string(*sweep_threads).append(" thread(s)").c_str() : "all cores");
       if (best != nullptr) {
         text += strprintf("%s [%s]: highest %.6g at %s; lowest %.6g at %s\n", metric->name, metric->unit, best->metrics[column],
                           where(*best).c_str(), worst->metrics[column], where(*worst).c_str());

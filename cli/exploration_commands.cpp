@@ -3,7 +3,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -31,7 +35,9 @@ struct ExplorationCommands {
   // shared
   std::string design_path;
   std::string shard_text;
+  std::string threads_text = "0";
   int threads = 0;
+  std::vector<const CLI::Option*> path_options;  ///< every option that names a file or folder
   bool fast = false;
   std::string csv, json, svg, run_file;
   // map
@@ -39,6 +45,7 @@ struct ExplorationCommands {
   std::string metric = "displacement";
   // tolerance
   std::size_t samples = 1000;
+  std::string seed_text = "1";
   std::uint64_t seed = 1;
   bool no_corners = false;
   // optimize
@@ -57,6 +64,19 @@ namespace {
 
 void print_diagnostics(std::ostream& err, const std::string& label, const Diagnostics& diagnostics, const char* prefix = "invalid design") {
   for (const Diagnostic& d : diagnostics) err << prefix << ": " << label << ": " << d.rule << ": " << d.message << '\n';
+}
+
+/// `--seed`: a whole number from 0 to 2^64 - 1, written in decimal digits (no sign, exponent or spaces).
+std::optional<std::uint64_t> parse_seed_argument(const std::string& text, std::ostream& err) {
+  const bool digits = !text.empty() && text.size() <= 20 && std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  if (digits) {
+    errno = 0;
+    const unsigned long long value = std::strtoull(text.c_str(), nullptr, 10);
+    if (errno == 0) return static_cast<std::uint64_t>(value);
+  }
+  err << "error: argument: --seed '" << text << "': must be a whole number from 0 to "
+      << std::numeric_limits<std::uint64_t>::max() << '\n';
+  return std::nullopt;
 }
 
 std::function<void(std::size_t, std::size_t)> progress_printer(std::ostream& err, const char* what) {
@@ -303,7 +323,7 @@ bool parse_shard_option(const ExplorationCommands& c, Shard& shard, std::ostream
   if (c.shard_text.empty()) return true;
   auto parsed = parse_shard(c.shard_text);
   if (!parsed) {
-    err << "error: " << parsed.diagnostics().front().message << '\n';
+    err << "error: argument: " << parsed.diagnostics().front().message << '\n';
     return false;
   }
   shard = *parsed;
@@ -311,6 +331,42 @@ bool parse_shard_option(const ExplorationCommands& c, Shard& shard, std::ostream
 }
 
 }  // namespace
+
+std::optional<int> parse_threads_argument(const std::string& text, std::ostream& err) {
+  const bool digits = !text.empty() && text.size() <= 9 && std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  if (digits) {
+    const long value = std::strtol(text.c_str(), nullptr, 10);
+    if (value <= max_study_threads) return static_cast<int>(value);
+  }
+  err << "error: argument: --threads '" << text << "': must be a whole number from 0 (all cores) to " << max_study_threads << '\n';
+  return std::nullopt;
+}
+
+bool refuse_empty_paths(const std::vector<const CLI::Option*>& options, std::ostream& err) {
+  bool none = true;
+  for (const CLI::Option* option : options) {
+    if (option == nullptr || option->count() == 0) continue;
+    const auto& given = option->results();
+    if (std::any_of(given.begin(), given.end(), [](const std::string& value) { return value.empty(); })) {
+      err << "error: argument: " << option->get_name() << ": the file name is empty (give a path, or leave the option out)\n";
+      none = false;
+    }
+  }
+  return none;
+}
+
+void print_study_failure(std::ostream& err, const std::string& label, const Diagnostics& diagnostics) {
+  static const char* const argument_rules[] = {"sweep_axis", "shard", "study_parameter", "tolerance_samples", "optimization_variable",
+                                               "optimization_target", "optimization_settings", "sweep_metric"};
+  for (const Diagnostic& d : diagnostics) {
+    const bool argument = std::any_of(std::begin(argument_rules), std::end(argument_rules), [&](const char* r) { return d.rule == r; });
+    if (argument) {
+      err << "error: argument: " << d.message << '\n';
+    } else {
+      err << "invalid design: " << label << ": " << d.rule << ": " << d.message << '\n';
+    }
+  }
+}
 
 ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   ExplorationCommandsPtr c(new ExplorationCommands);
@@ -320,6 +376,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   }
   std::string metric_help;
   for (const auto& m : study_metrics()) metric_help += strprintf("\n  %-20s %s [%s]", m.name, m.description, m.unit);
+  const std::string threads_help = strprintf("worker threads, 0 to %d (default 0: all cores)", max_study_threads);
   const char* shard_help = "evaluate only shard I of N (I from 0 to N-1), e.g. --shard $SLURM_ARRAY_TASK_ID/16; join the shards' JSON "
                            "files with 'gerotor merge'";
 
@@ -336,14 +393,14 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->map->add_option("--svg", c->svg, "write the feasible-region map as SVG");
   c->map->add_option("--shard", c->shard_text, shard_help);
   c->map->add_flag("--fast", c->fast, "evaluate at the exploration resolution (about 3 deg, 32 samples per tooth) instead of the design's");
-  c->map->add_option("--threads", c->threads, "worker threads (default 0: all cores)")->check(CLI::Range(0, max_study_threads));
+  c->map->add_option("--threads", c->threads_text, threads_help);
 
   c->tolerance = app.add_subcommand("tolerance", "Monte Carlo tolerance analysis over the design file's \"tolerances\": distributions, "
                                                  "percentiles, worst cases and what drives the spread.");
   c->tolerance->add_option("design", c->design_path, "design file (JSON) with a \"tolerances\" list; default: the embedded example");
   c->tolerance->add_option("--samples", c->samples, "Monte Carlo samples in the whole study (default 1000)")
       ->check(CLI::Range(std::size_t{1}, max_tolerance_samples));
-  c->tolerance->add_option("--seed", c->seed, "random seed (default 1): the same seed gives the same samples on any machine");
+  c->tolerance->add_option("--seed", c->seed_text, "random seed (default 1): the same seed gives the same samples on any machine");
   c->tolerance->add_option("--shard", c->shard_text, shard_help);
   c->tolerance->add_flag("--fast", c->fast, "evaluate at the exploration resolution instead of the design's");
   c->tolerance->add_flag("--no-corners", c->no_corners, "skip the corner study (every tolerance at -t or +t)");
@@ -351,7 +408,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->tolerance->add_option("--csv", c->csv, "write every sample (deviations, metrics) as CSV");
   c->tolerance->add_option("--svg", c->svg, "write histograms of displacement, real flow and the efficiencies as SVG");
   c->tolerance->add_option("--run", c->run_file, "write the raw samples as JSON (needed to merge shards)");
-  c->tolerance->add_option("--threads", c->threads, "worker threads (default 0: all cores)")->check(CLI::Range(0, max_study_threads));
+  c->tolerance->add_option("--threads", c->threads_text, threads_help);
 
   c->optimize = app.add_subcommand("optimize", "Multi-objective optimisation (NSGA-II): meet a target displacement inside a largest "
                                                "outer diameter, maximise total efficiency, minimise flow irregularity.");
@@ -366,7 +423,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
       ->check(CLI::Range(std::size_t{4}, max_optimization_population));
   c->optimize->add_option("--generations", c->generations, "NSGA-II generations (default 40)")
       ->check(CLI::Range(std::size_t{0}, max_optimization_generations));
-  c->optimize->add_option("--seed", c->seed, "random seed (default 1)");
+  c->optimize->add_option("--seed", c->seed_text, "random seed (default 1)");
   c->optimize->add_option("--shard", c->shard_text, "run island I of N (its own seed); merge the islands' --run files with 'gerotor merge'");
   c->optimize->add_option("--resolution", c->resolution, "exploration (default; the front is re-checked at the design's) or design");
   c->optimize->add_option("--csv", c->csv, "write the Pareto front as CSV");
@@ -375,7 +432,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->optimize->add_option("--out-dir", c->out_dir, "write the best designs (spread along the front) as design files into this folder");
   c->optimize->add_option("--best", c->best, "how many designs to pick along the front (default 5)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
-  c->optimize->add_option("--threads", c->threads, "worker threads (default 0: all cores)")->check(CLI::Range(0, max_study_threads));
+  c->optimize->add_option("--threads", c->threads_text, threads_help);
 
   c->merge = app.add_subcommand("merge", "Join the shards of a sweep, map, tolerance study or optimisation (their JSON files, any order) "
                                          "and write the outputs of the whole study.");
@@ -388,6 +445,11 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->merge->add_option("--out-dir", c->out_dir, "optimisation: write the best designs into this folder");
   c->merge->add_option("--best", c->best, "optimisation: designs to pick along the front (default 5)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1000}));
+  for (const CLI::App* command : {c->map, c->tolerance, c->optimize, c->merge}) {
+    for (const char* name : {"design", "files", "--csv", "--json", "--svg", "--run", "--out-dir"}) {
+      if (const CLI::Option* option = command->get_option_no_throw(name)) c->path_options.push_back(option);
+    }
+  }
   return c;
 }
 
@@ -408,12 +470,21 @@ namespace {
 std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& interrupt, std::ostream& out, std::ostream& err) {
   const bool any = c.map->parsed() || c.tolerance->parsed() || c.optimize->parsed() || c.merge->parsed();
   if (!any) return std::nullopt;
+  if (!refuse_empty_paths(c.path_options, err)) return exit_invalid;
   if (find_study_metric(c.metric) < 0) {
-    err << "error: unknown metric '" << c.metric << "' (known: " << study_metric_names() << ")\n";
+    err << "error: argument: --metric: unknown metric '" << c.metric << "' (known: " << study_metric_names() << ")\n";
     return exit_invalid;
   }
   Shard shard;
   if (!parse_shard_option(c, shard, err)) return exit_invalid;
+  const auto threads = parse_threads_argument(c.threads_text, err);
+  if (!threads) return exit_invalid;
+  c.threads = *threads;
+  if (c.tolerance->parsed() || c.optimize->parsed()) {
+    const auto seed = parse_seed_argument(c.seed_text, err);
+    if (!seed) return exit_invalid;
+    c.seed = *seed;
+  }
   StudyOptions study;
   study.threads = c.threads;
   study.cancel = interrupt.flag();
@@ -428,7 +499,7 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     for (const auto& text : c.axes) {
       auto axis = parse_sweep_axis(text);
       if (!axis) {
-        err << "error: --vary " << text << ": " << axis.diagnostics().front().message << '\n';
+        err << "error: argument: --vary " << text << ": " << axis.diagnostics().front().message << '\n';
         return exit_invalid;
       }
       axes.push_back(std::move(axis).value());
@@ -444,7 +515,7 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     auto result = run_sweep(loaded->design, axes, options);
     clear_progress(err, options.progress);
     if (!result) {
-      print_diagnostics(err, loaded->label, result.diagnostics(), "error");
+      print_study_failure(err, loaded->label, result.diagnostics());
       return exit_invalid;
     }
     SweepResult s = std::move(result).value();
@@ -457,11 +528,11 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     auto loaded = load(c.design_path, err, exit_code);
     if (!loaded) return exit_code;
     if (!shard.whole() && c.run_file.empty()) {
-      err << "error: a shard's samples must be saved with --run FILE so that 'gerotor merge' can join them\n";
+      err << "error: argument: a shard's samples must be saved with --run FILE so that 'gerotor merge' can join them\n";
       return exit_invalid;
     }
     if (!shard.whole() && (!c.json.empty() || !c.svg.empty())) {
-      err << "error: --json and --svg summarise the whole study: write each shard with --run and summarise with 'gerotor merge'\n";
+      err << "error: argument: --json and --svg summarise the whole study: write each shard with --run and summarise with 'gerotor merge'\n";
       return exit_invalid;
     }
     ToleranceOptions options;
@@ -475,7 +546,7 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     auto run = run_tolerance_study(loaded->design, options);
     clear_progress(err, options.study.progress);
     if (!run) {
-      print_diagnostics(err, loaded->label, run.diagnostics(), "error");
+      print_study_failure(err, loaded->label, run.diagnostics());
       return exit_invalid;
     }
     return finish_tolerance(*run, c, out, err);
@@ -486,17 +557,17 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     for (const auto& text : c.variables) {
       auto variable = parse_optimization_variable(text);
       if (!variable) {
-        err << "error: --vary " << text << ": " << variable.diagnostics().front().message << '\n';
+        err << "error: argument: --vary " << text << ": " << variable.diagnostics().front().message << '\n';
         return exit_invalid;
       }
       settings.variables.push_back(std::move(variable).value());
     }
     if (c.resolution != "exploration" && c.resolution != "design") {
-      err << "error: --resolution must be exploration or design, not '" << c.resolution << "'\n";
+      err << "error: argument: --resolution must be exploration or design, not '" << c.resolution << "'\n";
       return exit_invalid;
     }
     if (!shard.whole() && c.run_file.empty()) {
-      err << "error: an island's population must be saved with --run FILE so that 'gerotor merge' can join them\n";
+      err << "error: argument: an island's population must be saved with --run FILE so that 'gerotor merge' can join them\n";
       return exit_invalid;
     }
     auto loaded = load(c.design_path, err, exit_code);
@@ -513,7 +584,7 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     auto run = run_optimization(loaded->design, settings);
     clear_progress(err, settings.study.progress);
     if (!run) {
-      print_diagnostics(err, loaded->label, run.diagnostics(), "error");
+      print_study_failure(err, loaded->label, run.diagnostics());
       return exit_invalid;
     }
     return finish_optimization(*run, c, study, out, err);

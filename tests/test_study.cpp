@@ -809,5 +809,93 @@ TEST(ExplorationCli, OutDirFileNamesAreSafeAndBoundedForAnyDesignName) {
   EXPECT_EQ(files, written[0].size() + written[1].size());
 }
 
+// ---- issue 11.6: seeds out of range ----
+
+TEST(ExplorationCli, SeedsOutOfRangeAreRefusedNamingTheRange) {
+  for (const char* command : {"tolerance", "optimize"}) {
+    for (const char* seed : {"1e30", "-1", "99999999999999999999", "18446744073709551616", "1.5", "", "0x10", " 7"}) {
+      std::vector<std::string> args = {command, "--seed", seed};
+      if (std::string(command) == "optimize") args.insert(args.end(), {"--vary", "e=0.9:1.5mm"});
+      const CliRun r = gerotor(args);
+      EXPECT_EQ(r.exit_code, 2) << command << " --seed '" << seed << "'";
+      EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find("18446744073709551615"), std::string::npos) << "names the allowed range: " << r.err;
+    }
+  }
+  const std::string json = scratch("largest-seed.json");
+  const CliRun largest = gerotor({"tolerance", "--samples", "2", "--fast", "--no-corners", "--seed", "18446744073709551615", "--json", json});
+  ASSERT_EQ(largest.exit_code, 0) << largest.err;
+  EXPECT_EQ(nlohmann::json::parse(contents(json))["seed"].get<std::uint64_t>(), 18446744073709551615ULL);
+}
+
+// ---- issue 11.7 and the labels of argument errors ----
+
+TEST(ExplorationCli, EveryStudyCommandValidatesThreadsAlike) {
+  const std::vector<std::vector<std::string>> commands = {{"sweep", "--vary", "jp=10,20um"},
+                                                          {"map", "--vary", "jp=10,20um", "--vary", "jc=10,20um"},
+                                                          {"tolerance", "--samples", "2", "--fast", "--no-corners"},
+                                                          {"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1"}};
+  for (const char* threads : {"-1", "100000", "257", "two"}) {
+    std::string first_message;
+    for (auto args : commands) {
+      args.insert(args.end(), {"--threads", threads});
+      const CliRun r = gerotor(args);
+      EXPECT_EQ(r.exit_code, 2) << args.front() << " --threads " << threads;
+      EXPECT_NE(r.err.find("error: argument: --threads"), std::string::npos) << r.err;
+      if (first_message.empty()) first_message = r.err;
+      EXPECT_EQ(r.err, first_message) << "one message for every command";
+    }
+  }
+  for (auto args : commands) {
+    args.insert(args.end(), {"--threads", "2"});
+    EXPECT_EQ(gerotor(args).exit_code, 0) << args.front();
+  }
+}
+
+TEST(ExplorationCli, ArgumentErrorsAreLabelledAsSuch) {
+  const CliRun twice = gerotor({"sweep", "--vary", "jp=10,20um", "--vary", "jp=30um"});
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_EQ(twice.err.find("invalid design"), std::string::npos) << twice.err;
+  EXPECT_EQ(twice.err.rfind("error: argument: ", 0), 0u) << twice.err;
+  const CliRun map_twice = gerotor({"map", "--vary", "jp=10,20um", "--vary", "jp=30um"});
+  EXPECT_EQ(map_twice.exit_code, 2);
+  EXPECT_EQ(map_twice.err.rfind("error: argument: ", 0), 0u) << map_twice.err;
+  const CliRun shard = gerotor({"tolerance", "--shard", "3/2", "--run", scratch("x.json")});
+  EXPECT_EQ(shard.exit_code, 2);
+  EXPECT_EQ(shard.err.rfind("error: argument: ", 0), 0u) << shard.err;
+}
+
+// ---- issue 11.8: an empty path is an argument error ----
+
+TEST(ExplorationCli, AnExplicitlyEmptyPathIsAnArgumentError) {
+  const std::string shard0 = scratch("ep0.json"), shard1 = scratch("ep1.json");
+  ASSERT_EQ(gerotor({"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--shard", "0/2", "--json", shard0}).exit_code, 0);
+  ASSERT_EQ(gerotor({"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--shard", "1/2", "--json", shard1}).exit_code, 0);
+  const std::vector<std::vector<std::string>> cases = {
+      {"sweep", "--vary", "jp=10,20um", "--csv", ""},
+      {"sweep", "--vary", "jp=10,20um", "--json", ""},
+      {"sweep", "--vary", "jp=10,20um", "--svg", ""},
+      {"map", "", "--vary", "jp=10,20um", "--vary", "jc=10um"},
+      {"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--csv", ""},
+      {"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--json", ""},
+      {"tolerance", "--samples", "2", "--fast", "--svg", ""},
+      {"tolerance", "--samples", "2", "--fast", "--run", ""},
+      {"tolerance", "", "--samples", "2"},
+      {"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1", "--out-dir", ""},
+      {"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1", "--csv", ""},
+      {"merge", shard0, shard1, "--csv", ""},
+      {"merge", shard0, "", shard1},
+  };
+  for (const auto& args : cases) {
+    const CliRun r = gerotor(args);
+    std::string line;
+    for (const auto& a : args) line += "'" + a + "' ";
+    EXPECT_EQ(r.exit_code, 2) << line;
+    EXPECT_NE(r.err.find("error: argument: "), std::string::npos) << line << ": " << r.err;
+    EXPECT_NE(r.err.find("empty"), std::string::npos) << line << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << line << ": " << r.out;
+  }
+}
+
 }  // namespace
 }  // namespace gerotor
