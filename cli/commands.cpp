@@ -353,6 +353,9 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         err << "error: argument: --metric: unknown metric '" << sweep_metric << "'; see 'gerotor sweep --help'\n";
         return exit_invalid;
       }
+      std::vector<NamedPath> sweep_inputs;
+      if (!sweep_path.empty()) sweep_inputs.push_back({"design file", sweep_path});
+      if (!refuse_clashing_paths(sweep_inputs, {{"--csv", sweep_csv}, {"--json", sweep_json}, {"--svg", sweep_svg}}, err)) return exit_invalid;
       auto loaded = load(sweep_path, err, exit_code);
       if (!loaded) return exit_code;
       if (sweep_model == "paper") {

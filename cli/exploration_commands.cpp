@@ -319,6 +319,21 @@ int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c
   return emit(out, err, text);
 }
 
+/// The files a command writes: --csv, --json, --svg, --run, and (optimisation) the designs --out-dir
+/// would receive for this base design name.
+std::vector<NamedPath> outputs_of(const ExplorationCommands& c, const std::string* design_name = nullptr) {
+  std::vector<NamedPath> outputs = {{"--csv", c.csv}, {"--json", c.json}, {"--svg", c.svg}, {"--run", c.run_file}};
+  if (design_name != nullptr && !c.out_dir.empty()) {
+    for (const auto& path : out_dir_files(c.out_dir, *design_name, c.best)) outputs.push_back({"--out-dir file", path});
+  }
+  return outputs;
+}
+
+std::vector<NamedPath> design_input(const ExplorationCommands& c) {
+  if (c.design_path.empty()) return {};  // the embedded example
+  return {{"design file", c.design_path}};
+}
+
 bool parse_shard_option(const ExplorationCommands& c, Shard& shard, std::ostream& err) {
   if (c.shard_text.empty()) return true;
   auto parsed = parse_shard(c.shard_text);
@@ -353,6 +368,12 @@ bool refuse_empty_paths(const std::vector<const CLI::Option*>& options, std::ost
     }
   }
   return none;
+}
+
+bool refuse_clashing_paths(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs, std::ostream& err) {
+  const auto clashes = output_path_clashes(inputs, outputs);
+  for (const auto& clash : clashes) err << "error: argument: " << clash << '\n';
+  return clashes.empty();
 }
 
 void print_study_failure(std::ostream& err, const std::string& label, const Diagnostics& diagnostics) {
@@ -504,6 +525,7 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
       }
       axes.push_back(std::move(axis).value());
     }
+    if (!refuse_clashing_paths(design_input(c), outputs_of(c), err)) return exit_invalid;
     auto loaded = load(c.design_path, err, exit_code);
     if (!loaded) return exit_code;
     SweepOptions options;
@@ -525,6 +547,7 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
   }
 
   if (c.tolerance->parsed()) {
+    if (!refuse_clashing_paths(design_input(c), outputs_of(c), err)) return exit_invalid;
     auto loaded = load(c.design_path, err, exit_code);
     if (!loaded) return exit_code;
     if (!shard.whole() && c.run_file.empty()) {
@@ -570,8 +593,10 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
       err << "error: argument: an island's population must be saved with --run FILE so that 'gerotor merge' can join them\n";
       return exit_invalid;
     }
+    if (!refuse_clashing_paths(design_input(c), outputs_of(c), err)) return exit_invalid;
     auto loaded = load(c.design_path, err, exit_code);
     if (!loaded) return exit_code;
+    if (!refuse_clashing_paths(design_input(c), outputs_of(c, &loaded->design.name), err)) return exit_invalid;  // --out-dir's files
     settings.target_displacement_m3 = c.target_displacement_cm3 * units::cm3;
     settings.max_outer_diameter_m = c.max_od_mm * units::mm;
     settings.population = c.population;
@@ -590,7 +615,10 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     return finish_optimization(*run, c, study, out, err);
   }
 
-  // merge: the first file's format decides.
+  // merge: no output onto a shard file or onto another output; the first file's format decides.
+  std::vector<NamedPath> shard_files;
+  for (const auto& file : c.files) shard_files.push_back({"shard file", file});
+  if (!refuse_clashing_paths(shard_files, outputs_of(c), err)) return exit_invalid;
   std::vector<std::string> texts;
   for (const auto& file : c.files) texts.push_back(read_text_file(file));
   std::string format;
@@ -660,6 +688,8 @@ std::optional<int> run_chosen(ExplorationCommands& c, const InterruptAsCancel& i
     }
     auto merged = merge_optimization_runs(std::move(islands));
     if (!merged) return report(files_label, merged.diagnostics());
+    const std::string base_name = parse_design_json(merged->design_json).value().name;
+    if (!refuse_clashing_paths(shard_files, outputs_of(c, &base_name), err)) return exit_invalid;  // --out-dir's files
     return partial(finish_optimization(*merged, c, study, out, err));
   }
   err << "error: " << c.files.front()

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gerotor/file_io.hpp"
 #include "gerotor/result.hpp"
 
 namespace CLI {
@@ -35,6 +36,9 @@ std::optional<int> run_exploration_commands(ExplorationCommands& commands, std::
 std::optional<int> parse_threads_argument(const std::string& text, std::ostream& err);
 /// False when one of these (path) options was given an empty value, e.g. `--csv ""`.
 bool refuse_empty_paths(const std::vector<const CLI::Option*>& options, std::ostream& err);
+/// False when an output is one of the inputs or two outputs are one file (gerotor::output_path_clashes);
+/// checked before anything is written.
+bool refuse_clashing_paths(const std::vector<NamedPath>& inputs, const std::vector<NamedPath>& outputs, std::ostream& err);
 /// The study's failure: argument rules (axes, shards, settings) as "error: argument: MESSAGE", the
 /// design's own rules as "invalid design: LABEL: RULE: MESSAGE".
 void print_study_failure(std::ostream& err, const std::string& label, const Diagnostics& diagnostics);

@@ -897,5 +897,61 @@ TEST(ExplorationCli, AnExplicitlyEmptyPathIsAnArgumentError) {
   }
 }
 
+// ---- issue 11.9: no output may overwrite an input or another output ----
+
+TEST(ExplorationCli, OutputsThatClashWithAnInputOrEachOtherAreRefusedBeforeAnythingIsWritten) {
+  const std::string design = design_file("clash-design.json", example_design("aerospace-fuel-pump.json"));
+  const std::string original = contents(design);
+  const std::string dot_design = (std::filesystem::path(design).parent_path() / "." / "clash-design.json").string();
+  const std::string out = scratch("clash-out.csv"), other = scratch("clash-other.svg");
+  std::filesystem::remove(out);
+  std::filesystem::remove(other);
+  const std::vector<std::vector<std::string>> cases = {
+      {"sweep", design, "--vary", "jp=10,20um", "--csv", dot_design},
+      {"sweep", design, "--vary", "jp=10,20um", "--csv", out, "--json", out, "--svg", other},
+      {"map", design, "--vary", "jp=10,20um", "--vary", "jc=10um", "--json", design},
+      {"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--csv", out, "--svg", other, "--json", other},
+      {"tolerance", design, "--samples", "2", "--fast", "--run", design},
+      {"tolerance", "--samples", "2", "--fast", "--json", out, "--csv", out},
+      {"optimize", design, "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1", "--svg", design},
+      {"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1", "--csv", out, "--run", out},
+  };
+  for (const auto& args : cases) {
+    const CliRun r = gerotor(args);
+    std::string line;
+    for (const auto& a : args) line += a + " ";
+    EXPECT_EQ(r.exit_code, 2) << line;
+    EXPECT_NE(r.err.find("error: argument: "), std::string::npos) << line << ": " << r.err;
+    EXPECT_EQ(contents(design), original) << line;
+    EXPECT_FALSE(std::filesystem::exists(out)) << line;
+    EXPECT_FALSE(std::filesystem::exists(other)) << line;
+  }
+  // --out-dir: every design file it would write is checked, against the input and the other outputs.
+  const std::string dir = scratch("clash-dir");
+  std::filesystem::create_directories(dir);
+  Design named = example_design("aerospace-fuel-pump.json");
+  const std::string in_dir = design_file("clash-dir/aerospace-fuel-pump-pareto-1.json", named);
+  const std::string in_dir_text = contents(in_dir);
+  const CliRun into_input = gerotor({"optimize", in_dir, "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12",
+                                     "--generations", "2", "--out-dir", dir});
+  EXPECT_EQ(into_input.exit_code, 2) << into_input.err;
+  EXPECT_EQ(contents(in_dir), in_dir_text);
+  const CliRun onto_csv = gerotor({"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "2",
+                                   "--out-dir", dir, "--csv", dir + "/aerospace-fuel-pump-pareto-2.json"});
+  EXPECT_EQ(onto_csv.exit_code, 2) << onto_csv.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/aerospace-fuel-pump-pareto-2.json"));
+  // merge: no output onto a shard, none onto another.
+  const std::string s0 = scratch("cs0.json"), s1 = scratch("cs1.json");
+  ASSERT_EQ(gerotor({"tolerance", "--samples", "4", "--fast", "--shard", "0/2", "--run", s0}).exit_code, 0);
+  ASSERT_EQ(gerotor({"tolerance", "--samples", "4", "--fast", "--shard", "1/2", "--run", s1}).exit_code, 0);
+  const std::string shard_text = contents(s1);
+  EXPECT_EQ(gerotor({"merge", s0, s1, "--json", s1}).exit_code, 2);
+  EXPECT_EQ(contents(s1), shard_text);
+  EXPECT_EQ(gerotor({"merge", s0, s1, "--json", out, "--svg", out}).exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // Distinct outputs still work, and a device may take several.
+  EXPECT_EQ(gerotor({"merge", s0, s1, "--json", out, "--svg", "/dev/null", "--csv", "/dev/null"}).exit_code, 0);
+}
+
 }  // namespace
 }  // namespace gerotor
