@@ -4,6 +4,8 @@
 // constraints, and the commands' exit codes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -14,9 +16,12 @@
 
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "gerotor/analysis.hpp"
 #include "gerotor/design_io.hpp"
+#include "gerotor/pump.hpp"
 #include "gerotor/optimize.hpp"
 #include "gerotor/parameters.hpp"
 #include "gerotor/sweep.hpp"
@@ -534,6 +539,418 @@ TEST(ExplorationCli, CtrlCStopsAStudyWhichReportsWhatItReachedAndExits130) {
   EXPECT_NE(r.out.find("not evaluated: cancelled"), std::string::npos) << r.out;
   EXPECT_NE(contents(scratch("cancelled.json")).find("\"not_evaluated_samples\""), std::string::npos);
   EXPECT_EQ(std::signal(SIGINT, SIG_DFL), SIG_DFL) << "the default handler is back";
+}
+
+
+// ---- issue 11.1: a shared geometry must not refuse a valid design with a small R2 ----
+
+/// The aerospace example scaled down to R2 = 0.4 mm (valid: the clearances scaled into their range).
+Design small_design() {
+  Design d = example_design("aerospace-fuel-pump.json");
+  const double s = 0.4 / 15.0;
+  RotorGeometry& g = d.geometry;
+  for (double* v : {&g.lobe_centre_radius_m, &g.eccentricity_m, &g.lobe_radius_m, &g.root_radius_m, &g.width_m, &g.bore_diameter_m,
+                    &g.outer_diameter_m}) {
+    *v *= s;
+  }
+  g.profile_clearance_m = 2 * units::um;
+  g.axial_clearance_m = 2 * units::um;
+  g.outer_diameter_clearance_m = 0;
+  d.name = "Small pump";
+  d.tolerances = {{"jc", ToleranceDistribution::uniform, 1 * units::um}, {"speed", ToleranceDistribution::normal, 100 * units::rpm}};
+  return d;
+}
+
+/// A design file in the scratch folder.
+std::string design_file(const std::string& name, const Design& d) {
+  const std::string path = scratch(name);
+  write_design_file(path, d);
+  return path;
+}
+
+TEST(Study, SharedGeometryAcceptsAValidDesignWithASmallR2) {
+  const Design d = small_design();
+  ASSERT_LT(d.geometry.lobe_centre_radius_m, 0.5 * units::mm);
+  ASSERT_TRUE(validate(d).empty()) << format_diagnostics(validate(d));
+  ASSERT_TRUE(analyze_pump(d).ok()) << "the design is valid for 'gerotor check'";
+  const auto speed = evaluate_variants(d, {"speed"}, {1000 * units::rpm}, StudyOptions{});
+  ASSERT_TRUE(speed.ok()) << format_diagnostics(speed.diagnostics());
+  EXPECT_TRUE(speed->front().valid) << speed->front().message;
+  const auto sweep = run_sweep(d, {parse_sweep_axis("jc=1,2,4um").value()}, {});
+  ASSERT_TRUE(sweep.ok()) << format_diagnostics(sweep.diagnostics());
+  for (const auto& p : sweep->points) EXPECT_TRUE(p.valid) << p.rule << ": " << p.message;
+  // The shared geometry gives the same metrics as a full analysis of the design.
+  const auto full = analyze_pump(d).value();
+  const auto nominal = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
+  ASSERT_TRUE(nominal.valid) << nominal.message;
+  EXPECT_NEAR(nominal.metrics[metric("eta_vol")], full.volumetric.headline_breakdown().volumetric_efficiency, 1e-12);
+  ToleranceOptions options;
+  options.samples = 20;
+  const auto run = run_tolerance_study(d, options);
+  ASSERT_TRUE(run.ok()) << format_diagnostics(run.diagnostics());
+  EXPECT_EQ(summarise_tolerance_run(*run).value().valid_samples, 20u);
+}
+
+// ---- issue 11.2: after a cancel, say what was not done ----
+
+TEST(Tolerance, CornersCutShortByACancelAreNotClaimed) {
+  const Design d = example_design("aerospace-fuel-pump.json");
+  ToleranceOptions options;
+  options.samples = 6;
+  options.exploration_resolution = true;
+  ToleranceRun run = run_tolerance_study(d, options).value();
+  ASSERT_FALSE(run.corners.empty());
+  // As a Ctrl-C leaves it: the samples done, the corners (evaluated last) only partly.
+  for (std::size_t i = run.corners.size() / 2; i < run.corners.size(); ++i) run.corners[i].evaluation = Evaluation{false, {"not_evaluated"}, "", {}};
+  run.cancelled = true;
+  const auto summary = summarise_tolerance_run(run).value();
+  const std::string report = tolerance_report(run, summary);
+  EXPECT_EQ(report.find("combinations of -t/+t evaluated"), std::string::npos) << report;
+  EXPECT_NE(report.find("Corners: not evaluated (cancelled"), std::string::npos) << report;
+  const auto json = nlohmann::json::parse(tolerance_summary_json(run, summary));
+  EXPECT_EQ(json["corners"], "not evaluated (cancelled)");
+  for (const auto& m : json["metrics"]) EXPECT_FALSE(m.contains("worst_corner")) << m["name"];
+  // Not cut short: the corners are counted and the worst one named.
+  const ToleranceRun whole = run_tolerance_study(d, options).value();
+  const auto complete = nlohmann::json::parse(tolerance_summary_json(whole, summarise_tolerance_run(whole).value()));
+  EXPECT_EQ(complete["corners"], 1u << d.tolerances.size());
+  EXPECT_TRUE(complete["metrics"][0].contains("worst_corner"));
+}
+
+TEST(Optimization, AFrontNotReCheckedAfterACancelIsNotReportedAsChecked) {
+  const Design base = example_design("aerospace-fuel-pump.json");
+  OptimizationSettings s = small_settings();
+  OptimizationRun run = run_optimization(base, s).value();
+  run.cancelled = true;
+  const std::atomic<bool> cancelled{true};  // Ctrl-C was pressed: the re-check cannot run
+  StudyOptions study;
+  study.cancel = &cancelled;
+  const ParetoResult pareto = pareto_designs(base, run, 3, study).value();
+  ASSERT_FALSE(pareto.front.empty());
+  const std::string report = optimization_report(run, pareto);
+  EXPECT_EQ(report.find("Checked at the design's resolution"), std::string::npos) << report;
+  EXPECT_NE(report.find("not re-checked"), std::string::npos) << report;
+  const ParetoResult checked = pareto_designs(base, run, 3).value();
+  EXPECT_NE(optimization_report(run, checked).find("Checked at the design's resolution"), std::string::npos);
+}
+
+
+// ---- issue 11.1 (CLI) ----
+
+TEST(ExplorationCli, StudiesOverOperatingValuesAcceptEveryDesignThatCheckAccepts) {
+  const std::string small = design_file("small.json", small_design());
+  ASSERT_EQ(gerotor({"check", small}).exit_code, 0) << gerotor({"check", small}).err;
+  const CliRun sweep = gerotor({"sweep", small, "--vary", "speed=1000,2000rpm"});
+  EXPECT_EQ(sweep.exit_code, 0) << sweep.err;
+  EXPECT_NE(sweep.out.find("2 valid"), std::string::npos) << sweep.out;
+  const CliRun map = gerotor({"map", small, "--vary", "speed=1000,2000rpm", "--vary", "jc=1,2um"});
+  EXPECT_EQ(map.exit_code, 0) << map.err;
+  EXPECT_NE(map.out.find("4 valid"), std::string::npos) << map.out;
+  const CliRun tolerance = gerotor({"tolerance", small, "--samples", "10"});
+  EXPECT_EQ(tolerance.exit_code, 0) << tolerance.err;
+  EXPECT_NE(tolerance.out.find("Valid samples: 10 of 10"), std::string::npos) << tolerance.out;
+}
+
+// ---- issue 11.2 (CLI) ----
+
+TEST(ExplorationCli, MergingACancelledShardIsReportedAsPartialAndExits130) {
+  const std::string a = scratch("tc0.json"), b = scratch("tc1.json");
+  ASSERT_EQ(gerotor({"tolerance", "--samples", "6", "--fast", "--shard", "0/2", "--run", a}).exit_code, 0);
+  ASSERT_EQ(gerotor({"tolerance", "--samples", "6", "--fast", "--shard", "1/2", "--run", b}).exit_code, 0);
+  // Shard 1 as a Ctrl-C leaves it: its last sample not evaluated, the file marked cancelled.
+  auto shard = nlohmann::json::parse(contents(b));
+  shard["cancelled"] = true;
+  auto& last = shard["samples"].back();
+  last["valid"] = false;
+  last.erase("metrics");
+  last["rules"] = {"not_evaluated"};
+  last["message"] = "";
+  std::ofstream(b) << shard.dump(1);
+  const CliRun merged = gerotor({"merge", a, b, "--json", scratch("tc.json")});
+  EXPECT_EQ(merged.exit_code, cli::exit_cancelled) << merged.out << merged.err;
+  EXPECT_NE(merged.err.find("partial"), std::string::npos) << merged.err;
+  EXPECT_NE(merged.err.find(b), std::string::npos) << "names the cancelled shard: " << merged.err;
+  // Maps and sweeps too.
+  const std::vector<std::string> grid = {"--vary", "jp=10,20um", "--vary", "jc=10,20um"};
+  auto map = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"map"};
+    args.insert(args.end(), grid.begin(), grid.end());
+    args.insert(args.end(), extra.begin(), extra.end());
+    return gerotor(args);
+  };
+  ASSERT_EQ(map({"--shard", "0/2", "--json", scratch("mc0.json")}).exit_code, 0);
+  ASSERT_EQ(map({"--shard", "1/2", "--json", scratch("mc1.json")}).exit_code, 0);
+  auto points = nlohmann::json::parse(contents(scratch("mc1.json")));
+  points["cancelled"] = true;
+  points["points"].back() = {{"axis_values", points["points"].back()["axis_values"]}, {"valid", false}, {"rule", "not_evaluated"},
+                             {"rules", {"not_evaluated"}}, {"message", ""}};
+  std::ofstream(scratch("mc1.json")) << points.dump(1);
+  const CliRun merged_map = gerotor({"merge", scratch("mc0.json"), scratch("mc1.json")});
+  EXPECT_EQ(merged_map.exit_code, cli::exit_cancelled) << merged_map.out << merged_map.err;
+  EXPECT_NE(merged_map.err.find("partial"), std::string::npos) << merged_map.err;
+  // Complete shards still merge with 0.
+  ASSERT_EQ(map({"--shard", "1/2", "--json", scratch("mc1.json")}).exit_code, 0);
+  EXPECT_EQ(gerotor({"merge", scratch("mc0.json"), scratch("mc1.json")}).exit_code, 0);
+}
+
+TEST(ExplorationCli, CtrlCDuringAnOptimisationSaysTheFrontWasNotReChecked) {
+  std::thread interrupter([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+    std::raise(SIGINT);
+  });
+  const CliRun r = gerotor({"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "100000",
+                            "--threads", "1"});
+  interrupter.join();
+  EXPECT_EQ(r.exit_code, cli::exit_cancelled) << r.err;
+  EXPECT_EQ(r.out.find("Checked at the design's resolution"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not re-checked"), std::string::npos) << r.out;
+}
+
+// ---- issue 11.3: no valid sample, empty shards ----
+
+TEST(ExplorationCli, ToleranceStudyWithNoValidSampleSaysWhyAndExits2) {
+  Design d = example_design("aerospace-fuel-pump.json");
+  d.tolerances = {{"jc", ToleranceDistribution::uniform, 10000 * units::um}};  // far beyond jc's range on either side
+  const std::size_t samples = 5;
+  std::uint64_t seed = 1;
+  auto all_invalid = [&](std::uint64_t s) {
+    for (std::size_t i = 0; i < samples; ++i) {
+      const double jc = d.geometry.axial_clearance_m + tolerance_deviations(d.tolerances, s, i)[0];
+      if (jc >= min_film_clearance_m && jc <= max_clearance_fraction_of_R2 * d.geometry.lobe_centre_radius_m) return false;
+    }
+    return true;
+  };
+  while (!all_invalid(seed)) ++seed;
+  const std::string path = design_file("wide-jc.json", d);
+  const std::string json = scratch("no-valid.json");
+  std::filesystem::remove(json);
+  const CliRun r = gerotor({"tolerance", path, "--samples", std::to_string(samples), "--seed", std::to_string(seed), "--json", json});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("no valid sample"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("clearance_range"), std::string::npos) << "names the rule: " << r.err;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(json)) << "nothing written for a failed study";
+}
+
+TEST(ExplorationCli, AnEmptyShardIsRefused) {
+  const std::string run_file = scratch("empty-shard.json");
+  std::filesystem::remove(run_file);
+  const CliRun r = gerotor({"tolerance", "--samples", "1", "--fast", "--shard", "1/2", "--run", run_file});
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("no sample"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("18446744073709551615"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(run_file));
+  const CliRun map = gerotor({"map", "--vary", "jp=10,20um", "--vary", "jc=10,20um", "--shard", "0/8", "--json", scratch("empty-map.json")});
+  EXPECT_EQ(map.exit_code, 2) << map.out << map.err;
+  EXPECT_NE(map.err.find("no point"), std::string::npos) << map.err;
+}
+
+// ---- issue 11.4: an output written goes with a success code ----
+
+TEST(ExplorationCli, AMapShardWithSvgIsRefusedBeforeAnythingIsWritten) {
+  const std::string csv = scratch("shard-svg.csv");
+  std::filesystem::remove(csv);
+  const CliRun r = gerotor({"map", "--vary", "jp=10,20um", "--vary", "jc=10,20um", "--shard", "0/2", "--csv", csv, "--svg", scratch("shard.svg")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(csv)) << "an exit code 2 with a file written";
+}
+
+TEST(ExplorationCli, MapsAndSweepsWithNoValidPointWriteTheirOutputsSayItAndExit0) {
+  const std::string map_svg = scratch("all-invalid-map.svg"), sweep_csv = scratch("all-invalid-sweep.csv");
+  const CliRun map = gerotor({"map", "--vary", "jp=400,500um", "--vary", "jc=10,20um", "--svg", map_svg});
+  EXPECT_EQ(map.exit_code, 0) << map.err;
+  EXPECT_NE(map.out.find("no valid point"), std::string::npos) << map.out;
+  EXPECT_NE(map.out.find("clearance_range"), std::string::npos) << map.out;
+  EXPECT_EQ(contents(map_svg).find("nan"), std::string::npos);
+  const CliRun sweep = gerotor({"sweep", "--vary", "jp=400,500um", "--csv", sweep_csv});
+  EXPECT_EQ(sweep.exit_code, 0) << sweep.err;
+  EXPECT_NE(sweep.out.find("no valid point"), std::string::npos) << sweep.out;
+  EXPECT_NE(sweep.out.find("clearance_range"), std::string::npos) << sweep.out;
+  EXPECT_TRUE(std::filesystem::exists(sweep_csv));
+}
+
+// ---- issue 11.5: safe, bounded file names for --out-dir ----
+
+TEST(ExplorationCli, OutDirFileNamesAreSafeAndBoundedForAnyDesignName) {
+  const std::string dir = scratch("long-names");
+  std::filesystem::remove_all(dir);
+  std::string prefix;
+  while (prefix.size() < 1000) prefix += "Pump/..\n\xc3\xa9t\xc3\xa9 ";  // '/', '..', a newline, non-ASCII (UTF-8 "été")
+  std::vector<std::vector<std::string>> written(2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    Design d = example_design("aerospace-fuel-pump.json");
+    d.name = prefix.substr(0, 999) + (k == 0 ? "A" : "B");
+    ASSERT_EQ(d.name.size(), 1000u);
+    const std::string path = design_file("long-name-" + std::to_string(k) + ".json", d);
+    const CliRun r = gerotor({"optimize", path, "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "3",
+                              "--best", "2", "--out-dir", dir});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);) {
+      if (line.rfind("wrote ", 0) == 0) written[k].push_back(line.substr(6));
+    }
+    ASSERT_FALSE(written[k].empty()) << r.out;
+  }
+  for (const auto& path : written[0]) {
+    EXPECT_EQ(std::find(written[1].begin(), written[1].end(), path), written[1].end()) << "two names that differ only at the end share " << path;
+  }
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    EXPECT_TRUE(entry.is_regular_file()) << "nothing but files, no folder made from a '/': " << entry.path();
+    EXPECT_EQ(entry.path().parent_path(), std::filesystem::path(dir));
+    const std::string name = entry.path().filename().string();
+    EXPECT_LE(name.size(), 255u) << name;
+    EXPECT_EQ(name.find_first_of("/\n"), std::string::npos) << name;
+    EXPECT_TRUE(std::all_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; })) << name;
+    EXPECT_NE(name.front(), '.') << name;
+    EXPECT_TRUE(read_design_file(entry.path()).ok()) << name;
+    ++files;
+  }
+  EXPECT_EQ(files, written[0].size() + written[1].size());
+}
+
+// ---- issue 11.6: seeds out of range ----
+
+TEST(ExplorationCli, SeedsOutOfRangeAreRefusedNamingTheRange) {
+  for (const char* command : {"tolerance", "optimize"}) {
+    for (const char* seed : {"1e30", "-1", "99999999999999999999", "18446744073709551616", "1.5", "", "0x10", " 7"}) {
+      std::vector<std::string> args = {command, "--seed", seed};
+      if (std::string(command) == "optimize") args.insert(args.end(), {"--vary", "e=0.9:1.5mm"});
+      const CliRun r = gerotor(args);
+      EXPECT_EQ(r.exit_code, 2) << command << " --seed '" << seed << "'";
+      EXPECT_NE(r.err.find("--seed"), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find("18446744073709551615"), std::string::npos) << "names the allowed range: " << r.err;
+    }
+  }
+  const std::string json = scratch("largest-seed.json");
+  const CliRun largest = gerotor({"tolerance", "--samples", "2", "--fast", "--no-corners", "--seed", "18446744073709551615", "--json", json});
+  ASSERT_EQ(largest.exit_code, 0) << largest.err;
+  EXPECT_EQ(nlohmann::json::parse(contents(json))["seed"].get<std::uint64_t>(), 18446744073709551615ULL);
+}
+
+// ---- issue 11.7 and the labels of argument errors ----
+
+TEST(ExplorationCli, EveryStudyCommandValidatesThreadsAlike) {
+  const std::vector<std::vector<std::string>> commands = {{"sweep", "--vary", "jp=10,20um"},
+                                                          {"map", "--vary", "jp=10,20um", "--vary", "jc=10,20um"},
+                                                          {"tolerance", "--samples", "2", "--fast", "--no-corners"},
+                                                          {"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1"}};
+  for (const char* threads : {"-1", "100000", "257", "two"}) {
+    std::string first_message;
+    for (auto args : commands) {
+      args.insert(args.end(), {"--threads", threads});
+      const CliRun r = gerotor(args);
+      EXPECT_EQ(r.exit_code, 2) << args.front() << " --threads " << threads;
+      EXPECT_NE(r.err.find("error: argument: --threads"), std::string::npos) << r.err;
+      if (first_message.empty()) first_message = r.err;
+      EXPECT_EQ(r.err, first_message) << "one message for every command";
+    }
+  }
+  for (auto args : commands) {
+    args.insert(args.end(), {"--threads", "2"});
+    EXPECT_EQ(gerotor(args).exit_code, 0) << args.front();
+  }
+}
+
+TEST(ExplorationCli, ArgumentErrorsAreLabelledAsSuch) {
+  const CliRun twice = gerotor({"sweep", "--vary", "jp=10,20um", "--vary", "jp=30um"});
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_EQ(twice.err.find("invalid design"), std::string::npos) << twice.err;
+  EXPECT_EQ(twice.err.rfind("error: argument: ", 0), 0u) << twice.err;
+  const CliRun map_twice = gerotor({"map", "--vary", "jp=10,20um", "--vary", "jp=30um"});
+  EXPECT_EQ(map_twice.exit_code, 2);
+  EXPECT_EQ(map_twice.err.rfind("error: argument: ", 0), 0u) << map_twice.err;
+  const CliRun shard = gerotor({"tolerance", "--shard", "3/2", "--run", scratch("x.json")});
+  EXPECT_EQ(shard.exit_code, 2);
+  EXPECT_EQ(shard.err.rfind("error: argument: ", 0), 0u) << shard.err;
+}
+
+// ---- issue 11.8: an empty path is an argument error ----
+
+TEST(ExplorationCli, AnExplicitlyEmptyPathIsAnArgumentError) {
+  const std::string shard0 = scratch("ep0.json"), shard1 = scratch("ep1.json");
+  ASSERT_EQ(gerotor({"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--shard", "0/2", "--json", shard0}).exit_code, 0);
+  ASSERT_EQ(gerotor({"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--shard", "1/2", "--json", shard1}).exit_code, 0);
+  const std::vector<std::vector<std::string>> cases = {
+      {"sweep", "--vary", "jp=10,20um", "--csv", ""},
+      {"sweep", "--vary", "jp=10,20um", "--json", ""},
+      {"sweep", "--vary", "jp=10,20um", "--svg", ""},
+      {"map", "", "--vary", "jp=10,20um", "--vary", "jc=10um"},
+      {"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--csv", ""},
+      {"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--json", ""},
+      {"tolerance", "--samples", "2", "--fast", "--svg", ""},
+      {"tolerance", "--samples", "2", "--fast", "--run", ""},
+      {"tolerance", "", "--samples", "2"},
+      {"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1", "--out-dir", ""},
+      {"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1", "--csv", ""},
+      {"merge", shard0, shard1, "--csv", ""},
+      {"merge", shard0, "", shard1},
+  };
+  for (const auto& args : cases) {
+    const CliRun r = gerotor(args);
+    std::string line;
+    for (const auto& a : args) line += "'" + a + "' ";
+    EXPECT_EQ(r.exit_code, 2) << line;
+    EXPECT_NE(r.err.find("error: argument: "), std::string::npos) << line << ": " << r.err;
+    EXPECT_NE(r.err.find("empty"), std::string::npos) << line << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << line << ": " << r.out;
+  }
+}
+
+// ---- issue 11.9: no output may overwrite an input or another output ----
+
+TEST(ExplorationCli, OutputsThatClashWithAnInputOrEachOtherAreRefusedBeforeAnythingIsWritten) {
+  const std::string design = design_file("clash-design.json", example_design("aerospace-fuel-pump.json"));
+  const std::string original = contents(design);
+  const std::string dot_design = (std::filesystem::path(design).parent_path() / "." / "clash-design.json").string();
+  const std::string out = scratch("clash-out.csv"), other = scratch("clash-other.svg");
+  std::filesystem::remove(out);
+  std::filesystem::remove(other);
+  const std::vector<std::vector<std::string>> cases = {
+      {"sweep", design, "--vary", "jp=10,20um", "--csv", dot_design},
+      {"sweep", design, "--vary", "jp=10,20um", "--csv", out, "--json", out, "--svg", other},
+      {"map", design, "--vary", "jp=10,20um", "--vary", "jc=10um", "--json", design},
+      {"map", "--vary", "jp=10,20um", "--vary", "jc=10um", "--csv", out, "--svg", other, "--json", other},
+      {"tolerance", design, "--samples", "2", "--fast", "--run", design},
+      {"tolerance", "--samples", "2", "--fast", "--json", out, "--csv", out},
+      {"optimize", design, "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1", "--svg", design},
+      {"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "1", "--csv", out, "--run", out},
+  };
+  for (const auto& args : cases) {
+    const CliRun r = gerotor(args);
+    std::string line;
+    for (const auto& a : args) line += a + " ";
+    EXPECT_EQ(r.exit_code, 2) << line;
+    EXPECT_NE(r.err.find("error: argument: "), std::string::npos) << line << ": " << r.err;
+    EXPECT_EQ(contents(design), original) << line;
+    EXPECT_FALSE(std::filesystem::exists(out)) << line;
+    EXPECT_FALSE(std::filesystem::exists(other)) << line;
+  }
+  // --out-dir: every design file it would write is checked, against the input and the other outputs.
+  const std::string dir = scratch("clash-dir");
+  std::filesystem::create_directories(dir);
+  Design named = example_design("aerospace-fuel-pump.json");
+  const std::string in_dir = design_file("clash-dir/aerospace-fuel-pump-pareto-1.json", named);
+  const std::string in_dir_text = contents(in_dir);
+  const CliRun into_input = gerotor({"optimize", in_dir, "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12",
+                                     "--generations", "2", "--out-dir", dir});
+  EXPECT_EQ(into_input.exit_code, 2) << into_input.err;
+  EXPECT_EQ(contents(in_dir), in_dir_text);
+  const CliRun onto_csv = gerotor({"optimize", "--vary", "e=0.9:1.5mm", "--vary", "S=2.5:5mm", "--population", "12", "--generations", "2",
+                                   "--out-dir", dir, "--csv", dir + "/aerospace-fuel-pump-pareto-2.json"});
+  EXPECT_EQ(onto_csv.exit_code, 2) << onto_csv.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/aerospace-fuel-pump-pareto-2.json"));
+  // merge: no output onto a shard, none onto another.
+  const std::string s0 = scratch("cs0.json"), s1 = scratch("cs1.json");
+  ASSERT_EQ(gerotor({"tolerance", "--samples", "4", "--fast", "--shard", "0/2", "--run", s0}).exit_code, 0);
+  ASSERT_EQ(gerotor({"tolerance", "--samples", "4", "--fast", "--shard", "1/2", "--run", s1}).exit_code, 0);
+  const std::string shard_text = contents(s1);
+  EXPECT_EQ(gerotor({"merge", s0, s1, "--json", s1}).exit_code, 2);
+  EXPECT_EQ(contents(s1), shard_text);
+  EXPECT_EQ(gerotor({"merge", s0, s1, "--json", out, "--svg", out}).exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // Distinct outputs still work, and a device may take several.
+  EXPECT_EQ(gerotor({"merge", s0, s1, "--json", out, "--svg", "/dev/null", "--csv", "/dev/null"}).exit_code, 0);
 }
 
 }  // namespace

@@ -54,7 +54,8 @@ struct ToleranceRun {
 /// Deviation of every tolerance for sample `index` (normal: σ = t/3; uniform on [−t, t]).
 std::vector<double> tolerance_deviations(const std::vector<Tolerance>& tolerances, std::uint64_t seed, std::size_t index);
 
-/// Fails when the design has no tolerances, breaks a rule, or the options are out of range.
+/// Fails when the design has no tolerances, breaks a rule, or the options are out of range (more
+/// shards than samples among them: every shard holds at least one sample).
 Result<ToleranceRun> run_tolerance_study(const Design& design, const ToleranceOptions& options);
 
 std::string tolerance_run_to_json(const ToleranceRun& run);
@@ -70,7 +71,7 @@ struct MetricDistribution {
   std::vector<double> percentiles;
   std::size_t worst_sample = 0;   ///< index of the worst sample (lowest when higher is better)
   double worst_value = 0;
-  bool corners_evaluated = false;
+  bool corners_evaluated = false; ///< the whole corner study ran and a corner was valid
   std::size_t worst_corner = 0;   ///< bit mask of the worst valid corner
   double worst_corner_value = 0;
   /// Pearson correlation of each tolerance's deviation with the metric (which tolerance drives the spread).
@@ -84,6 +85,8 @@ struct ToleranceSummary {
   std::size_t not_evaluated = 0;  ///< left after a cancel (not counted as invalid)
   std::vector<std::pair<std::string, std::size_t>> invalid_by_rule;
   std::size_t corners = 0, valid_corners = 0;
+  /// Corners left by a cancel: then the corner study is incomplete and no worst corner is given.
+  std::size_t not_evaluated_corners = 0;
   std::vector<MetricDistribution> metrics;  ///< every study metric, in study_metrics() order
 };
 
