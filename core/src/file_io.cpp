@@ -156,6 +156,69 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
   }
 }
 
+FileReplacement::FileReplacement(const std::filesystem::path& target) : target_(target) {
+  if (target.empty()) throw FileError("cannot write a file with an empty name");
+  resolved_ = target;
+  std::error_code error;
+  if (std::filesystem::is_symlink(resolved_, error)) {
+    const auto canonical = std::filesystem::canonical(resolved_, error);
+    if (!error) resolved_ = canonical;
+  }
+  struct stat existing {};
+  exists_ = ::stat(resolved_.c_str(), &existing) == 0;
+  if (exists_ && S_ISDIR(existing.st_mode)) throw FileError("cannot write '" + target.string() + "': it is a directory");
+  if (exists_ && !S_ISREG(existing.st_mode)) {
+    in_place_ = true;  // a device or pipe (/dev/null, a FIFO): written into, never replaced
+    temporary_ = resolved_;
+    return;
+  }
+  mode_ = exists_ ? (existing.st_mode & 07777) : 0;
+  std::string name = resolved_.string() + ".XXXXXX" + temporary_file_suffix;
+  const int fd = ::mkstemps(name.data(), static_cast<int>(std::strlen(temporary_file_suffix)));
+  if (fd < 0) throw FileError("cannot write '" + target.string() + "': " + os_reason(errno));
+  fd_ = fd;
+  temporary_ = name;
+}
+
+FileReplacement::~FileReplacement() {
+  if (!done_) discard();
+}
+
+void FileReplacement::discard() noexcept {
+  if (done_) return;
+  done_ = true;
+  if (in_place_) return;
+  if (fd_ >= 0) ::close(fd_);
+  fd_ = -1;
+  ::unlink(temporary_.c_str());
+}
+
+void FileReplacement::commit() {
+  if (done_) return;
+  if (in_place_) {
+    done_ = true;
+    return;
+  }
+  auto fail = [&](const char* verb, int error_number) {
+    discard();
+    throw FileError(std::string("cannot ") + verb + " '" + target_.string() + "': " + os_reason(error_number));
+  };
+  // mkstemps makes the file 0600; give it the mode the file had, or the usual one for a new file.
+  mode_t mode = static_cast<mode_t>(mode_);
+  if (!exists_) {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = static_cast<mode_t>(0666 & ~mask);
+  }
+  if (::fchmod(fd_, mode) != 0) fail("write", errno);
+  if (::fsync(fd_) != 0) fail("write", errno);
+  const int closed = ::close(fd_);
+  fd_ = -1;
+  if (closed != 0) fail("write", errno);
+  if (::rename(temporary_.c_str(), resolved_.c_str()) != 0) fail("replace", errno);
+  done_ = true;
+}
+
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
   if (a.empty() || b.empty()) return false;
   std::error_code error;

@@ -44,6 +44,42 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
 /// Suffix of the temporary files write_file_atomically() makes (and removes on failure).
 inline constexpr const char* temporary_file_suffix = ".saving";
 
+/// For writers that only take a path (OpenCASCADE's STEP, IGES and STL writers): a unique temporary
+/// file beside the target (`<target>.XXXXXX.saving`, made by mkstemps) to write to, and commit() to
+/// flush it to disk and rename it over the target, with the same guarantees as write_file_atomically:
+/// a kill -9 or a full disk leaves the old file intact. Destroying it uncommitted removes the
+/// temporary file, so every failure path (an exception included) cleans up. A symbolic link is
+/// followed; a target that exists and is not a regular file (a device, a pipe) cannot be replaced and
+/// is written in place: path() is then the target itself. Throws FileError naming the target and the
+/// OS reason.
+class FileReplacement {
+ public:
+  explicit FileReplacement(const std::filesystem::path& target);
+  ~FileReplacement();
+  FileReplacement(const FileReplacement&) = delete;
+  FileReplacement& operator=(const FileReplacement&) = delete;
+
+  /// Where the writer writes: the temporary file (or the target itself when written in place).
+  [[nodiscard]] const std::filesystem::path& path() const { return temporary_; }
+  /// True when the target is a device or pipe written in place (nothing to rename).
+  [[nodiscard]] bool in_place() const { return in_place_; }
+  /// Gives the file the target's mode (a new file: 0666 less the umask), fsyncs it and renames it
+  /// over the target; on failure removes it and throws FileError. Only the first call does anything.
+  void commit();
+  /// Removes the temporary file now (what the destructor does if commit() was not called).
+  void discard() noexcept;
+
+ private:
+  std::filesystem::path target_;     ///< as the caller named it (for messages)
+  std::filesystem::path resolved_;   ///< the file replaced (a symbolic link followed)
+  std::filesystem::path temporary_;
+  int fd_ = -1;
+  bool in_place_ = false;
+  bool exists_ = false;
+  unsigned mode_ = 0;
+  bool done_ = false;
+};
+
 /// True when both paths name the same file: the same inode if both exist, else the same absolute
 /// normalised path (so "out.csv" and "./out.csv" match before either exists).
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
