@@ -30,6 +30,19 @@ if(TARGET gerotor_cad)
   gtest_discover_tests(gerotor_cad_tests PROPERTIES LABELS cad DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_export_step COMMAND gerotor export --step ${CMAKE_CURRENT_BINARY_DIR}/export-test.step --angle 10)
   set_tests_properties(cli_export_step PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "Wrote .*export-test.step")
+  # Every CAD output written while the disk "fills up" (a 16 kB file size limit, SIGXFSZ ignored: the
+  # writes fail with EFBIG) exits 1 and leaves the existing file byte-identical, with no *.saving left.
+  add_test(NAME cli_export_failed_write_keeps_old_file
+           COMMAND sh -c "d=\"$1\"; rm -rf \"$d\"; mkdir -p \"$d\"; status=0
+                          for format in step iges stl dxf svg; do
+                            printf 'the previous export\\n' > \"$d/out.$format\"; cp \"$d/out.$format\" \"$d/before\"
+                            (trap '' XFSZ; ulimit -f 32; \"$0\" export --$format \"$d/out.$format\" >/dev/null); rc=$?
+                            echo \"$format: exit $rc\"; test $rc -eq 1 || status=1
+                            cmp \"$d/before\" \"$d/out.$format\" || status=1
+                            if ls \"$d\" | grep saving; then status=1; fi
+                          done; exit $status"
+                   $<TARGET_FILE:gerotor> ${CMAKE_CURRENT_BINARY_DIR}/export-failed-write)
+  set_tests_properties(cli_export_failed_write_keeps_old_file PROPERTIES LABELS cli)
 endif()
 
 # The CLI binary itself, as a user runs it: the exact exit code and what it prints.

@@ -1,10 +1,14 @@
 // CAD exports read back: STEP volumes (two ways, as STACK.md advises), bounding boxes, the fitted
-// B-spline's deviation, STL volume from its triangles, no interpenetration of the placed rotors.
+// B-spline's deviation, STL volume from its triangles, no interpenetration of the placed rotors;
+// failed writes that leave the old file.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -22,9 +26,12 @@
 #include <STEPControl_Reader.hxx>
 #include <TopoDS_Iterator.hxx>
 
+#include <sys/resource.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "gerotor_cad/rotor_solids.hpp"
+#include "gerotor/file_io.hpp"
 #include "gerotor/validation.hpp"
 #include "test_designs.hpp"
 
@@ -249,6 +256,80 @@ TEST(Cad, PlacedRotorsDoNotInterpenetrate) {
     const double overlap = cad::volume_of(common.Shape(), 0.002).triangulation_mm3;
     EXPECT_LT(std::abs(overlap), 1e-3 * analytic_volumes_mm3(d, rotors).first) << "at " << angle;
   }
+}
+
+
+std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// Files in a directory whose name ends with the temporary suffix.
+std::vector<std::string> temporaries_in(const std::filesystem::path& dir) {
+  std::vector<std::string> found;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 7 && name.ends_with(".saving")) found.push_back(name);
+  }
+  return found;
+}
+
+/// Runs a writer in a child process whose files may not grow beyond `limit_bytes` (RLIMIT_FSIZE,
+/// SIGXFSZ ignored: writes past it fail with EFBIG, as on a full disk). Returns the child's exit code:
+/// 0 written, 1 FileError or CadError (its message printed), 2 anything else.
+int write_with_file_size_limit(std::size_t limit_bytes, const std::function<void()>& write) {
+  std::fflush(stdout);
+  const pid_t child = ::fork();
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{static_cast<rlim_t>(limit_bytes), static_cast<rlim_t>(limit_bytes)};
+    ::setrlimit(RLIMIT_FSIZE, &limit);
+    int code = 0;
+    try {
+      write();
+    } catch (const FileError& error) {
+      std::fprintf(stderr, "FileError: %s\n", error.what());
+      code = 1;
+    } catch (const cad::CadError& error) {
+      std::fprintf(stderr, "CadError: %s\n", error.what());
+      code = 1;
+    } catch (...) {
+      code = 2;
+    }
+    std::fflush(stderr);
+    ::_exit(code);
+  }
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 100 + WTERMSIG(status);
+}
+
+TEST(Cad, FailedWriteLeavesTheOldFileAndNoTemporary) {
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto solids = cad::build_rotor_solids(rotors, 0.0).value();
+  const std::vector<TopoDS_Shape> shapes = {solids.inner, solids.outer};
+  const std::string old_text = "the previous export, which must survive a failed one\n";
+  const std::map<std::string, std::function<void(const std::filesystem::path&)>> writers = {
+      {"rotors.step", [&](const std::filesystem::path& p) { cad::write_step(p, shapes); }},
+      {"rotors.igs", [&](const std::filesystem::path& p) { cad::write_iges(p, shapes); }},
+      {"rotors.stl", [&](const std::filesystem::path& p) { cad::write_stl(p, shapes, 0.01); }},
+  };
+  for (const auto& [name, writer] : writers) {
+    const auto target = scratch(name);
+    { std::ofstream(target, std::ios::binary) << old_text; }
+    // The files are ~100 kB or more: 16 kB is a disk that fills up during the write.
+    EXPECT_EQ(write_with_file_size_limit(16384, [&] { writer(target); }), 1) << name << ": a clean failure";
+    EXPECT_TRUE(file_text(target) == old_text) << name << ": the old file is not intact (" << file_text(target).size() << " bytes)";
+    EXPECT_TRUE(temporaries_in(target.parent_path()).empty()) << name << ": " << temporaries_in(target.parent_path()).front();
+    // Without the limit the same writer replaces the file.
+    EXPECT_EQ(write_with_file_size_limit(1 << 30, [&] { writer(target); }), 0) << name;
+    EXPECT_NE(file_text(target), old_text) << name;
+    EXPECT_TRUE(temporaries_in(target.parent_path()).empty()) << name;
+  }
+  std::filesystem::remove_all(scratch("").parent_path());
 }
 
 }  // namespace

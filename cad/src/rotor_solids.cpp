@@ -1,10 +1,17 @@
 // OpenCASCADE solids of the rotors, STEP/STL export, and volume checks.
 #include "gerotor_cad/rotor_solids.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <new>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
+#include <sys/stat.h>
+
+#include "gerotor/file_io.hpp"
 #include "gerotor/text.hpp"
 
 #include <BRepBuilderAPI_MakeEdge.hxx>
@@ -56,6 +63,27 @@ constexpr double mm = 1000.0;  // metres → millimetres
 
 gp_Pnt to_point(Vec2 p) { return gp_Pnt(p.x * mm, p.y * mm, 0.0); }
 
+[[noreturn]] void fail(std::string message) { throw CadError(Diagnostic{rule::cad, std::move(message)}); }
+
+/// Runs an OpenCASCADE step: its exceptions become a CadError (rule::cad) saying what was being done;
+/// CadError and FileError pass through.
+template <class F>
+auto guarded(const char* what, F&& step) -> decltype(step()) {
+  try {
+    return step();
+  } catch (const CadError&) {
+    throw;
+  } catch (const FileError&) {
+    throw;
+  } catch (const Standard_Failure& failure) {
+    fail(std::string(what) + ": OpenCASCADE: " + failure.GetMessageString() + " (" + failure.DynamicType()->Name() + ")");
+  } catch (const std::bad_alloc&) {
+    fail(std::string(what) + ": out of memory");
+  } catch (const std::exception& error) {
+    fail(std::string(what) + ": " + error.what());
+  }
+}
+
 void silence_occt() {
   static const bool done = [] {
     Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
@@ -69,7 +97,7 @@ Handle(Geom_BSplineCurve) interpolate(const std::vector<Vec2>& points, bool peri
   for (std::size_t i = 0; i < points.size(); ++i) poles->SetValue(static_cast<int>(i) + 1, to_point(points[i]));
   GeomAPI_Interpolate interpolation(poles, periodic ? Standard_True : Standard_False, 1e-9);
   interpolation.Perform();
-  if (!interpolation.IsDone()) throw std::runtime_error("B-spline interpolation failed");
+  if (!interpolation.IsDone()) fail("B-spline interpolation failed");
   return interpolation.Curve();
 }
 
@@ -80,7 +108,7 @@ TopoDS_Wire circle_wire(Vec2 centre, double radius) {
 
 TopoDS_Shape prism(const TopoDS_Face& face, double width_m) {
   BRepPrimAPI_MakePrism maker(face, gp_Vec(0, 0, width_m * mm));
-  if (!maker.IsDone()) throw std::runtime_error("prism failed");
+  if (!maker.IsDone()) fail("prism failed");
   return maker.Shape();
 }
 
@@ -89,6 +117,12 @@ TopoDS_Shape placed(const TopoDS_Shape& shape, double angle, Vec2 offset) {
   rotation.SetRotation(gp_Ax1(gp::Origin(), gp::DZ()), angle);
   translation.SetTranslation(gp_Vec(offset.x * mm, offset.y * mm, 0));
   return BRepBuilderAPI_Transform(shape, translation * rotation, Standard_True).Shape();
+}
+
+TopoDS_Shape cut(const TopoDS_Shape& shape, const TopoDS_Shape& tool, const char* what) {
+  BRepAlgoAPI_Cut maker(shape, tool);
+  if (!maker.IsDone()) fail(std::string("could not cut ") + what);
+  return maker.Shape();
 }
 
 }  // namespace
@@ -115,14 +149,14 @@ Result<RotorSolids> build_rotor_solids(const RotorPair& rotors, double shaft_ang
     }
     BRepBuilderAPI_MakeFace inner_face(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(spline).Edge()).Wire(), Standard_True);
     inner_face.Add(TopoDS::Wire(circle_wire({0, 0}, 0.5 * g.bore_diameter_m).Reversed()));
-    if (!inner_face.IsDone()) return Result<RotorSolids>::failure("cad", "could not make the inner rotor's face");
+    if (!inner_face.IsDone()) return Result<RotorSolids>::failure(rule::cad, "could not make the inner rotor's face");
     TopoDS_Shape inner_solid = prism(inner_face.Face(), g.width_m);
     if (g.keyway_width_m > 0 && g.keyway_depth_m > 0) {
       // Keyway on the +x side of the bore: a box from the centre out to bore + depth, cut through.
       const double r_b = 0.5 * g.bore_diameter_m;
       const gp_Pnt corner(0, -0.5 * g.keyway_width_m * mm, -1.0);
       const TopoDS_Shape box = BRepPrimAPI_MakeBox(corner, (r_b + g.keyway_depth_m) * mm, g.keyway_width_m * mm, g.width_m * mm + 2.0).Shape();
-      inner_solid = BRepAlgoAPI_Cut(inner_solid, box).Shape();
+      inner_solid = cut(inner_solid, box, "the keyway");
     }
     solids.inner = placed(inner_solid, shaft_angle_rad, {0, 0});
 
@@ -145,16 +179,20 @@ Result<RotorSolids> build_rotor_solids(const RotorPair& rotors, double shaft_ang
         profile.Add(BRepBuilderAPI_MakeEdge(interpolate(root, false)).Edge());
       }
     }
-    if (!profile.IsDone()) return Result<RotorSolids>::failure("cad", "could not close the outer rotor's profile");
+    if (!profile.IsDone()) return Result<RotorSolids>::failure(rule::cad, "could not close the outer rotor's profile");
     BRepBuilderAPI_MakeFace outer_face(circle_wire({0, 0}, 0.5 * g.outer_diameter_m), Standard_True);
     outer_face.Add(TopoDS::Wire(profile.Wire().Reversed()));
-    if (!outer_face.IsDone()) return Result<RotorSolids>::failure("cad", "could not make the outer rotor's face");
+    if (!outer_face.IsDone()) return Result<RotorSolids>::failure(rule::cad, "could not make the outer rotor's face");
     solids.outer = placed(prism(outer_face.Face(), g.width_m), rotors.outer_angle_rad(shaft_angle_rad), rotors.outer_centre());
     return solids;
+  } catch (const CadError& error) {
+    return Result<RotorSolids>(Diagnostics{error.diagnostic()});
   } catch (const Standard_Failure& failure) {
-    return Result<RotorSolids>::failure("cad", std::string("OpenCASCADE: ") + failure.GetMessageString());
+    return Result<RotorSolids>::failure(rule::cad, std::string("OpenCASCADE: ") + failure.GetMessageString());
+  } catch (const std::bad_alloc&) {
+    return Result<RotorSolids>::failure(rule::cad, "out of memory while building the rotor solids");
   } catch (const std::exception& error) {
-    return Result<RotorSolids>::failure("cad", error.what());
+    return Result<RotorSolids>::failure(rule::cad, error.what());
   }
 }
 
@@ -186,33 +224,47 @@ Result<HousingParts> build_housing_parts(const RotorPair& rotors, const PortGeom
       wire.Add(BRepBuilderAPI_MakeEdge(GC_MakeArcOfCircle(to_point(inner_close), to_point(inner_mid), to_point(inner_open)).Value()).Edge());
       wire.Add(BRepBuilderAPI_MakeEdge(GC_MakeSegment(to_point(inner_open), to_point(outer_open)).Value()).Edge());
       BRepBuilderAPI_MakeFace face(wire.Wire(), Standard_True);
+      if (!face.IsDone()) fail("could not make a port's face");
       gp_Trsf down;
       down.SetTranslation(gp_Vec(0, 0, -parts.plate_thickness_mm - 1.0));
       const TopoDS_Shape cutter = BRepBuilderAPI_Transform(prism(face.Face(), (parts.plate_thickness_mm + 2.0) / mm), down, Standard_True).Shape();
       return cutter;
     };
-    plate = BRepAlgoAPI_Cut(plate, kidney(ports.outlet_open_rad, ports.outlet_close_rad)).Shape();
-    plate = BRepAlgoAPI_Cut(plate, kidney(ports.inlet_open_rad, ports.inlet_close_rad)).Shape();
+    plate = cut(plate, kidney(ports.outlet_open_rad, ports.outlet_close_rad), "the outlet port");
+    plate = cut(plate, kidney(ports.inlet_open_rad, ports.inlet_close_rad), "the inlet port");
     parts.port_plate = plate;
     // Housing ring.
     BRepBuilderAPI_MakeFace ring(circle_wire(c, parts.housing_outside_radius_mm / mm), Standard_True);
     ring.Add(TopoDS::Wire(circle_wire(c, R_o + g.outer_diameter_clearance_m).Reversed()));
+    if (!ring.IsDone()) fail("could not make the housing's face");
     parts.housing = prism(ring.Face(), g.width_m);
     return parts;
+  } catch (const CadError& error) {
+    return Result<HousingParts>(Diagnostics{error.diagnostic()});
   } catch (const Standard_Failure& failure) {
-    return Result<HousingParts>::failure("cad", std::string("OpenCASCADE: ") + failure.GetMessageString());
+    return Result<HousingParts>::failure(rule::cad, std::string("OpenCASCADE: ") + failure.GetMessageString());
+  } catch (const std::bad_alloc&) {
+    return Result<HousingParts>::failure(rule::cad, "out of memory while building the port plate and housing");
   } catch (const std::exception& error) {
-    return Result<HousingParts>::failure("cad", error.what());
+    return Result<HousingParts>::failure(rule::cad, error.what());
   }
 }
 
 void write_iges(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes) {
   silence_occt();
-  IGESControl_Controller::Init();
-  IGESControl_Writer writer("MM", 1);  // BRep mode
-  for (const auto& shape : shapes) writer.AddShape(shape);
-  writer.ComputeModel();
-  if (!writer.Write(path.string().c_str())) throw std::runtime_error("cannot write '" + path.string() + "'");
+  // Written to memory by OCCT's stream writer, then atomically to the file.
+  const std::string text = guarded("IGES export", [&] {
+    IGESControl_Controller::Init();
+    IGESControl_Writer writer("MM", 1);  // BRep mode
+    for (const auto& shape : shapes) {
+      if (!writer.AddShape(shape)) fail("IGES export: a shape could not be transferred");
+    }
+    writer.ComputeModel();
+    std::ostringstream stream;
+    if (!writer.Write(stream) || !stream) fail("IGES export: OpenCASCADE could not write the model");
+    return std::move(stream).str();
+  });
+  write_file_atomically(path, text);
 }
 
 namespace {
@@ -253,7 +305,9 @@ std::string dxf_spline(const char* layer, const Handle(Geom_BSplineCurve) & curv
 
 }  // namespace
 
-std::string profiles_dxf(const RotorPair& rotors, double phi, int points_per_tooth) {
+namespace {
+
+std::string profiles_dxf_unguarded(const RotorPair& rotors, double phi, int points_per_tooth) {
   const RotorGeometry& g = rotors.geometry();
   const int Z = g.tooth_count;
   std::string body;
@@ -293,6 +347,13 @@ std::string profiles_dxf(const RotorPair& rotors, double phi, int points_per_too
          "0\nENDSEC\n0\nEOF\n";
 }
 
+}  // namespace
+
+std::string profiles_dxf(const RotorPair& rotors, double phi, int points_per_tooth) {
+  silence_occt();
+  return guarded("DXF profiles", [&] { return profiles_dxf_unguarded(rotors, phi, points_per_tooth); });
+}
+
 namespace {
 
 /// SVG path commands of a B-spline as exact Bézier pieces (cubic and lower degrees raised to cubic
@@ -315,9 +376,7 @@ std::string svg_circle(Vec2 c, double r) {
                    (c.x - r) * mm, c.y * mm, r * mm, r * mm, (c.x + r) * mm, c.y * mm);
 }
 
-}  // namespace
-
-std::string profiles_svg(const RotorPair& rotors, double phi, int points_per_tooth) {
+std::string profiles_svg_unguarded(const RotorPair& rotors, double phi, int points_per_tooth) {
   const RotorGeometry& g = rotors.geometry();
   const int Z = g.tooth_count;
   const InnerProfile& inner = rotors.inner();
@@ -360,51 +419,153 @@ std::string profiles_svg(const RotorPair& rotors, double phi, int points_per_too
   return svg;
 }
 
-void write_step(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes) {
+}  // namespace
+
+std::string profiles_svg(const RotorPair& rotors, double phi, int points_per_tooth) {
   silence_occt();
-  STEPControl_Writer writer;
-  for (const auto& shape : shapes) {
-    if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone) throw std::runtime_error("STEP transfer failed");
-  }
-  if (writer.Write(path.string().c_str()) != IFSelect_RetDone) throw std::runtime_error("cannot write '" + path.string() + "'");
+  return guarded("SVG profiles", [&] { return profiles_svg_unguarded(rotors, phi, points_per_tooth); });
 }
 
-void write_stl(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes, double chordal_deviation_mm) {
-  silence_occt();
+namespace {
+
+/// Size of a file written through a path (−1 if it cannot be read).
+long long size_of_file(const std::filesystem::path& path) {
+  struct stat info {};
+  return ::stat(path.c_str(), &info) == 0 ? static_cast<long long>(info.st_size) : -1;
+}
+
+/// True when the file ends with `tail` (a STEP file's END-ISO-10303-21; line): a writer that was
+/// cut short (a full disk, a file size limit) never writes it.
+bool file_ends_with(const std::filesystem::path& path, std::string_view tail) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return false;
+  const std::streamoff size = in.tellg();
+  const std::streamoff want = static_cast<std::streamoff>(tail.size()) + 2;  // room for a line end
+  if (size < want) return false;
+  in.seekg(size - want);
+  std::string end(static_cast<std::size_t>(want), '\0');
+  in.read(end.data(), want);
+  return in && end.find(tail) != std::string::npos;
+}
+
+TopoDS_Compound compound_of(const std::vector<TopoDS_Shape>& shapes) {
   TopoDS_Compound compound;
   BRep_Builder builder;
   builder.MakeCompound(compound);
   for (const auto& shape : shapes) builder.Add(compound, shape);
-  BRepMesh_IncrementalMesh mesh(compound, chordal_deviation_mm, Standard_False, 0.5, Standard_True);
-  StlAPI_Writer writer;
-  writer.ASCIIMode() = Standard_False;
-  if (!writer.Write(compound, path.string().c_str())) throw std::runtime_error("cannot write '" + path.string() + "'");
+  return compound;
+}
+
+}  // namespace
+
+void write_step(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes) {
+  silence_occt();
+  STEPControl_Writer writer;
+  guarded("STEP export", [&] {
+    for (const auto& shape : shapes) {
+      if (writer.Transfer(shape, STEPControl_AsIs) != IFSelect_RetDone) fail("STEP export: a shape could not be transferred");
+    }
+  });
+  // OCCT's STEP writer only takes a path: a temporary file beside the target, renamed over it.
+  FileReplacement file(path);
+  errno = 0;
+  const IFSelect_ReturnStatus status = guarded("STEP export", [&] { return writer.Write(file.path().c_str()); });
+  const int write_error = errno;  // what the failed write left, if anything: OCCT does not say
+  if (status != IFSelect_RetDone || (!file.in_place() && !file_ends_with(file.path(), "END-ISO-10303-21;"))) {
+    throw FileError("cannot write '" + path.string() + "': the STEP writer stopped before the end of the file" +
+                    (write_error != 0 ? std::string(" (") + std::strerror(write_error) + ")" : std::string()));
+  }
+  file.commit();
+}
+
+namespace {
+
+constexpr double occt_angular_deflection = 0.5;  // rad, passed to BRepMesh_IncrementalMesh below
+
+}  // namespace
+
+std::size_t triangle_count(const TopoDS_Shape& shape) {
+  return guarded("triangle count", [&] {
+    std::size_t count = 0;
+    for (TopExp_Explorer faces(shape, TopAbs_FACE); faces.More(); faces.Next()) {
+      TopLoc_Location location;
+      const Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(TopoDS::Face(faces.Current()), location);
+      if (!triangulation.IsNull()) count += static_cast<std::size_t>(triangulation->NbTriangles());
+    }
+    return count;
+  });
+}
+
+namespace {
+
+/// Meshes a shape to the deviation; for an export every face must get a triangulation.
+void mesh(const TopoDS_Shape& shape, double chordal_deviation_mm, const char* what, bool every_face) {
+  guarded(what, [&] {
+    BRepMesh_IncrementalMesh mesher(shape, chordal_deviation_mm, Standard_False, occt_angular_deflection, Standard_True);
+    if (!mesher.IsDone()) fail(std::string(what) + ": OpenCASCADE could not mesh the parts");
+    if (!every_face) return;
+    for (TopExp_Explorer faces(shape, TopAbs_FACE); faces.More(); faces.Next()) {
+      TopLoc_Location location;
+      if (BRep_Tool::Triangulation(TopoDS::Face(faces.Current()), location).IsNull()) {
+        fail(strprintf("%s: OpenCASCADE left a face without triangles at chordal deviation %g mm", what, chordal_deviation_mm));
+      }
+    }
+  });
+}
+
+}  // namespace
+
+void write_stl(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes, double chordal_deviation_mm) {
+  silence_occt();
+  const TopoDS_Compound compound = compound_of(shapes);
+  mesh(compound, chordal_deviation_mm, "STL export", true);
+  const std::size_t triangles = triangle_count(compound);
+  // OCCT's STL writer only takes a path: a temporary file beside the target, renamed over it. A
+  // binary STL has 84 + 50 bytes a triangle; anything shorter was cut short.
+  FileReplacement file(path);
+  errno = 0;
+  const bool written = guarded("STL export", [&] {
+    StlAPI_Writer writer;
+    writer.ASCIIMode() = Standard_False;
+    return static_cast<bool>(writer.Write(compound, file.path().c_str()));
+  });
+  const int write_error = errno;
+  if (!written || (!file.in_place() && size_of_file(file.path()) != 84 + 50 * static_cast<long long>(triangles))) {
+    throw FileError("cannot write '" + path.string() + "': the STL writer stopped before the end of the file" +
+                    (write_error != 0 ? std::string(" (") + std::strerror(write_error) + ")" : std::string()));
+  }
+  file.commit();
 }
 
 VolumeCheck volume_of(const TopoDS_Shape& shape, double chordal_deviation_mm) {
+  silence_occt();
   VolumeCheck check;
-  GProp_GProps properties;
-  BRepGProp::VolumeProperties(shape, properties);  // ~1.5 % off on B-spline prisms (its adaptive variant is worse)
-  check.exact_integration_mm3 = properties.Mass();
-  BRepMesh_IncrementalMesh mesh(shape, chordal_deviation_mm, Standard_False, 0.5, Standard_True);
-  double volume = 0;
-  for (TopExp_Explorer explorer(shape, TopAbs_FACE); explorer.More(); explorer.Next()) {
-    const TopoDS_Face& face = TopoDS::Face(explorer.Current());
-    TopLoc_Location location;
-    const Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
-    if (triangulation.IsNull()) continue;
-    const bool reversed = face.Orientation() == TopAbs_REVERSED;
-    for (int t = 1; t <= triangulation->NbTriangles(); ++t) {
-      int a = 0, b = 0, c = 0;
-      triangulation->Triangle(t).Get(a, b, c);
-      if (reversed) std::swap(b, c);
-      const gp_XYZ pa = triangulation->Node(a).Transformed(location.Transformation()).XYZ();
-      const gp_XYZ pb = triangulation->Node(b).Transformed(location.Transformation()).XYZ();
-      const gp_XYZ pc = triangulation->Node(c).Transformed(location.Transformation()).XYZ();
-      volume += pa.Dot(pb.Crossed(pc)) / 6.0;
+  check.exact_integration_mm3 = guarded("volume", [&] {
+    GProp_GProps properties;
+    BRepGProp::VolumeProperties(shape, properties);  // ~1.5 % off on B-spline prisms (its adaptive variant is worse)
+    return properties.Mass();
+  });
+  mesh(shape, chordal_deviation_mm, "volume", false);
+  check.triangulation_mm3 = guarded("volume", [&] {
+    double volume = 0;
+    for (TopExp_Explorer explorer(shape, TopAbs_FACE); explorer.More(); explorer.Next()) {
+      const TopoDS_Face& face = TopoDS::Face(explorer.Current());
+      TopLoc_Location location;
+      const Handle(Poly_Triangulation) triangulation = BRep_Tool::Triangulation(face, location);
+      if (triangulation.IsNull()) continue;
+      const bool reversed = face.Orientation() == TopAbs_REVERSED;
+      for (int t = 1; t <= triangulation->NbTriangles(); ++t) {
+        int a = 0, b = 0, c = 0;
+        triangulation->Triangle(t).Get(a, b, c);
+        if (reversed) std::swap(b, c);
+        const gp_XYZ pa = triangulation->Node(a).Transformed(location.Transformation()).XYZ();
+        const gp_XYZ pb = triangulation->Node(b).Transformed(location.Transformation()).XYZ();
+        const gp_XYZ pc = triangulation->Node(c).Transformed(location.Transformation()).XYZ();
+        volume += pa.Dot(pb.Crossed(pc)) / 6.0;
+      }
     }
-  }
-  check.triangulation_mm3 = volume;
+    return volume;
+  });
   return check;
 }
 

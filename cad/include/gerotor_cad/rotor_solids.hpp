@@ -2,9 +2,16 @@
 // The outer rotor's lobes and root circle are true circular arcs; the inner rotor's profile (and a
 // conjugate root) is a periodic B-spline interpolating the analytic curve, with its deviation measured
 // between the interpolation points. The shapes are in millimetres (the unit STEP and STL carry).
+//
+// Every OpenCASCADE call is guarded: its exceptions (Standard_Failure, std::bad_alloc, …) become a
+// Diagnostic with rule::cad — returned in a Result by the builders, thrown as a CadError by the
+// functions that return a shape, a text or write a file. A file that cannot be written is a
+// gerotor::FileError. Every file is written beside its target and renamed over it (gerotor/file_io.hpp).
 #pragma once
 
 #include <filesystem>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <TopoDS_Shape.hxx>
@@ -14,6 +21,22 @@
 #include "gerotor/rotor_pair.hpp"
 
 namespace gerotor::cad {
+
+namespace rule {
+/// OpenCASCADE failed: an exception (Standard_Failure, out of memory), a face, solid or transfer not done.
+inline constexpr const char* cad = "cad";
+}  // namespace rule
+
+/// A CAD failure that is not the file system's, as a Diagnostic; what() is "rule: message".
+class CadError : public std::runtime_error {
+ public:
+  explicit CadError(Diagnostic diagnostic)
+      : std::runtime_error(diagnostic.rule + ": " + diagnostic.message), diagnostic_(std::move(diagnostic)) {}
+  [[nodiscard]] const Diagnostic& diagnostic() const { return diagnostic_; }
+
+ private:
+  Diagnostic diagnostic_;
+};
 
 struct RotorSolids {
   TopoDS_Shape inner;                  ///< width H, bore, placed at the shaft angle (fixed frame, mm)
@@ -38,23 +61,28 @@ struct HousingParts {
 };
 Result<HousingParts> build_housing_parts(const RotorPair& rotors, const PortGeometry& ports);
 
-/// Writes the shapes to one IGES file (millimetres). Throws std::runtime_error on failure.
+/// Writes the shapes to one IGES file (millimetres). Throws CadError or FileError.
 void write_iges(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes);
 
 /// 2-D DXF (AC1015) of the rotors' profiles at the shaft angle, z = 0, millimetres: the lobe arcs and
 /// the root circle as ARC entities, the inner profile and conjugate roots as closed/open SPLINE
 /// entities (the fitted B-splines), the bore and the outside circle as CIRCLEs; one layer per part.
-/// Every contour is closed (consecutive entities share their end points exactly).
+/// Every contour is closed (consecutive entities share their end points exactly). Throws CadError.
 std::string profiles_dxf(const RotorPair& rotors, double shaft_angle_rad, int points_per_tooth = 64);
 
 /// 2-D SVG (millimetres, y up) of the rotors' profiles with exact curves: lobe and root arcs as SVG
-/// arcs, the fitted B-splines (cubic) as their exact Bézier pieces; bore and outside circle.
+/// arcs, the fitted B-splines (cubic) as their exact Bézier pieces; bore and outside circle. Throws CadError.
 std::string profiles_svg(const RotorPair& rotors, double shaft_angle_rad, int points_per_tooth = 64);
 
 /// Writes the shapes to one STEP file (AP214, millimetres); OCCT's messages are kept off stdout.
-/// Throws std::runtime_error on a write failure.
+/// Throws CadError or FileError (also when the file written is cut short, e.g. by a full disk).
 void write_step(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes);
+
+/// The triangles of a meshed shape (its faces' triangulations).
+std::size_t triangle_count(const TopoDS_Shape& shape);
+
 /// Meshes the shapes with the given chordal deviation (mm) and writes one binary STL (millimetres).
+/// Throws CadError or FileError (also when the file written is not complete).
 void write_stl(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes, double chordal_deviation_mm);
 
 /// Volume of a shape two ways: OCCT's exact-surface integration and the sum over its triangulation
@@ -63,6 +91,7 @@ struct VolumeCheck {
   double exact_integration_mm3 = 0;
   double triangulation_mm3 = 0;
 };
+/// Throws CadError.
 VolumeCheck volume_of(const TopoDS_Shape& shape, double chordal_deviation_mm);
 
 }  // namespace gerotor::cad
