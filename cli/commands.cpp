@@ -120,7 +120,9 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   auto* export_design = export_command->add_option("design", export_path, "design file (JSON); default: the embedded example");
   export_command->add_option("--step", export_step, "write the rotors to this STEP file (millimetres)");
   export_command->add_option("--stl", export_stl, "write the rotors to this binary STL file (millimetres)");
-  export_command->add_option("--chordal", export_chordal_mm, "STL chordal deviation in mm (default 0.01)");
+  auto* export_chordal = export_command->add_option(
+      "--chordal", export_chordal_mm,
+      "STL chordal deviation in mm (default 0.01 for parts up to 100 mm, 1e-4 of their size above; allowed 1e-5 to 1e-2 of it)");
   export_command->add_option("--iges", export_iges, "write the parts to this IGES file (millimetres)");
   export_command->add_option("--dxf", export_dxf, "write the rotors' 2-D profiles to this DXF file (true arcs and splines)");
   std::string export_svg;
@@ -272,8 +274,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         }
         from = comma + 1;
       }
-      if (!std::isfinite(export_angle_deg) || !(export_chordal_mm > 0 && export_chordal_mm < 10)) {
-        err << "error: --angle must be finite and --chordal between 0 and 10 mm\n";
+      if (!std::isfinite(export_angle_deg) || !(export_chordal_mm > 0 && std::isfinite(export_chordal_mm))) {
+        err << "error: --angle must be finite and --chordal a positive number of mm\n";
         return exit_invalid;
       }
       auto loaded = load(export_path, err, exit_code);
@@ -301,6 +303,16 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         if (want_ports) shapes.push_back(housing->port_plate);
         if (want_housing) shapes.push_back(housing->housing);
       }
+      // The STL's deviation and triangle count are checked before any file is written.
+      double chordal_mm = export_chordal_mm;
+      if (!export_stl.empty()) {
+        const auto plan = cad::plan_stl_mesh(shapes, export_chordal->count() > 0 ? std::optional(export_chordal_mm) : std::nullopt);
+        if (!plan) {
+          for (const Diagnostic& d : plan.diagnostics()) err << "error: " << d.rule << ": " << d.message << '\n';
+          return exit_io_error;
+        }
+        chordal_mm = plan->chordal_mm;
+      }
       std::string text;
       if (!export_step.empty()) {
         cad::write_step(export_step, shapes);
@@ -311,8 +323,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         text += "Wrote " + export_iges + " (IGES, mm: " + export_parts + ")\n";
       }
       if (!export_stl.empty()) {
-        cad::write_stl(export_stl, shapes, export_chordal_mm);
-        text += "Wrote " + export_stl + strprintf(" (binary STL, mm, chordal deviation %g mm: %s)\n", export_chordal_mm, export_parts.c_str());
+        cad::write_stl(export_stl, shapes, chordal_mm);
+        text += "Wrote " + export_stl + strprintf(" (binary STL, mm, chordal deviation %g mm: %s)\n", chordal_mm, export_parts.c_str());
       }
       if (!export_dxf.empty()) {
         write_text_file(export_dxf, cad::profiles_dxf(*rotors, angle * units::degree));

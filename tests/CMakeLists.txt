@@ -30,6 +30,21 @@ if(TARGET gerotor_cad)
   gtest_discover_tests(gerotor_cad_tests PROPERTIES LABELS cad DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_export_step COMMAND gerotor export --step ${CMAKE_CURRENT_BINARY_DIR}/export-test.step --angle 10)
   set_tests_properties(cli_export_step PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "Wrote .*export-test.step")
+  # A chordal deviation below the range for the part (1e-5 of its 40 mm) is refused by rule, exit 1,
+  # no file: not an abort on OpenCASCADE's exception.
+  add_test(NAME cli_export_tiny_chordal_refused
+           COMMAND sh -c "rm -f \"$1\"; out=$(\"$0\" export --stl \"$1\" --chordal 1e-9 2>&1); rc=$?; echo \"$out\"; echo \"exit $rc\"
+                          test $rc -eq 1 && test ! -e \"$1\" &&
+                          echo \"$out\" | grep -q '^error: stl_chordal_deviation: chordal deviation 1e-09 mm is outside 0.0004 to 0.4 mm'"
+                   $<TARGET_FILE:gerotor> ${CMAKE_CURRENT_BINARY_DIR}/export-tiny.stl)
+  # The aerospace pump scaled by 200 (R2 = 3 m, 8 m across) at the default deviation, which scales
+  # with it (0.8 mm: ~4.6 k triangles in ~1 s; the fixed 0.01 mm took 30-85 s and up to 2.9 GB).
+  add_test(NAME cli_export_huge_design_default_chordal
+           COMMAND sh -c "rm -f \"$1\"; ulimit -v 1000000; out=$(\"$0\" export \"$2\" --stl \"$1\" 2>&1); rc=$?; echo \"$out\"
+                          echo \"exit $rc\"; test $rc -eq 0 && test -s \"$1\" && echo \"$out\" | grep -q 'chordal deviation 0.8 mm'"
+                   $<TARGET_FILE:gerotor> ${CMAKE_CURRENT_BINARY_DIR}/export-huge.stl
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/aerospace-fuel-pump-x200.json)
+  set_tests_properties(cli_export_huge_design_default_chordal PROPERTIES TIMEOUT 30)
   # Every CAD output written while the disk "fills up" (a 16 kB file size limit, SIGXFSZ ignored: the
   # writes fail with EFBIG) exits 1 and leaves the existing file byte-identical, with no *.saving left.
   add_test(NAME cli_export_failed_write_keeps_old_file
@@ -42,7 +57,8 @@ if(TARGET gerotor_cad)
                             if ls \"$d\" | grep saving; then status=1; fi
                           done; exit $status"
                    $<TARGET_FILE:gerotor> ${CMAKE_CURRENT_BINARY_DIR}/export-failed-write)
-  set_tests_properties(cli_export_failed_write_keeps_old_file PROPERTIES LABELS cli)
+  set_tests_properties(cli_export_tiny_chordal_refused cli_export_huge_design_default_chordal
+                       cli_export_failed_write_keeps_old_file PROPERTIES LABELS cli)
 endif()
 
 # The CLI binary itself, as a user runs it: the exact exit code and what it prints.

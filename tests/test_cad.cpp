@@ -1,6 +1,6 @@
 // CAD exports read back: STEP volumes (two ways, as STACK.md advises), bounding boxes, the fitted
-// B-spline's deviation, STL volume from its triangles, no interpenetration of the placed rotors;
-// failed writes that leave the old file.
+// B-spline's deviation, STL volume from its triangles, no interpenetration of the placed rotors; the
+// STL deviation range and triangle estimate; failed writes that leave the old file.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +11,7 @@
 #include <functional>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include <BRepAlgoAPI_Common.hxx>
@@ -259,6 +260,28 @@ TEST(Cad, PlacedRotorsDoNotInterpenetrate) {
 }
 
 
+/// Every length of a design scaled (R2 of metres for ×200).
+Design scaled(Design d, double factor) {
+  RotorGeometry& g = d.geometry;
+  for (double* length : {&g.lobe_centre_radius_m, &g.eccentricity_m, &g.lobe_radius_m, &g.root_radius_m, &g.width_m,
+                         &g.bore_diameter_m, &g.outer_diameter_m, &g.profile_clearance_m, &g.axial_clearance_m,
+                         &g.outer_diameter_clearance_m, &g.keyway_width_m, &g.keyway_depth_m}) {
+    *length *= factor;
+  }
+  return d;
+}
+
+/// Triangles of a binary STL file, from its header (and checked against its size).
+std::uint32_t stl_triangles(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  char header[80];
+  in.read(header, 80);
+  std::uint32_t count = 0;
+  in.read(reinterpret_cast<char*>(&count), 4);
+  EXPECT_EQ(std::filesystem::file_size(path), 84U + 50U * count) << path;
+  return count;
+}
+
 std::string file_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
@@ -274,6 +297,111 @@ std::vector<std::string> temporaries_in(const std::filesystem::path& dir) {
     if (name.size() > 7 && name.ends_with(".saving")) found.push_back(name);
   }
   return found;
+}
+
+TEST(Cad, TriangleEstimateIsWithinAFactorTwoOfTheMesh) {
+  // Independent check: mesh each example's parts (fresh solids at each deviation: a mesh stays on the
+  // shape) and count the triangles OCCT made.
+  for (const auto& name : testing::example_file_names()) {
+    const Design d = testing::example_design(name);
+    const auto rotors = RotorPair::build(d).value();
+    const auto ports = build_ports(rotors, d.ports).value();
+    for (double chordal : {0.01, 0.003, 0.001}) {
+      const auto solids = cad::build_rotor_solids(rotors, 0.3).value();
+      const auto parts = cad::build_housing_parts(rotors, ports).value();
+      const std::vector<TopoDS_Shape> shapes = {solids.inner, solids.outer, parts.port_plate, parts.housing};
+      const auto plan = cad::plan_stl_mesh(shapes, chordal);
+      ASSERT_TRUE(plan) << name << ": " << format_diagnostics(plan.diagnostics());
+      const auto stl = scratch("estimate.stl");
+      cad::write_stl(stl, shapes, chordal);
+      const double real = stl_triangles(stl);
+      std::printf("%s at %g mm: estimated %.0f triangles, meshed %.0f (ratio %.3f)\n", name.c_str(), chordal,
+                  plan->estimated_triangles, real, plan->estimated_triangles / real);
+      EXPECT_GT(plan->estimated_triangles, 0.5 * real) << name << " at " << chordal;
+      EXPECT_LT(plan->estimated_triangles, 2.0 * real) << name << " at " << chordal;
+    }
+  }
+  std::filesystem::remove_all(scratch("").parent_path());
+}
+
+TEST(Cad, TinyChordalDeviationIsRefusedWithTheRangeForThePart) {
+  const Design d = testing::example_design("aerospace-fuel-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto solids = cad::build_rotor_solids(rotors, 0.0).value();
+  const auto plan = cad::plan_stl_mesh({solids.inner, solids.outer}, 1e-9);
+  ASSERT_FALSE(plan);
+  EXPECT_EQ(plan.diagnostics().front().rule, cad::rule::stl_chordal_deviation);
+  // The outer rotor is 40 mm across: 1e-5 and 1e-2 of it.
+  EXPECT_NE(plan.diagnostics().front().message.find("outside 0.0004 to 0.4 mm"), std::string::npos) << plan.diagnostics().front().message;
+  // The writer refuses it too (no abort, no file), and a coarse one above the range.
+  const auto stl = scratch("tiny.stl");
+  for (double chordal : {1e-9, 1.0}) {
+    try {
+      cad::write_stl(stl, {solids.inner, solids.outer}, chordal);
+      ADD_FAILURE() << "written at " << chordal;
+    } catch (const cad::CadError& error) {
+      EXPECT_EQ(error.diagnostic().rule, cad::rule::stl_chordal_deviation);
+    }
+    EXPECT_FALSE(std::filesystem::exists(stl));
+  }
+  // The default is 0.01 mm for the shipped examples.
+  for (const auto& name : testing::example_file_names()) {
+    const auto pair = RotorPair::build(testing::example_design(name)).value();
+    const auto built = cad::build_rotor_solids(pair, 0.0).value();
+    EXPECT_EQ(cad::plan_stl_mesh({built.inner, built.outer}, std::nullopt).value().chordal_mm, 0.01) << name;
+  }
+  std::filesystem::remove_all(stl.parent_path());
+}
+
+TEST(Cad, TriangleCapRefusesAndNamesTheFinestDeviationThatFits) {
+  const Design d = testing::example_design("conjugate-coolant-pump.json");
+  const auto rotors = RotorPair::build(d).value();
+  const auto solids = cad::build_rotor_solids(rotors, 0.0).value();
+  const std::vector<TopoDS_Shape> shapes = {solids.inner, solids.outer};
+  const double cap = 5000;
+  const auto refused = cad::plan_stl_mesh(shapes, 5e-4, cap);
+  ASSERT_FALSE(refused);
+  const std::string message = refused.diagnostics().front().message;
+  EXPECT_EQ(refused.diagnostics().front().rule, cad::rule::stl_triangle_count);
+  EXPECT_NE(message.find("over the cap of 5e+03"), std::string::npos) << message;
+  const auto at = message.find("at least ");
+  ASSERT_NE(at, std::string::npos) << message;
+  const double fitting = std::stod(message.substr(at + 9));
+  // That deviation is accepted, a finer one is not, and its real mesh is about the cap.
+  const auto plan = cad::plan_stl_mesh(shapes, fitting, cap);
+  ASSERT_TRUE(plan) << format_diagnostics(plan.diagnostics());
+  EXPECT_LE(plan->estimated_triangles, cap);
+  EXPECT_FALSE(cad::plan_stl_mesh(shapes, 0.9 * fitting, cap));
+  const auto stl = scratch("cap.stl");
+  cad::write_stl(stl, shapes, fitting);
+  EXPECT_LT(stl_triangles(stl), 2 * cap);
+  EXPECT_GT(stl_triangles(stl), 0.5 * cap);
+  std::filesystem::remove_all(stl.parent_path());
+}
+
+TEST(Cad, HugeDesignAtTheDefaultDeviationMeshesWithinTheCap) {
+  // The aerospace pump scaled by 200 (R2 = 3 m, 8 m across): the default deviation scales with it.
+  const Design d = scaled(testing::example_design("aerospace-fuel-pump.json"), 200);
+  ASSERT_TRUE(validate(d).empty()) << format_diagnostics(validate(d));
+  const auto rotors = RotorPair::build(d).value();
+  const auto solids = cad::build_rotor_solids(rotors, 0.0).value();
+  const std::vector<TopoDS_Shape> shapes = {solids.inner, solids.outer};
+  const auto plan = cad::plan_stl_mesh(shapes, std::nullopt);
+  ASSERT_TRUE(plan) << format_diagnostics(plan.diagnostics());
+  EXPECT_NEAR(plan->chordal_mm, 1e-4 * 8000, 1e-3);
+  const auto stl = scratch("huge.stl");
+  cad::write_stl(stl, shapes, plan->chordal_mm);
+  const double real = stl_triangles(stl);
+  std::printf("8 m pump at %g mm: estimated %.0f triangles, meshed %.0f\n", plan->chordal_mm, plan->estimated_triangles, real);
+  EXPECT_LT(real, cad::stl_triangle_cap);
+  EXPECT_GT(plan->estimated_triangles, 0.5 * real);
+  EXPECT_LT(plan->estimated_triangles, 2.0 * real);
+  // The same mesh as the 40 mm pump at the same relative deviation (0.004 mm), scaled.
+  const auto small = RotorPair::build(testing::example_design("aerospace-fuel-pump.json")).value();
+  const auto small_solids = cad::build_rotor_solids(small, 0.0).value();
+  EXPECT_NEAR(cad::plan_stl_mesh({small_solids.inner, small_solids.outer}, 0.004).value().estimated_triangles /
+                  plan->estimated_triangles, 1.0, 0.05);
+  std::filesystem::remove_all(stl.parent_path());
 }
 
 /// Runs a writer in a child process whose files may not grow beyond `limit_bytes` (RLIMIT_FSIZE,

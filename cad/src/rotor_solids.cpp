@@ -1,6 +1,7 @@
 // OpenCASCADE solids of the rotors, STEP/STL export, and volume checks.
 #include "gerotor_cad/rotor_solids.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -23,7 +24,11 @@
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepLProp_CLProps.hxx>
+#include <Bnd_Box.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <GC_MakeArcOfCircle.hxx>
@@ -47,7 +52,10 @@
 #include <StlAPI_Writer.hxx>
 #include <Standard_Failure.hxx>
 #include <TColgp_HArray1OfPnt.hxx>
+#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS_Edge.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Face.hxx>
@@ -480,9 +488,141 @@ void write_step(const std::filesystem::path& path, const std::vector<TopoDS_Shap
 
 namespace {
 
+/// One edge of the shapes to mesh, as what its segment count depends on: how much its tangent turns
+/// at each curvature radius, and how many face boundaries it is on.
+struct EdgeTurning {
+  std::vector<std::pair<double, double>> radius_and_turn;  ///< (curvature radius mm, tangent turn rad)
+  bool straight = false;
+  int face_uses = 0;
+};
+
 constexpr double occt_angular_deflection = 0.5;  // rad, passed to BRepMesh_IncrementalMesh below
 
+/// Segments of an arc of radius r turning by `turn` at chordal deviation d: a chord of an arc of
+/// radius r deviating by d spans 2·acos(1 − d/r), at most the angular deflection. BRepMesh cuts the
+/// edges to about half the deviation asked (measured: with d itself every example's count is √2 too
+/// low, for arcs and B-splines alike), so the estimate uses d/2.
+double arc_segments(double r, double turn, double d) {
+  const double step = std::min(occt_angular_deflection, 2 * std::acos(std::max(-1.0, 1 - 0.5 * d / r)));
+  return turn / step;
+}
+
+std::vector<EdgeTurning> edge_turnings(const TopoDS_Shape& shape) {
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  std::vector<EdgeTurning> result(static_cast<std::size_t>(edges.Extent()));
+  // Face uses: an edge on two faces' boundaries (or a seam twice on one) is meshed once but bounds
+  // the triangles of each.
+  for (TopExp_Explorer faces(shape, TopAbs_FACE); faces.More(); faces.Next()) {
+    for (TopExp_Explorer face_edges(faces.Current(), TopAbs_EDGE); face_edges.More(); face_edges.Next()) {
+      const int index = edges.FindIndex(face_edges.Current());
+      if (index > 0) ++result[static_cast<std::size_t>(index - 1)].face_uses;
+    }
+  }
+  for (int i = 1; i <= edges.Extent(); ++i) {
+    EdgeTurning& edge = result[static_cast<std::size_t>(i - 1)];
+    const TopoDS_Edge& e = TopoDS::Edge(edges(i));
+    if (BRep_Tool::Degenerated(e)) {
+      edge.face_uses = 0;
+      continue;
+    }
+    BRepAdaptor_Curve curve(e);
+    const double first = curve.FirstParameter(), last = curve.LastParameter();
+    switch (curve.GetType()) {
+      case GeomAbs_Line: edge.straight = true; break;
+      case GeomAbs_Circle: edge.radius_and_turn.emplace_back(curve.Circle().Radius(), std::abs(last - first)); break;
+      default: {
+        // Curvature sampled over each knot span (or 256 pieces): turn = curvature × arc length.
+        const int spans = curve.GetType() == GeomAbs_BSplineCurve ? std::max(1, curve.NbKnots() - 1) : 16;
+        const int pieces = std::max(256, 16 * spans);
+        BRepLProp_CLProps properties(curve, 2, 1e-12);
+        for (int k = 0; k < pieces; ++k) {
+          const double t = first + (last - first) * (k + 0.5) / pieces;
+          properties.SetParameter(t);
+          const double length = properties.D1().Magnitude() * (last - first) / pieces;
+          const double curvature = properties.IsTangentDefined() ? properties.Curvature() : 0.0;
+          if (curvature > 0 && length > 0) edge.radius_and_turn.emplace_back(1 / curvature, curvature * length);
+        }
+      }
+    }
+  }
+  return result;
+}
+
+/// Triangles at chordal deviation d: each edge's segments (at least one) on each face it bounds — a
+/// planar face with n boundary nodes and h holes has n + 2h − 2 triangles, a ruled side face two per
+/// segment of its curved edges.
+double estimate_triangles(const std::vector<EdgeTurning>& edges, double d) {
+  double triangles = 0;
+  for (const EdgeTurning& edge : edges) {
+    if (edge.face_uses == 0) continue;
+    double segments = 0;
+    for (const auto& [radius, turn] : edge.radius_and_turn) segments += arc_segments(radius, turn, d);
+    triangles += edge.face_uses * std::max(1.0, std::ceil(segments));
+  }
+  return triangles;
+}
+
+/// Rounds up to two significant digits (a deviation to print that still fits).
+double round_up_2(double x) {
+  const double scale = std::pow(10.0, std::floor(std::log10(x)) - 1);
+  return std::ceil(x / scale * (1 - 1e-12)) * scale;
+}
+
 }  // namespace
+
+Result<StlMeshPlan> plan_stl_mesh(const std::vector<TopoDS_Shape>& shapes, std::optional<double> chordal_mm,
+                                  double triangle_cap) {
+  silence_occt();
+  try {
+    const TopoDS_Compound compound = compound_of(shapes);
+    StlMeshPlan plan;
+    plan.triangle_cap = triangle_cap;
+    Bnd_Box box;
+    guarded("STL export: bounding box", [&] { BRepBndLib::AddOptimal(compound, box, Standard_False, Standard_False); });
+    if (box.IsVoid()) return Result<StlMeshPlan>::failure(rule::cad, "STL export: no part to mesh");
+    double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;
+    box.Get(x0, y0, z0, x1, y1, z1);
+    plan.part_size_mm = std::max(x1 - x0, y1 - y0);
+    plan.min_chordal_mm = stl_min_relative_chordal * plan.part_size_mm;
+    plan.max_chordal_mm = stl_max_relative_chordal * plan.part_size_mm;
+    plan.default_chordal_mm = std::clamp(std::max(stl_default_chordal_mm, stl_default_relative_chordal * plan.part_size_mm),
+                                         plan.min_chordal_mm, plan.max_chordal_mm);
+    plan.chordal_mm = chordal_mm.value_or(plan.default_chordal_mm);
+    if (!(plan.chordal_mm >= plan.min_chordal_mm && plan.chordal_mm <= plan.max_chordal_mm)) {
+      return Result<StlMeshPlan>::failure(
+          rule::stl_chordal_deviation,
+          strprintf("chordal deviation %g mm is outside %g to %g mm, the range for parts %g mm across (%g to %g of their size)",
+                    plan.chordal_mm, plan.min_chordal_mm, plan.max_chordal_mm, plan.part_size_mm, stl_min_relative_chordal,
+                    stl_max_relative_chordal));
+    }
+    const std::vector<EdgeTurning> edges = guarded("STL export: triangle estimate", [&] { return edge_turnings(compound); });
+    plan.estimated_triangles = estimate_triangles(edges, plan.chordal_mm);
+    // The finest allowed deviation within the cap (the estimate falls as the deviation grows).
+    if (estimate_triangles(edges, plan.min_chordal_mm) <= triangle_cap) {
+      plan.finest_fitting_chordal_mm = plan.min_chordal_mm;
+    } else if (estimate_triangles(edges, plan.max_chordal_mm) <= triangle_cap) {
+      double fine = plan.min_chordal_mm, coarse = plan.max_chordal_mm;
+      for (int i = 0; i < 60; ++i) {
+        const double middle = std::sqrt(fine * coarse);
+        (estimate_triangles(edges, middle) <= triangle_cap ? coarse : fine) = middle;
+      }
+      plan.finest_fitting_chordal_mm = std::min(round_up_2(coarse), plan.max_chordal_mm);
+    }
+    if (plan.estimated_triangles > triangle_cap) {
+      const std::string advice = plan.finest_fitting_chordal_mm > 0
+                                     ? strprintf("a chordal deviation of at least %g mm fits", plan.finest_fitting_chordal_mm)
+                                     : strprintf("no deviation up to %g mm fits", plan.max_chordal_mm);
+      return Result<StlMeshPlan>::failure(
+          rule::stl_triangle_count,
+          strprintf("about %.3g triangles at chordal deviation %g mm for parts %g mm across, over the cap of %.3g; %s",
+                    plan.estimated_triangles, plan.chordal_mm, plan.part_size_mm, triangle_cap, advice.c_str()));
+    }
+    return plan;
+  } catch (const CadError& error) {
+    return Result<StlMeshPlan>(Diagnostics{error.diagnostic()});
+  }
+}
 
 std::size_t triangle_count(const TopoDS_Shape& shape) {
   return guarded("triangle count", [&] {
@@ -517,6 +657,8 @@ void mesh(const TopoDS_Shape& shape, double chordal_deviation_mm, const char* wh
 
 void write_stl(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes, double chordal_deviation_mm) {
   silence_occt();
+  const auto plan = plan_stl_mesh(shapes, chordal_deviation_mm);
+  if (!plan) throw CadError(plan.diagnostics().front());
   const TopoDS_Compound compound = compound_of(shapes);
   mesh(compound, chordal_deviation_mm, "STL export", true);
   const std::size_t triangles = triangle_count(compound);

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ namespace gerotor::cad {
 namespace rule {
 /// OpenCASCADE failed: an exception (Standard_Failure, out of memory), a face, solid or transfer not done.
 inline constexpr const char* cad = "cad";
+/// The STL chordal deviation is outside the range allowed for the size of the parts.
+inline constexpr const char* stl_chordal_deviation = "stl_chordal_deviation";
+/// The STL mesh would have more triangles than stl_triangle_cap.
+inline constexpr const char* stl_triangle_count = "stl_triangle_count";
 }  // namespace rule
 
 /// A CAD failure that is not the file system's, as a Diagnostic; what() is "rule: message".
@@ -78,11 +83,45 @@ std::string profiles_svg(const RotorPair& rotors, double shaft_angle_rad, int po
 /// Throws CadError or FileError (also when the file written is cut short, e.g. by a full disk).
 void write_step(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes);
 
-/// The triangles of a meshed shape (its faces' triangulations).
+/// STL meshing limits. The chordal deviation is bounded relative to the size of the parts (their
+/// largest extent in x or y: the outer rotor's outside diameter, or the housing's). OCCT's meshing
+/// time and memory grow with size / deviation, not with the triangles it makes (measured, 40 mm
+/// pump, inner and outer rotor: 0.1 GB and 2 s at 1e-3 mm, 0.24 GB and 4 s at 4e-4 mm, 1.2 GB and
+/// 36 s at 1e-4 mm, 3.9 GB and 170 s at 4e-5 mm, for 9 k to 45 k triangles), so the deviation is at
+/// least 1e-5 of the size; above 1e-2 the mesh no longer looks like the part. The default is 0.01 mm
+/// up to parts of 100 mm and 1e-4 of the size above, so a large pump meshes like a 100 mm one.
+inline constexpr double stl_min_relative_chordal = 1e-5;
+inline constexpr double stl_max_relative_chordal = 1e-2;
+inline constexpr double stl_default_chordal_mm = 0.01;
+inline constexpr double stl_default_relative_chordal = 1e-4;
+/// Most triangles an STL export makes: 10 million, a 500 MB file (50 bytes a triangle) and as much
+/// again in memory for the triangulation. Within the deviation range the rotors stay far below it
+/// (~10⁴–10⁵); the cap guards against parts with many more edges.
+inline constexpr double stl_triangle_cap = 10e6;
+
+/// What an STL export of these shapes will be: the allowed deviations, the one used, and the triangle
+/// count estimated before meshing — each edge cut into segments where an arc of its curvature radius r
+/// needs about angle / min(0.5, 2·acos(1 − d/r)) (OCCT's rule, with its 0.5 rad angular deflection),
+/// each face triangulated with about as many triangles as its boundary has segments.
+struct StlMeshPlan {
+  double part_size_mm = 0;
+  double min_chordal_mm = 0, max_chordal_mm = 0, default_chordal_mm = 0;
+  double chordal_mm = 0;           ///< the deviation asked for, or the default
+  double estimated_triangles = 0;
+  double triangle_cap = 0;
+  double finest_fitting_chordal_mm = 0;  ///< smallest allowed deviation whose estimate is within the cap (0: none)
+};
+/// Plans the mesh at `chordal_mm` (nullopt: the default for the size). Fails with
+/// rule::stl_chordal_deviation (outside the range, with the range in mm), rule::stl_triangle_count
+/// (over the cap: the estimate, the cap and the finest deviation that fits) or rule::cad.
+Result<StlMeshPlan> plan_stl_mesh(const std::vector<TopoDS_Shape>& shapes, std::optional<double> chordal_mm,
+                                  double triangle_cap = stl_triangle_cap);
+/// The triangles of a meshed shape (its faces' triangulations): what the plan's estimate is about.
 std::size_t triangle_count(const TopoDS_Shape& shape);
 
 /// Meshes the shapes with the given chordal deviation (mm) and writes one binary STL (millimetres).
-/// Throws CadError or FileError (also when the file written is not complete).
+/// Refuses (CadError with the plan's rule) a deviation plan_stl_mesh() refuses; throws CadError or
+/// FileError (also when the file written is not complete).
 void write_stl(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes, double chordal_deviation_mm);
 
 /// Volume of a shape two ways: OCCT's exact-surface integration and the sum over its triangulation
