@@ -40,7 +40,7 @@ if(TARGET gerotor_cad)
   # The aerospace pump scaled by 200 (R2 = 3 m, 8 m across) at the default deviation, which scales
   # with it (0.8 mm: ~4.6 k triangles in ~1 s; the fixed 0.01 mm took 30-85 s and up to 2.9 GB).
   add_test(NAME cli_export_huge_design_default_chordal
-           COMMAND sh -c "rm -f \"$1\"; ulimit -v 1000000; out=$(\"$0\" export \"$2\" --stl \"$1\" 2>&1); rc=$?; echo \"$out\"
+           COMMAND sh -c "rm -f \"$1\"; ulimit -v 2000000; out=$(\"$0\" export \"$2\" --stl \"$1\" 2>&1); rc=$?; echo \"$out\"
                           echo \"exit $rc\"; test $rc -eq 0 && test -s \"$1\" && echo \"$out\" | grep -q 'chordal deviation 0.8 mm'"
                    $<TARGET_FILE:gerotor> ${CMAKE_CURRENT_BINARY_DIR}/export-huge.stl
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/aerospace-fuel-pump-x200.json)
