@@ -94,15 +94,16 @@ inline constexpr double stl_min_relative_chordal = 1e-5;
 inline constexpr double stl_max_relative_chordal = 1e-2;
 inline constexpr double stl_default_chordal_mm = 0.01;
 inline constexpr double stl_default_relative_chordal = 1e-4;
-/// Most triangles an STL export makes: 10 million, a 500 MB file (50 bytes a triangle) and as much
-/// again in memory for the triangulation. Within the deviation range the rotors stay far below it
-/// (~10⁴–10⁵); the cap guards against parts with many more edges.
+/// Most triangles an STL export makes: 10 million, a 500 MB file (50 bytes a triangle). Within the
+/// deviation range the rotors, plate and housing stay far below it (tens of thousands); the cap
+/// guards against parts with many more edges.
 inline constexpr double stl_triangle_cap = 10e6;
 
 /// What an STL export of these shapes will be: the allowed deviations, the one used, and the triangle
 /// count estimated before meshing — each edge cut into segments where an arc of its curvature radius r
-/// needs about angle / min(0.5, 2·acos(1 − d/r)) (OCCT's rule, with its 0.5 rad angular deflection),
-/// each face triangulated with about as many triangles as its boundary has segments.
+/// needs about angle / min(0.5, 2·acos(1 − d/2/r)) (a chord's rule at d/2: BRepMesh cuts edges finer
+/// than asked; 0.5 rad is its angular deflection), each face triangulated with about as many
+/// triangles as its boundary has segments. Within 1.3 % of OCCT's mesh for the shipped examples.
 struct StlMeshPlan {
   double part_size_mm = 0;
   double min_chordal_mm = 0, max_chordal_mm = 0, default_chordal_mm = 0;
