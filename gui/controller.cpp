@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <exception>
+#include <stdexcept>
 #include <memory>
 #include <numbers>
 
@@ -57,7 +58,6 @@ bool same_geometry(const Design& a, const Design& b) {
 Controller::Controller(QObject* parent) : QObject(parent) {
   undo_stack_.setUndoLimit(500);
   openResource(QStringLiteral(":/examples/automotive-lube-pump.json"));
-  undo_stack_.clear();
 }
 
 std::size_t Controller::angleIndex() const {
@@ -81,10 +81,6 @@ void Controller::setParameter(int parameter, double si_value, bool continuing) {
   auto* command = new DesignCommand(this, design_, after, QStringLiteral("Change %1").arg(QString::fromUtf8(p.label)), parameter + 1);
   command->continuing_ = continuing;
   undo_stack_.push(command);
-}
-
-void Controller::replaceDesign(const Design& design, const QString& description) {
-  undo_stack_.push(new DesignCommand(this, design_, design, description, -1));
 }
 
 void Controller::applyDesign(const Design& design) {
@@ -202,35 +198,52 @@ void Controller::startAnalysisWorker() {
   });
 }
 
-QString Controller::loadText(const std::string& text, const QString& label) {
-  Result<Design> parsed = parse_design_json(text);
-  if (!parsed) return QString::fromStdString(format_diagnostics(parsed.diagnostics()));
-  replaceDesign(parsed.value(), QStringLiteral("Open %1").arg(label));
+// Opening a file or a preset starts a new document: the undo history is cleared and its clean state
+// is the design just loaded. So undo can never bring back a design of another file while the save path
+// names this one: every design the history can reach was derived from the file at file_path_ (or from
+// the preset, with no path), and Ctrl+S cannot write one file's design into another. (Keeping the path
+// in step with undo/redo instead would make Ctrl+S after an undo silently retarget the other file.)
+// The previous document's unsaved work is not lost: the main window asks Save/Discard/Cancel first.
+void Controller::openDocument(const Design& design, const QString& path) {
+  applyDesign(design);
+  undo_stack_.clear();  // clean at the empty stack
+  file_path_ = path;
+  emit fileChanged(path);
+}
+
+void Controller::restoreDocument(const Design& design, const QString& path) {
+  openDocument(design, path);
+  undo_stack_.resetClean();  // recovered, unsaved work: modified until saved
+}
+
+QString Controller::readDesign(const QString& path, Design& design) {
+  try {
+    Result<Design> parsed = [&path] {
+      if (!path.startsWith(QStringLiteral(":/"))) return read_design_file(path.toStdString());
+      QFile file(path);  // an embedded example
+      if (!file.open(QIODevice::ReadOnly)) throw std::runtime_error(QStringLiteral("cannot open %1: %2").arg(path, file.errorString()).toStdString());
+      const QByteArray bytes = file.readAll();
+      return parse_design_json(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+    }();
+    if (!parsed) return QString::fromStdString(format_diagnostics(parsed.diagnostics()));
+    design = std::move(parsed).value();
+  } catch (const std::exception& error) {
+    return QString::fromUtf8(error.what());
+  }
   return {};
 }
 
 QString Controller::openFile(const QString& path) {
-  try {
-    Result<Design> parsed = read_design_file(path.toStdString());
-    if (!parsed) return QString::fromStdString(format_diagnostics(parsed.diagnostics()));
-    replaceDesign(parsed.value(), QStringLiteral("Open %1").arg(path));
-  } catch (const std::exception& error) {
-    return QString::fromUtf8(error.what());
-  }
-  file_path_ = path;
-  emit fileChanged(path);
-  return {};
+  Design design;
+  const QString error = readDesign(path, design);
+  if (error.isEmpty()) openDocument(design, path);
+  return error;
 }
 
 QString Controller::openResource(const QString& resource) {
-  QFile file(resource);
-  if (!file.open(QIODevice::ReadOnly)) return QStringLiteral("cannot open %1").arg(resource);
-  const QByteArray bytes = file.readAll();
-  const QString error = loadText(std::string(bytes.constData(), static_cast<std::size_t>(bytes.size())), resource);
-  if (error.isEmpty()) {
-    file_path_.clear();
-    emit fileChanged(file_path_);
-  }
+  Design design;
+  const QString error = readDesign(resource, design);
+  if (error.isEmpty()) openDocument(design, QString());
   return error;
 }
 

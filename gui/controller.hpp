@@ -47,14 +47,25 @@ class Controller : public QObject {
   /// Sets one parameter (SI value) as an undoable edit. `continuing`: merge with the previous edit of
   /// the same parameter into one undo step (a slider drag).
   void setParameter(int parameter, double si_value, bool continuing = false);
-  /// Replaces the whole design as one undoable step (presets, open).
-  void replaceDesign(const Design& design, const QString& description);
-  /// Opens a design file; returns an error text (empty on success). Keeps the exact doubles.
+  /// Reads a design file, or an embedded resource (":/…"), changing nothing; returns an error text.
+  static QString readDesign(const QString& path, Design& design);
+  /// Starts a new document: a new undo history whose clean state is `design`, saved to `path` (empty:
+  /// untitled, Save asks for a path).
+  void openDocument(const Design& design, const QString& path);
+  /// Opens a design file as a new document (new undo history, not modified, saved back to `path`);
+  /// returns an error text (empty on success). Keeps the exact doubles. Does not ask about unsaved
+  /// changes: the main window does that first.
   QString openFile(const QString& path);
   /// Writes the design file (exact round trip); returns an error text (empty on success).
   QString saveFile(const QString& path);
-  /// Loads one of the embedded examples, e.g. ":/examples/automotive-lube-pump.json".
+  /// Loads one of the embedded examples, e.g. ":/examples/automotive-lube-pump.json", as a new
+  /// untitled document (Save asks for a path).
   QString openResource(const QString& resource);
+  /// Starts a document from recovered work (an autosave): a new undo history that is *modified*
+  /// (never clean until saved), saved to `path` (may be empty: untitled).
+  void restoreDocument(const Design& design, const QString& path);
+  /// True when the design differs from what was last opened or saved (the undo stack is not clean).
+  [[nodiscard]] bool isModified() const { return !undo_stack_.isClean(); }
   void setShaftAngle(double shaft_angle_rad);
 
   /// Applies a design without an undo step (used by the undo commands themselves).
@@ -70,7 +81,6 @@ class Controller : public QObject {
   void recompute();
   void startAnalysisWorker();
   void noteGeometry();
-  QString loadText(const std::string& text, const QString& label);
 
   Design design_;
   std::optional<RotorPair> rotors_;

@@ -183,7 +183,8 @@ void MainWindow::onTick() {
 void MainWindow::updateTitle() {
   const QString path = controller_->filePath();
   const QString name = path.isEmpty() ? QString::fromStdString(controller_->design().name) : QFileInfo(path).fileName();
-  setWindowTitle(QStringLiteral("%1%2 — Gerotor Studio").arg(name, controller_->undoStack()->isClean() ? QString() : QStringLiteral(" *")));
+  setWindowTitle(QStringLiteral("%1[*] — Gerotor Studio").arg(name));
+  setWindowModified(controller_->isModified());
 }
 
 void MainWindow::buildMenus() {

@@ -259,6 +259,72 @@ class GuiTest : public QObject {
     QCOMPARE(design_to_json(controller()->design()), design_to_json(design));
   }
 
+  void undoAfterOpenNeverSavesIntoAnotherFile() {
+    // Open A, edit it, open B, then every mix of undo and redo before Ctrl+S: whatever is saved goes
+    // to the file it came from. A's file is never touched (B is the current file), B's file only ever
+    // receives designs derived from B.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    Design a = controller()->design();
+    a.name = "design A";
+    a.geometry.axial_clearance_m = 21 * units::um;
+    Design b = a;
+    b.name = "design B";
+    b.geometry.axial_clearance_m = 33 * units::um;
+    const QString path_a = dir.filePath(QStringLiteral("a.json"));
+    const QString path_b = dir.filePath(QStringLiteral("b.json"));
+    const auto read = [](const QString& path) {
+      QFile file(path);
+      return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+    };
+    for (int undos = 0; undos <= 4; ++undos) {
+      for (int redos = 0; redos <= 2; ++redos) {
+        const QString step = QStringLiteral("undo x%1, redo x%2").arg(undos).arg(redos);
+        write_design_file(path_a.toStdString(), a);
+        write_design_file(path_b.toStdString(), b);
+        const QByteArray bytes_a = read(path_a);
+        QVERIFY(controller()->openFile(path_a).isEmpty());
+        set_spin(window_->designPanel()->editor("jc"), 25.0);
+        QVERIFY(controller()->openFile(path_b).isEmpty());
+        QCOMPARE(controller()->design().name, b.name);
+        set_spin(window_->designPanel()->editor("jp"), 40.0);
+        for (int i = 0; i < undos; ++i) controller()->undoStack()->undo();
+        for (int i = 0; i < redos; ++i) controller()->undoStack()->redo();
+        const std::string shown = design_to_json(controller()->design());
+        const QString target = controller()->filePath();
+        QVERIFY2(!target.isEmpty(), qPrintable(step));
+        QVERIFY2(controller()->saveFile(target).isEmpty(), qPrintable(step));
+        QVERIFY2(read(path_a) == bytes_a, qPrintable(step + QStringLiteral(": A's file was overwritten")));
+        auto saved_b = read_design_file(path_b.toStdString());
+        QVERIFY(saved_b.ok());
+        QVERIFY2(saved_b.value().name == b.name, qPrintable(step + QStringLiteral(": B's file got ") +
+                                                             QString::fromStdString(saved_b.value().name)));
+        QVERIFY2(target == path_b && design_to_json(saved_b.value()) == shown, qPrintable(step));
+      }
+    }
+  }
+
+  void aDesignJustOpenedIsNotModified() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("opened.json"));
+    Design design = controller()->design();
+    design.geometry.axial_clearance_m = 27 * units::um;
+    write_design_file(path.toStdString(), design);
+    set_spin(window_->designPanel()->editor("jp"), 40.0);
+    QVERIFY(window_->isWindowModified());
+    QVERIFY(controller()->openFile(path).isEmpty());
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(!controller()->undoStack()->canUndo());  // the open starts a new history
+    set_spin(window_->designPanel()->editor("jc"), 31.0);
+    QVERIFY(window_->isWindowModified());
+    controller()->undoStack()->undo();
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(design_to_json(controller()->design()), design_to_json(design));
+    QVERIFY(controller()->openResource(QStringLiteral(":/examples/conjugate-coolant-pump.json")).isEmpty());
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(controller()->filePath().isEmpty());
+  }
+
   void openingABadFileNamesTheProblem() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("bad.json"));
