@@ -5,12 +5,14 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QChartView>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -157,6 +159,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), controller_(new C
   connect(occt_view_, &OcctView::buildFailed, this, [this](const QString& message) {
     statusBar()->showMessage(QStringLiteral("3D: ") + message);
   });
+
+  prompts_.unsaved_changes = [this](const QString& question) {
+    return QMessageBox::question(this, QStringLiteral("Unsaved changes"), question,
+                                 QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  };
+  prompts_.save_path = [this](const QString& suggested) {
+    return QFileDialog::getSaveFileName(this, QStringLiteral("Save design"), suggested, QStringLiteral("Design files (*.json)"));
+  };
+  prompts_.warning = [this](const QString& title, const QString& text) { QMessageBox::warning(this, title, text); };
+
   buildMenus();
   updateTitle();
   statusBar()->showMessage(QStringLiteral("valid design"));
@@ -180,11 +192,32 @@ void MainWindow::onTick() {
   controller_->setShaftAngle(controller_->shaftAngle() + 4.0 * units::degree);
 }
 
-void MainWindow::updateTitle() {
+QString MainWindow::documentName() const {
   const QString path = controller_->filePath();
-  const QString name = path.isEmpty() ? QString::fromStdString(controller_->design().name) : QFileInfo(path).fileName();
-  setWindowTitle(QStringLiteral("%1[*] — Gerotor Studio").arg(name));
+  return path.isEmpty() ? QString::fromStdString(controller_->design().name) : QFileInfo(path).fileName();
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(QStringLiteral("%1[*] — Gerotor Studio").arg(documentName()));
   setWindowModified(controller_->isModified());
+}
+
+bool MainWindow::settleUnsavedChanges(const QString& action) {
+  if (!controller_->isModified()) return true;
+  const QString question = QStringLiteral("“%1” has unsaved changes. Save them before %2?").arg(documentName(), action);
+  switch (prompts_.unsaved_changes(question)) {
+    case QMessageBox::Save: return saveDesign(false);  // a failed or cancelled save aborts the action
+    case QMessageBox::Discard: return true;
+    default: return false;
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!settleUnsavedChanges(QStringLiteral("quitting"))) {
+    event->ignore();
+    return;
+  }
+  event->accept();
 }
 
 void MainWindow::buildMenus() {
@@ -194,10 +227,7 @@ void MainWindow::buildMenus() {
   file->addAction(QStringLiteral("Save &as…"), QKeySequence::SaveAs, this, [this] { saveDesign(true); });
   QMenu* presets = file->addMenu(QStringLiteral("&Presets"));
   for (const QString& name : QDir(QStringLiteral(":/examples")).entryList({QStringLiteral("*.json")})) {
-    presets->addAction(name, this, [this, name] {
-      const QString error = controller_->openResource(QStringLiteral(":/examples/") + name);
-      if (!error.isEmpty()) QMessageBox::warning(this, QStringLiteral("Preset"), error);
-    });
+    presets->addAction(name, this, [this, name] { openPreset(QStringLiteral(":/examples/") + name); });
   }
   file->addSeparator();
   file->addAction(QStringLiteral("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -236,20 +266,43 @@ void MainWindow::buildMenus() {
 void MainWindow::openDesign() {
   const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Open design"), QString(),
                                                     QStringLiteral("Design files (*.json);;All files (*)"));
-  if (path.isEmpty()) return;
-  const QString error = controller_->openFile(path);
-  if (!error.isEmpty()) QMessageBox::warning(this, QStringLiteral("Open design"), error);
+  if (!path.isEmpty()) openDesignFile(path);
+}
+
+bool MainWindow::openDesignFile(const QString& path) {
+  // Read first: a file that cannot be opened does not ask about the current design's changes.
+  Design design;
+  QString error = Controller::readDesign(path, design);
+  if (error.isEmpty()) {
+    if (!settleUnsavedChanges(QStringLiteral("opening %1").arg(QFileInfo(path).fileName()))) return false;
+    error = controller_->openFile(path);  // read again: "Save" may just have written this very file
+  }
+  if (!error.isEmpty()) {
+    prompts_.warning(QStringLiteral("Open design"), error);
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::openPreset(const QString& resource) {
+  if (!settleUnsavedChanges(QStringLiteral("loading the preset %1").arg(QFileInfo(resource).fileName()))) return false;
+  const QString error = controller_->openResource(resource);
+  if (!error.isEmpty()) {
+    prompts_.warning(QStringLiteral("Preset"), error);
+    return false;
+  }
+  return true;
 }
 
 bool MainWindow::saveDesign(bool ask_path) {
   QString path = controller_->filePath();
   if (ask_path || path.isEmpty()) {
-    path = QFileDialog::getSaveFileName(this, QStringLiteral("Save design"), path, QStringLiteral("Design files (*.json)"));
+    path = prompts_.save_path(path);
     if (path.isEmpty()) return false;
   }
-  const QString error = controller_->saveFile(path);
+  const QString error = controller_->saveFile(path);  // core's atomic writer; names the file and the reason
   if (!error.isEmpty()) {
-    QMessageBox::warning(this, QStringLiteral("Save design"), error);
+    prompts_.warning(QStringLiteral("Save design"), error);
     return false;
   }
   return true;
@@ -276,7 +329,7 @@ void MainWindow::exportInteractive(ExportKind kind) {
   const QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Export"), QString(), filter);
   if (path.isEmpty()) return;
   const QString error = exportTo(kind, path, false);
-  if (!error.isEmpty()) QMessageBox::warning(this, QStringLiteral("Export"), error);
+  if (!error.isEmpty()) prompts_.warning(QStringLiteral("Export"), error);
   else statusBar()->showMessage(QStringLiteral("exported %1").arg(path), 5000);
 }
 

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QMessageBox>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <thread>
 
@@ -29,8 +31,29 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
+  /// Every question the window asks the user and every warning it shows, as replaceable hooks: the
+  /// defaults open message and file dialogs; tests install their own answers.
+  struct Prompts {
+    /// "… has unsaved changes. Save them before …?": QMessageBox::Save, Discard or Cancel.
+    std::function<QMessageBox::StandardButton(const QString& question)> unsaved_changes;
+    /// The file to save the design to (Save as, or Save of an untitled design); empty: cancelled.
+    std::function<QString(const QString& suggested)> save_path;
+    std::function<void(const QString& title, const QString& text)> warning;
+  };
+
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
+
+  [[nodiscard]] Prompts& prompts() { return prompts_; }
+
+  /// File → Open of `path`: asks about unsaved changes (after checking that the file reads), then opens
+  /// it as a new document. False when cancelled or failed (the failure is shown).
+  bool openDesignFile(const QString& path);
+  /// File → Presets: the same for an embedded example (":/examples/…"), opened untitled.
+  bool openPreset(const QString& resource);
+  /// File → Save (ask_path = false; asks only for an untitled design) and Save as. False when cancelled
+  /// or failed (the failure, naming the file and the reason, is shown).
+  bool saveDesign(bool ask_path);
 
   [[nodiscard]] Controller* controller() const { return controller_; }
   [[nodiscard]] DesignPanel* designPanel() const { return design_panel_; }
@@ -48,10 +71,16 @@ class MainWindow : public QMainWindow {
   /// The widget currently shown in the plots area (the one "Export plot" writes).
   [[nodiscard]] QWidget* currentPlotWidget() const;
 
+ protected:
+  /// Quit: asks about unsaved changes (Cancel keeps the window open).
+  void closeEvent(QCloseEvent* event) override;
+
  private:
   void buildMenus();
   void openDesign();
-  bool saveDesign(bool ask_path);
+  /// Asks Save / Discard / Cancel when the design is modified; true when `action` may go on.
+  bool settleUnsavedChanges(const QString& action);
+  [[nodiscard]] QString documentName() const;
   void exportInteractive(ExportKind kind);
   void importData();
   void updateTitle();
@@ -72,6 +101,7 @@ class MainWindow : public QMainWindow {
   std::thread export_worker_;
   bool export_running_ = false;  ///< exportTo's event loop must not start a second CAD export
   std::shared_ptr<std::atomic<bool>> export_cancel_;
+  Prompts prompts_;
 };
 
 }  // namespace gerotor::gui

@@ -4,6 +4,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QProgressDialog>
 #include <QTimer>
@@ -96,6 +97,41 @@ bool wait_for(const std::function<bool()>& condition, int timeout_ms = 20000) {
   return condition();
 }
 
+QByteArray read_all(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+/// What a test's stand-in for the user answered and was asked.
+struct Answers {
+  QMessageBox::StandardButton unsaved = QMessageBox::Cancel;
+  QString save_path;    ///< the path "typed" into the save dialog (empty: cancelled)
+  QStringList questions, warnings;
+};
+
+/// Replaces every dialog of the window by `answers` (no test ever waits for a human).
+void answer_with(MainWindow& window, Answers& answers) {
+  auto& prompts = window.prompts();
+  prompts.unsaved_changes = [&answers](const QString& question) {
+    answers.questions << question;
+    return answers.unsaved;
+  };
+  prompts.save_path = [&answers](const QString&) { return answers.save_path; };
+  prompts.warning = [&answers](const QString& title, const QString& text) { answers.warnings << title + QStringLiteral(": ") + text; };
+}
+
+/// A window as the user sees it, with `answers` standing in for the user.
+std::unique_ptr<MainWindow> make_window(Answers& answers) {
+  auto window = std::make_unique<MainWindow>();
+  answer_with(*window, answers);
+  window->resize(1280, 800);
+  window->show();
+  return window;
+}
+
+/// Sets one parameter through the window's own design panel (as the user would).
+void edit(MainWindow& window, const char* key, double display_value) { set_spin(window.designPanel()->editor(key), display_value); }
+
 }  // namespace
 
 class GuiTest : public QObject {
@@ -103,11 +139,14 @@ class GuiTest : public QObject {
 
  private:
   std::unique_ptr<MainWindow> window_;
+  Answers answers_;
   [[nodiscard]] Controller* controller() const { return window_->controller(); }
 
  private slots:
   void init() {
+    answers_ = Answers{};
     window_ = std::make_unique<MainWindow>();
+    answer_with(*window_, answers_);
     window_->resize(1280, 800);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
@@ -302,6 +341,15 @@ class GuiTest : public QObject {
         QVERIFY2(target == path_b && design_to_json(saved_b.value()) == shown, qPrintable(step));
       }
     }
+    // A preset after A: undo cannot bring A back under the preset's (empty) path, nor the preset under A's.
+    const QByteArray bytes_a = read(path_a);
+    QVERIFY(controller()->openFile(path_a).isEmpty());
+    set_spin(window_->designPanel()->editor("jc"), 25.0);
+    QVERIFY(controller()->openResource(QStringLiteral(":/examples/aerospace-fuel-pump.json")).isEmpty());
+    for (int i = 0; i < 3; ++i) controller()->undoStack()->undo();
+    QVERIFY(controller()->filePath().isEmpty());
+    QVERIFY(controller()->design().name != a.name);
+    QCOMPARE(read(path_a), bytes_a);
   }
 
   void aDesignJustOpenedIsNotModified() {
@@ -323,6 +371,158 @@ class GuiTest : public QObject {
     QVERIFY(controller()->openResource(QStringLiteral(":/examples/conjugate-coolant-pump.json")).isEmpty());
     QVERIFY(!window_->isWindowModified());
     QVERIFY(controller()->filePath().isEmpty());
+  }
+
+  void closeWithUnsavedChangesAsksSaveDiscardCancel() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("pump.json"));
+    write_design_file(path.toStdString(), controller()->design());
+    const QByteArray original = read_all(path);
+    {  // nothing changed: no question
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->close());
+      QVERIFY(answers.questions.isEmpty());
+    }
+    {  // Cancel: the window stays, with its changes
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(path));
+      edit(*window, "jc", 31.0);
+      answers.unsaved = QMessageBox::Cancel;
+      QVERIFY(!window->close());
+      QCOMPARE(answers.questions.size(), 1);
+      QVERIFY2(answers.questions[0].contains(QStringLiteral("pump.json")) && answers.questions[0].contains(QStringLiteral("quitting")),
+               qPrintable(answers.questions[0]));
+      QVERIFY(window->isVisible());
+      QVERIFY(window->isWindowModified());
+      QCOMPARE(window->controller()->design().geometry.axial_clearance_m, 31.0 * units::um);
+      QCOMPARE(read_all(path), original);
+    }
+    {  // Discard: closes, the file is untouched
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(path));
+      edit(*window, "jc", 31.0);
+      answers.unsaved = QMessageBox::Discard;
+      QVERIFY(window->close());
+      QCOMPARE(answers.questions.size(), 1);
+      QCOMPARE(read_all(path), original);
+    }
+    {  // Save: written to the file, then closed
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(path));
+      edit(*window, "jc", 31.0);
+      const std::string edited = design_to_json(window->controller()->design());
+      answers.unsaved = QMessageBox::Save;
+      QVERIFY(window->close());
+      QCOMPARE(read_all(path).toStdString(), edited);
+      QVERIFY(!window->isWindowModified());
+      write_design_file(path.toStdString(), controller()->design());
+    }
+    {  // Save of an untitled design, cancelled in the file dialog: stays open
+      Answers answers;
+      auto window = make_window(answers);
+      edit(*window, "jc", 31.0);
+      answers.unsaved = QMessageBox::Save;
+      answers.save_path.clear();
+      QVERIFY(!window->close());
+      QVERIFY(window->isWindowModified());
+    }
+    {  // Save that fails (its folder is gone): stays open, says why
+      QTemporaryDir gone;
+      const QString lost = gone.filePath(QStringLiteral("lost.json"));
+      write_design_file(lost.toStdString(), controller()->design());
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(lost));
+      edit(*window, "jc", 31.0);
+      QVERIFY(gone.remove());
+      answers.unsaved = QMessageBox::Save;
+      QVERIFY(!window->close());
+      QVERIFY(window->isWindowModified());
+      QCOMPARE(answers.warnings.size(), 1);
+      QVERIFY2(answers.warnings[0].contains(lost) && answers.warnings[0].contains(QStringLiteral("No such file or directory")),
+               qPrintable(answers.warnings[0]));
+    }
+  }
+
+  void openAndPresetWithUnsavedChangesAskSaveDiscardCancel() {
+    QTemporaryDir dir;
+    const QString path_a = dir.filePath(QStringLiteral("a.json"));
+    const QString path_b = dir.filePath(QStringLiteral("b.json"));
+    Design a = controller()->design();
+    a.name = "design A";
+    Design b = a;
+    b.name = "design B";
+    write_design_file(path_a.toStdString(), a);
+    write_design_file(path_b.toStdString(), b);
+    const QByteArray bytes_a = read_all(path_a);
+    QVERIFY(window_->openDesignFile(path_a));
+    QVERIFY(answers_.questions.isEmpty());  // the example at start was not modified
+    edit(*window_, "jc", 31.0);
+    const std::string edited_a = design_to_json(controller()->design());
+    // Cancel: nothing happens.
+    answers_.unsaved = QMessageBox::Cancel;
+    QVERIFY(!window_->openDesignFile(path_b));
+    QCOMPARE(answers_.questions.size(), 1);
+    QVERIFY(answers_.questions[0].contains(QStringLiteral("a.json")) && answers_.questions[0].contains(QStringLiteral("b.json")));
+    QCOMPARE(design_to_json(controller()->design()), edited_a);
+    QCOMPARE(controller()->filePath(), path_a);
+    QVERIFY(window_->isWindowModified());
+    QVERIFY(!window_->openPreset(QStringLiteral(":/examples/aerospace-fuel-pump.json")));
+    QCOMPARE(answers_.questions.size(), 2);
+    QCOMPARE(design_to_json(controller()->design()), edited_a);
+    // A file that cannot be read is refused before asking anything.
+    QVERIFY(!window_->openDesignFile(dir.filePath(QStringLiteral("missing.json"))));
+    QCOMPARE(answers_.questions.size(), 2);
+    QCOMPARE(answers_.warnings.size(), 1);
+    QCOMPARE(design_to_json(controller()->design()), edited_a);
+    // Save that fails: A's folder is replaced by nothing → B is not opened, A's edits stay.
+    {
+      QTemporaryDir gone;
+      const QString lost = gone.filePath(QStringLiteral("lost.json"));
+      write_design_file(lost.toStdString(), a);
+      answers_.unsaved = QMessageBox::Discard;
+      QVERIFY(window_->openDesignFile(lost));
+      QCOMPARE(answers_.questions.size(), 3);
+      edit(*window_, "jc", 29.0);
+      const std::string edited_lost = design_to_json(controller()->design());
+      QVERIFY(gone.remove());
+      answers_.unsaved = QMessageBox::Save;
+      QVERIFY(!window_->openDesignFile(path_b));
+      QCOMPARE(design_to_json(controller()->design()), edited_lost);
+      QCOMPARE(answers_.warnings.size(), 2);
+      QVERIFY(answers_.warnings[1].contains(lost));
+      answers_.unsaved = QMessageBox::Discard;
+      QVERIFY(window_->openDesignFile(path_a));
+      edit(*window_, "jc", 31.0);
+    }
+    // Discard: B opens, A's file untouched.
+    answers_.unsaved = QMessageBox::Discard;
+    QVERIFY(window_->openDesignFile(path_b));
+    QCOMPARE(controller()->design().name, b.name);
+    QCOMPARE(controller()->filePath(), path_b);
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(read_all(path_a), bytes_a);
+    // Save: A's edits are written to A, then B opens.
+    QVERIFY(window_->openDesignFile(path_a));
+    edit(*window_, "jc", 31.0);
+    answers_.unsaved = QMessageBox::Save;
+    QVERIFY(window_->openDesignFile(path_b));
+    QCOMPARE(read_all(path_a).toStdString(), edited_a);
+    QCOMPARE(controller()->design().name, b.name);
+    QVERIFY(!window_->isWindowModified());
+    // A preset with changes: Discard loads it, untitled and unmodified.
+    edit(*window_, "jp", 40.0);
+    answers_.unsaved = QMessageBox::Discard;
+    const int asked = static_cast<int>(answers_.questions.size());
+    QVERIFY(window_->openPreset(QStringLiteral(":/examples/aerospace-fuel-pump.json")));
+    QCOMPARE(answers_.questions.size(), asked + 1);
+    QVERIFY(controller()->filePath().isEmpty());
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(design_to_json(read_design_file(path_b.toStdString()).value()) == design_to_json(b));
   }
 
   void openingABadFileNamesTheProblem() {
