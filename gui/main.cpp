@@ -4,17 +4,21 @@
 //   --tab NAME         show this plot tab (Volumes, Ports, Flow, Torque, "Torque table", "Efficiency map")
 //   --screenshot PNG   wait for the 3D solids and the map, save a screenshot of the window, and quit
 #include <QApplication>
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTimer>
 #include <cstdio>
+#include <exception>
+#include <string_view>
 
 #include <Message.hxx>
 #include <Message_PrinterOStream.hxx>
 
 #include "controller.hpp"
+#include "gerotor/file_io.hpp"
 #include "gerotor/units.hpp"
 #include "main_window.hpp"
 #include "map_view.hpp"
@@ -67,7 +71,20 @@ int main(int argc, char** argv) {
   }
   window.occtView()->update();
   QApplication::processEvents();
-  const bool saved = window.grab().save(parser.value(shot_option), "PNG");
-  std::fprintf(saved ? stdout : stderr, "%s %s\n", saved ? "Wrote" : "cannot write", qPrintable(parser.value(shot_option)));
-  return saved ? 0 : 1;
+  QByteArray png;
+  QBuffer buffer(&png);
+  buffer.open(QIODevice::WriteOnly);
+  if (!window.grab().save(&buffer, "PNG")) {
+    std::fprintf(stderr, "gerotor-studio: cannot encode the screenshot as PNG\n");
+    return 1;
+  }
+  try {
+    gerotor::write_file_atomically(parser.value(shot_option).toStdString(),
+                                   std::string_view(png.constData(), static_cast<std::size_t>(png.size())));
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "gerotor-studio: %s\n", error.what());
+    return 1;
+  }
+  std::printf("Wrote %s\n", qPrintable(parser.value(shot_option)));
+  return 0;
 }

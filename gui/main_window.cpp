@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QBuffer>
 #include <QChartView>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -17,7 +18,6 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
-#include <QSaveFile>
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
@@ -25,13 +25,19 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
+#include <filesystem>
 #include <numbers>
+#include <system_error>
+
+#include <unistd.h>
 
 #include "comparison_dialog.hpp"
 #include "controller.hpp"
 #include "design_panel.hpp"
+#include "gerotor/file_io.hpp"
 #include "gerotor/results_io.hpp"
 #include "gerotor/sweep.hpp"
 #include "gerotor/units.hpp"
@@ -47,25 +53,43 @@ namespace {
 
 constexpr int angle_slider_steps = 3600;  // 0.1° per step
 
-QString write_text(const QString& path, const std::string& text) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-  file.write(text.data(), static_cast<qint64>(text.size()));
-  if (!file.commit()) return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+/// Every file the window writes goes through core's atomic writer (temporary beside the target, fsync,
+/// rename): a failure leaves the old file intact and its message names the file and the OS reason.
+QString write_text(const QString& path, std::string_view text) {
+  try {
+    write_file_atomically(path.toStdString(), text);
+  } catch (const std::exception& error) {
+    return QString::fromUtf8(error.what());
+  }
   return {};
 }
 
+QString write_bytes(const QString& path, const QByteArray& bytes) {
+  return write_text(path, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+}
+
+QString write_png(QWidget* widget, const QString& path) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (!widget->grab().save(&buffer, "PNG")) return QStringLiteral("cannot write '%1': the image could not be encoded as PNG").arg(path);
+  return write_bytes(path, bytes);
+}
+
 QString render_svg(QWidget* widget, const QString& path, const QString& title) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
   QSvgGenerator generator;
-  generator.setFileName(path);
+  generator.setOutputDevice(&buffer);
   generator.setSize(widget->size());
   generator.setViewBox(QRect(QPoint(0, 0), widget->size()));
   generator.setTitle(title);
   QPainter painter;
-  if (!painter.begin(&generator)) return QStringLiteral("cannot write %1").arg(path);
+  if (!painter.begin(&generator)) return QStringLiteral("cannot write '%1': the SVG could not be drawn").arg(path);
   widget->render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
   painter.end();
-  return QFile::exists(path) ? QString() : QStringLiteral("cannot write %1").arg(path);
+  return write_bytes(path, bytes);
 }
 
 }  // namespace
@@ -355,9 +379,9 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
         if (map == nullptr) return QStringLiteral("no efficiency map computed yet");
         return write_text(path, sweep_to_csv(*map));
       }
-      case ExportKind::plot_png: return currentPlotWidget()->grab().save(path, "PNG") ? QString() : QStringLiteral("cannot write ") + path;
+      case ExportKind::plot_png: return write_png(currentPlotWidget(), path);
       case ExportKind::plot_svg: return render_svg(currentPlotWidget(), path, plots_->tabText(plots_->currentIndex()));
-      case ExportKind::view2d_png: return profile_view_->grab().save(path, "PNG") ? QString() : QStringLiteral("cannot write ") + path;
+      case ExportKind::view2d_png: return write_png(profile_view_, path);
       case ExportKind::view2d_svg: return render_svg(profile_view_, path, QStringLiteral("rotor pair"));
       case ExportKind::step:
       case ExportKind::iges:
@@ -370,13 +394,20 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
   // CAD: build and write in a worker to a temporary file, renamed over the target unless cancelled.
   if (export_running_) return QStringLiteral("another export is still running");
   if (export_worker_.joinable()) export_worker_.join();
+  if (QFileInfo(path).isDir()) return QStringLiteral("cannot write '%1': it is a directory").arg(path);
+  const QString part = path + QStringLiteral(".part");
+  {
+    // Fail at once, with the OS reason, where the file cannot be written (OCCT's writers give none).
+    QFile probe(part);
+    if (!probe.open(QIODevice::WriteOnly)) return QStringLiteral("cannot write '%1': %2").arg(path, probe.errorString());
+  }
   export_running_ = true;
   auto cancel = std::make_shared<std::atomic<bool>>(false);
   export_cancel_ = cancel;
   auto outcome = std::make_shared<QString>();
   auto done = std::make_shared<std::atomic<bool>>(false);
   const PortGeometry ports = analysis->flow.ports;
-  const std::string temporary = (path + QStringLiteral(".part")).toStdString();
+  const std::string temporary = part.toStdString();
   export_worker_ = std::thread([design, ports, angle, kind, temporary, cancel, outcome, done] {
     try {
       auto pair = RotorPair::build(design);
@@ -407,17 +438,32 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
   if (export_worker_.joinable()) export_worker_.join();
   export_running_ = false;
   progress.reset();
-  const QString part = path + QStringLiteral(".part");
   if (cancel->load()) {
     QFile::remove(part);
     return QStringLiteral("cancelled: nothing written");
   }
   if (!outcome->isEmpty()) {
     QFile::remove(part);
-    return *outcome;
+    return QStringLiteral("cannot write '%1': %2").arg(path, *outcome);
   }
-  QFile::remove(path);
-  if (!QFile::rename(part, path)) return QStringLiteral("cannot move the export to %1").arg(path);
+  {
+    // On disk before the rename, so a crash leaves the old file or the whole new one.
+    QFile written(part);
+    QString reason;
+    if (!written.open(QIODevice::ReadWrite)) reason = written.errorString();
+    else if (::fsync(written.handle()) != 0) reason = QString::fromLocal8Bit(std::strerror(errno));
+    if (!reason.isEmpty()) {
+      QFile::remove(part);
+      return QStringLiteral("cannot write '%1': %2").arg(path, reason);
+    }
+  }
+  // rename(2) replaces the target atomically: the old file stays until the new one is complete.
+  std::error_code error;
+  std::filesystem::rename(part.toStdString(), path.toStdString(), error);
+  if (error) {
+    QFile::remove(part);
+    return QStringLiteral("cannot write '%1': %2").arg(path, QString::fromLocal8Bit(error.message().c_str()));
+  }
   return {};
 }
 

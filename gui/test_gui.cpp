@@ -525,6 +525,40 @@ class GuiTest : public QObject {
     QVERIFY(design_to_json(read_design_file(path_b.toStdString()).value()) == design_to_json(b));
   }
 
+  void saveAndExportErrorsNameTheFileAndTheReason() {
+    QTemporaryDir dir;
+    const QString missing = dir.filePath(QStringLiteral("no-such-folder"));
+    const QString reason = QStringLiteral("No such file or directory");
+    // Save as into a folder that does not exist.
+    answers_.save_path = missing + QStringLiteral("/design.json");
+    QVERIFY(!window_->saveDesign(true));
+    QCOMPARE(answers_.warnings.size(), 1);
+    QVERIFY2(answers_.warnings[0].contains(answers_.save_path) && answers_.warnings[0].contains(reason), qPrintable(answers_.warnings[0]));
+    QVERIFY(controller()->filePath().isEmpty());  // the path of a failed save is not taken
+    // Every export kind.
+    const std::pair<ExportKind, const char*> kinds[] = {
+        {ExportKind::dxf, "p.dxf"},          {ExportKind::svg_profiles, "p.svg"}, {ExportKind::results_csv, "r.csv"},
+        {ExportKind::results_json, "r.json"}, {ExportKind::plot_png, "plot.png"}, {ExportKind::plot_svg, "plot.svg"},
+        {ExportKind::view2d_png, "v.png"},   {ExportKind::view2d_svg, "v.svg"},   {ExportKind::step, "s.step"}};
+    for (const auto& [kind, name] : kinds) {
+      const QString target = missing + QLatin1Char('/') + QString::fromLatin1(name);
+      const QString error = window_->exportTo(kind, target, true);
+      QVERIFY2(error.contains(target) && error.contains(reason), qPrintable(target + QStringLiteral(": ") + error));
+    }
+    // A directory in the way names itself; an existing file survives a failed export untouched.
+    const QString folder = dir.filePath(QStringLiteral("folder.csv"));
+    QVERIFY(QDir().mkpath(folder));
+    const QString error = window_->exportTo(ExportKind::results_csv, folder);
+    QVERIFY2(error.contains(folder) && error.contains(QStringLiteral("directory")), qPrintable(error));
+    const QString step_folder = dir.filePath(QStringLiteral("folder.step"));
+    QVERIFY(QDir().mkpath(step_folder));
+    const QString step_error = window_->exportTo(ExportKind::step, step_folder, true);
+    QVERIFY2(step_error.contains(step_folder) && step_error.contains(QStringLiteral("directory")), qPrintable(step_error));
+    // Nothing half-written is left behind.
+    const QStringList left = QDir(dir.path()).entryList(QDir::Files | QDir::Hidden);
+    QVERIFY2(left.isEmpty(), qPrintable(left.join(QLatin1Char(' '))));
+  }
+
   void openingABadFileNamesTheProblem() {
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("bad.json"));
