@@ -18,6 +18,7 @@ add_library(gerotor_gui STATIC
   occt_view.cpp
   comparison_dialog.cpp
   main_window.cpp
+  autosave.cpp
 )
 qt_add_resources(gerotor_gui "gerotor_examples"
   PREFIX "/"

@@ -59,7 +59,10 @@ int main(int argc, char** argv) {
     }
   }
   window.show();
-  if (!parser.isSet(shot_option)) return QApplication::exec();
+  if (!parser.isSet(shot_option)) {
+    window.offerAutosaveRestore();  // work left by a session that crashed (not for screenshots: no questions)
+    return QApplication::exec();
+  }
 
   // Screenshot: wait (bounded) for the worker results, then grab the window.
   QElapsedTimer clock;

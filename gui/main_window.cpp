@@ -15,9 +15,11 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
+#include <QPushButton>
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
@@ -188,10 +190,27 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), controller_(new C
     return QMessageBox::question(this, QStringLiteral("Unsaved changes"), question,
                                  QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
   };
+  prompts_.restore_autosave = [this](const Autosave::Orphan& orphan) {
+    QMessageBox box(QMessageBox::Question, QStringLiteral("Restore unsaved work"),
+                    QStringLiteral("A session of Gerotor Studio did not close normally and left unsaved work:\n\n"
+                                   "“%1”, edited from %2, autosaved %3.\n\nRestore it?")
+                        .arg(orphan.design_name.isEmpty() ? QStringLiteral("(unreadable design)") : orphan.design_name,
+                             orphan.original_path.isEmpty() ? QStringLiteral("an untitled design") : orphan.original_path,
+                             QLocale().toString(orphan.written, QLocale::ShortFormat)),
+                    QMessageBox::NoButton, this);
+    QPushButton* restore = box.addButton(QStringLiteral("Restore"), QMessageBox::AcceptRole);
+    box.addButton(QMessageBox::Discard);
+    box.setDefaultButton(restore);
+    box.exec();
+    return box.clickedButton() == restore;
+  };
   prompts_.save_path = [this](const QString& suggested) {
     return QFileDialog::getSaveFileName(this, QStringLiteral("Save design"), suggested, QStringLiteral("Design files (*.json)"));
   };
   prompts_.warning = [this](const QString& title, const QString& text) { QMessageBox::warning(this, title, text); };
+
+  autosave_ = std::make_unique<Autosave>(controller_);
+  connect(autosave_.get(), &Autosave::failed, this, [this](const QString& message) { statusBar()->showMessage(message); });
 
   buildMenus();
   updateTitle();
@@ -202,6 +221,7 @@ MainWindow::~MainWindow() {
   // Delete the views while the controller they point to is alive (children are otherwise deleted in
   // creation order, the controller first), and let nothing call back into this half-destroyed window.
   timer_->stop();
+  autosave_.reset();  // keeps its files: only a clean close (closeEvent) removes them
   controller_->undoStack()->disconnect(this);
   controller_->disconnect(this);
   delete takeCentralWidget();
@@ -231,7 +251,7 @@ bool MainWindow::settleUnsavedChanges(const QString& action) {
   const QString question = QStringLiteral("“%1” has unsaved changes. Save them before %2?").arg(documentName(), action);
   switch (prompts_.unsaved_changes(question)) {
     case QMessageBox::Save: return saveDesign(false);  // a failed or cancelled save aborts the action
-    case QMessageBox::Discard: return true;
+    case QMessageBox::Discard: return true;  // the autosave goes when the next design is opened or the window closes
     default: return false;
   }
 }
@@ -241,7 +261,25 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
+  autosave_->remove();  // a clean exit: nothing to recover
   event->accept();
+}
+
+bool MainWindow::offerAutosaveRestore() {
+  for (const Autosave::Orphan& orphan : autosave_->orphans()) {
+    if (!prompts_.restore_autosave(orphan)) {
+      Autosave::discard(orphan);
+      continue;
+    }
+    if (!settleUnsavedChanges(QStringLiteral("restoring the autosaved work"))) return false;
+    const QString error = autosave_->restore(orphan);
+    if (error.isEmpty()) {
+      statusBar()->showMessage(QStringLiteral("restored unsaved work (not saved yet)"), 10000);
+      return true;
+    }
+    prompts_.warning(QStringLiteral("Restore unsaved work"), error);  // its files stay for the next start
+  }
+  return false;
 }
 
 void MainWindow::buildMenus() {
@@ -329,6 +367,7 @@ bool MainWindow::saveDesign(bool ask_path) {
     prompts_.warning(QStringLiteral("Save design"), error);
     return false;
   }
+  autosave_->remove();
   return true;
 }
 

@@ -9,6 +9,8 @@
 #include <memory>
 #include <thread>
 
+#include "autosave.hpp"
+
 class QAction;
 class QDockWidget;
 class QLabel;
@@ -36,6 +38,8 @@ class MainWindow : public QMainWindow {
   struct Prompts {
     /// "… has unsaved changes. Save them before …?": QMessageBox::Save, Discard or Cancel.
     std::function<QMessageBox::StandardButton(const QString& question)> unsaved_changes;
+    /// Work left by a session that did not close cleanly: true = Restore, false = Discard.
+    std::function<bool(const Autosave::Orphan& orphan)> restore_autosave;
     /// The file to save the design to (Save as, or Save of an untitled design); empty: cancelled.
     std::function<QString(const QString& suggested)> save_path;
     std::function<void(const QString& title, const QString& text)> warning;
@@ -45,6 +49,7 @@ class MainWindow : public QMainWindow {
   ~MainWindow() override;
 
   [[nodiscard]] Prompts& prompts() { return prompts_; }
+  [[nodiscard]] Autosave* autosave() const { return autosave_.get(); }
 
   /// File → Open of `path`: asks about unsaved changes (after checking that the file reads), then opens
   /// it as a new document. False when cancelled or failed (the failure is shown).
@@ -54,6 +59,9 @@ class MainWindow : public QMainWindow {
   /// File → Save (ask_path = false; asks only for an untitled design) and Save as. False when cancelled
   /// or failed (the failure, naming the file and the reason, is shown).
   bool saveDesign(bool ask_path);
+  /// At start: offers the work of a session that did not close cleanly (Restore / Discard), newest
+  /// first; true when one was restored.
+  bool offerAutosaveRestore();
 
   [[nodiscard]] Controller* controller() const { return controller_; }
   [[nodiscard]] DesignPanel* designPanel() const { return design_panel_; }
@@ -72,7 +80,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] QWidget* currentPlotWidget() const;
 
  protected:
-  /// Quit: asks about unsaved changes (Cancel keeps the window open).
+  /// Quit: asks about unsaved changes (Cancel keeps the window open); a clean exit removes the autosave.
   void closeEvent(QCloseEvent* event) override;
 
  private:
@@ -101,6 +109,7 @@ class MainWindow : public QMainWindow {
   std::thread export_worker_;
   bool export_running_ = false;  ///< exportTo's event loop must not start a second CAD export
   std::shared_ptr<std::atomic<bool>> export_cancel_;
+  std::unique_ptr<Autosave> autosave_;  ///< a member, not a child: destroyed while the controller lives
   Prompts prompts_;
 };
 

@@ -7,6 +7,7 @@
 #include <QFileInfo>
 #include <QLabel>
 #include <QProgressDialog>
+#include <QScopeGuard>
 #include <QTimer>
 #include <QLineSeries>
 #include <QSignalSpy>
@@ -21,6 +22,7 @@
 #include <cmath>
 
 #include "comparison_dialog.hpp"
+#include "autosave.hpp"
 #include "controller.hpp"
 #include "design_panel.hpp"
 #include "gerotor/design_io.hpp"
@@ -106,7 +108,9 @@ QByteArray read_all(const QString& path) {
 struct Answers {
   QMessageBox::StandardButton unsaved = QMessageBox::Cancel;
   QString save_path;    ///< the path "typed" into the save dialog (empty: cancelled)
+  bool restore = false;
   QStringList questions, warnings;
+  std::vector<Autosave::Orphan> offered;
 };
 
 /// Replaces every dialog of the window by `answers` (no test ever waits for a human).
@@ -117,6 +121,10 @@ void answer_with(MainWindow& window, Answers& answers) {
     return answers.unsaved;
   };
   prompts.save_path = [&answers](const QString&) { return answers.save_path; };
+  prompts.restore_autosave = [&answers](const Autosave::Orphan& orphan) {
+    answers.offered.push_back(orphan);
+    return answers.restore;
+  };
   prompts.warning = [&answers](const QString& title, const QString& text) { answers.warnings << title + QStringLiteral(": ") + text; };
 }
 
@@ -399,15 +407,18 @@ class GuiTest : public QObject {
       QCOMPARE(window->controller()->design().geometry.axial_clearance_m, 31.0 * units::um);
       QCOMPARE(read_all(path), original);
     }
-    {  // Discard: closes, the file is untouched
+    {  // Discard: closes, the file is untouched, the autosave is gone
       Answers answers;
       auto window = make_window(answers);
       QVERIFY(window->openDesignFile(path));
       edit(*window, "jc", 31.0);
+      QVERIFY(window->autosave()->writeNow().isEmpty());
+      QVERIFY(QFile::exists(window->autosave()->designPath()));
       answers.unsaved = QMessageBox::Discard;
       QVERIFY(window->close());
       QCOMPARE(answers.questions.size(), 1);
       QCOMPARE(read_all(path), original);
+      QVERIFY(!QFile::exists(window->autosave()->designPath()));
     }
     {  // Save: written to the file, then closed
       Answers answers;
@@ -557,6 +568,88 @@ class GuiTest : public QObject {
     // Nothing half-written is left behind.
     const QStringList left = QDir(dir.path()).entryList(QDir::Files | QDir::Hidden);
     QVERIFY2(left.isEmpty(), qPrintable(left.join(QLatin1Char(' '))));
+  }
+
+  void autosaveBringsBackWorkAfterACrash() {
+    QTemporaryDir autosave_dir;
+    const QByteArray previous_dir = qgetenv("GEROTOR_AUTOSAVE_DIR");
+    qputenv("GEROTOR_AUTOSAVE_DIR", autosave_dir.path().toLocal8Bit());
+    const auto restore_env = qScopeGuard([&previous_dir] { qputenv("GEROTOR_AUTOSAVE_DIR", previous_dir); });
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("pump.json"));
+    write_design_file(path.toStdString(), controller()->design());
+    const QByteArray original = read_all(path);
+    std::string modified;
+    QString autosaved;
+    {
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(path));
+      QVERIFY(!window->autosave()->isPending());
+      edit(*window, "jc", 31.0);
+      edit(*window, "jp", 40.0);
+      QVERIFY(window->autosave()->isPending());  // debounced: written 2 s after the last change
+      QVERIFY(window->autosave()->writeNow().isEmpty());
+      modified = design_to_json(window->controller()->design());
+      autosaved = window->autosave()->designPath();
+      QVERIFY(autosaved.startsWith(autosave_dir.path()));
+      QCOMPARE(read_all(autosaved).toStdString(), modified);  // the design itself, untouched
+      // A second window while the first is alive: its work is not offered.
+      Answers other_answers;
+      auto other = make_window(other_answers);
+      QVERIFY(!other->offerAutosaveRestore());
+      QVERIFY(other_answers.offered.empty());
+      // The window goes without its close prompt: a crash.
+    }
+    QVERIFY(QFile::exists(autosaved));
+    QCOMPARE(read_all(path), original);
+    {
+      Answers answers;
+      answers.restore = true;
+      auto window = make_window(answers);
+      QVERIFY(window->offerAutosaveRestore());
+      QCOMPARE(answers.offered.size(), std::size_t{1});
+      QCOMPARE(answers.offered[0].original_path, path);
+      QCOMPARE(answers.offered[0].design_name, QString::fromStdString(controller()->design().name));
+      QCOMPARE(design_to_json(window->controller()->design()), modified);
+      QVERIFY(window->isWindowModified());
+      QCOMPARE(window->controller()->filePath(), path);
+      QVERIFY(!window->controller()->undoStack()->canUndo());
+      QVERIFY(!QFile::exists(autosaved));  // taken over by this window's own autosave
+      QCOMPARE(read_all(window->autosave()->designPath()).toStdString(), modified);
+      // Undo cannot make it look saved; Save writes it to the original file and removes the autosave.
+      window->controller()->undoStack()->undo();
+      QVERIFY(window->isWindowModified());
+      QVERIFY(window->saveDesign(false));
+      QCOMPARE(read_all(path).toStdString(), modified);
+      QVERIFY(!window->isWindowModified());
+      QVERIFY(!QFile::exists(window->autosave()->designPath()));
+      // Undoing back to the saved state removes the autosave; a clean close leaves nothing.
+      edit(*window, "jc", 35.0);
+      QVERIFY(window->autosave()->writeNow().isEmpty());
+      QVERIFY(QFile::exists(window->autosave()->designPath()));
+      window->controller()->undoStack()->undo();
+      QVERIFY(!QFile::exists(window->autosave()->designPath()));
+      QVERIFY(window->close());
+    }
+    QVERIFY(QDir(autosave_dir.path()).entryList(QDir::Files).isEmpty());
+    {  // Discard at the next start removes it for good.
+      Answers answers;
+      auto window = make_window(answers);
+      edit(*window, "jc", 36.0);
+      QVERIFY(window->autosave()->writeNow().isEmpty());
+    }
+    {
+      Answers answers;
+      answers.restore = false;
+      auto window = make_window(answers);
+      QVERIFY(!window->offerAutosaveRestore());
+      QCOMPARE(answers.offered.size(), std::size_t{1});
+      QVERIFY(answers.offered[0].original_path.isEmpty());  // it was untitled
+      QVERIFY(!window->isWindowModified());
+      QVERIFY(window->close());
+    }
+    QVERIFY(QDir(autosave_dir.path()).entryList(QDir::Files).isEmpty());
   }
 
   void openingABadFileNamesTheProblem() {
@@ -795,6 +888,9 @@ class GuiTest : public QObject {
 int main(int argc, char** argv) {
   gerotor::gui::OcctView::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
+  // Autosaves of every test window go to a folder of their own, never to the user's.
+  QTemporaryDir autosave_dir;
+  qputenv("GEROTOR_AUTOSAVE_DIR", autosave_dir.path().toLocal8Bit());
   GuiTest test;
   return QTest::qExec(&test, argc, argv);
 }
