@@ -4,18 +4,22 @@
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
+#include <QBuffer>
 #include <QChartView>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QEventLoop>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressDialog>
-#include <QSaveFile>
+#include <QPushButton>
 #include <QSlider>
 #include <QSplitter>
 #include <QStatusBar>
@@ -23,13 +27,19 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QUndoStack>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
+#include <filesystem>
 #include <numbers>
+#include <system_error>
+
+#include <unistd.h>
 
 #include "comparison_dialog.hpp"
 #include "controller.hpp"
 #include "design_panel.hpp"
+#include "gerotor/file_io.hpp"
 #include "gerotor/results_io.hpp"
 #include "gerotor/sweep.hpp"
 #include "gerotor/units.hpp"
@@ -45,25 +55,43 @@ namespace {
 
 constexpr int angle_slider_steps = 3600;  // 0.1° per step
 
-QString write_text(const QString& path, const std::string& text) {
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly)) return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
-  file.write(text.data(), static_cast<qint64>(text.size()));
-  if (!file.commit()) return QStringLiteral("cannot write %1: %2").arg(path, file.errorString());
+/// Every file the window writes goes through core's atomic writer (temporary beside the target, fsync,
+/// rename): a failure leaves the old file intact and its message names the file and the OS reason.
+QString write_text(const QString& path, std::string_view text) {
+  try {
+    write_file_atomically(path.toStdString(), text);
+  } catch (const std::exception& error) {
+    return QString::fromUtf8(error.what());
+  }
   return {};
 }
 
+QString write_bytes(const QString& path, const QByteArray& bytes) {
+  return write_text(path, std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+}
+
+QString write_png(QWidget* widget, const QString& path) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (!widget->grab().save(&buffer, "PNG")) return QStringLiteral("cannot write '%1': the image could not be encoded as PNG").arg(path);
+  return write_bytes(path, bytes);
+}
+
 QString render_svg(QWidget* widget, const QString& path, const QString& title) {
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
   QSvgGenerator generator;
-  generator.setFileName(path);
+  generator.setOutputDevice(&buffer);
   generator.setSize(widget->size());
   generator.setViewBox(QRect(QPoint(0, 0), widget->size()));
   generator.setTitle(title);
   QPainter painter;
-  if (!painter.begin(&generator)) return QStringLiteral("cannot write %1").arg(path);
+  if (!painter.begin(&generator)) return QStringLiteral("cannot write '%1': the SVG could not be drawn").arg(path);
   widget->render(&painter, QPoint(), QRegion(), QWidget::DrawChildren);
   painter.end();
-  return QFile::exists(path) ? QString() : QStringLiteral("cannot write %1").arg(path);
+  return write_bytes(path, bytes);
 }
 
 }  // namespace
@@ -157,6 +185,33 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), controller_(new C
   connect(occt_view_, &OcctView::buildFailed, this, [this](const QString& message) {
     statusBar()->showMessage(QStringLiteral("3D: ") + message);
   });
+
+  prompts_.unsaved_changes = [this](const QString& question) {
+    return QMessageBox::question(this, QStringLiteral("Unsaved changes"), question,
+                                 QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+  };
+  prompts_.restore_autosave = [this](const Autosave::Orphan& orphan) {
+    QMessageBox box(QMessageBox::Question, QStringLiteral("Restore unsaved work"),
+                    QStringLiteral("A session of Gerotor Studio did not close normally and left unsaved work:\n\n"
+                                   "“%1”, edited from %2, autosaved %3.\n\nRestore it?")
+                        .arg(orphan.design_name.isEmpty() ? QStringLiteral("(unreadable design)") : orphan.design_name,
+                             orphan.original_path.isEmpty() ? QStringLiteral("an untitled design") : orphan.original_path,
+                             QLocale().toString(orphan.written, QLocale::ShortFormat)),
+                    QMessageBox::NoButton, this);
+    QPushButton* restore = box.addButton(QStringLiteral("Restore"), QMessageBox::AcceptRole);
+    box.addButton(QMessageBox::Discard);
+    box.setDefaultButton(restore);
+    box.exec();
+    return box.clickedButton() == restore;
+  };
+  prompts_.save_path = [this](const QString& suggested) {
+    return QFileDialog::getSaveFileName(this, QStringLiteral("Save design"), suggested, QStringLiteral("Design files (*.json)"));
+  };
+  prompts_.warning = [this](const QString& title, const QString& text) { QMessageBox::warning(this, title, text); };
+
+  autosave_ = std::make_unique<Autosave>(controller_);
+  connect(autosave_.get(), &Autosave::failed, this, [this](const QString& message) { statusBar()->showMessage(message); });
+
   buildMenus();
   updateTitle();
   statusBar()->showMessage(QStringLiteral("valid design"));
@@ -166,6 +221,7 @@ MainWindow::~MainWindow() {
   // Delete the views while the controller they point to is alive (children are otherwise deleted in
   // creation order, the controller first), and let nothing call back into this half-destroyed window.
   timer_->stop();
+  autosave_.reset();  // keeps its files: only a clean close (closeEvent) removes them
   controller_->undoStack()->disconnect(this);
   controller_->disconnect(this);
   delete takeCentralWidget();
@@ -180,10 +236,50 @@ void MainWindow::onTick() {
   controller_->setShaftAngle(controller_->shaftAngle() + 4.0 * units::degree);
 }
 
-void MainWindow::updateTitle() {
+QString MainWindow::documentName() const {
   const QString path = controller_->filePath();
-  const QString name = path.isEmpty() ? QString::fromStdString(controller_->design().name) : QFileInfo(path).fileName();
-  setWindowTitle(QStringLiteral("%1%2 — Gerotor Studio").arg(name, controller_->undoStack()->isClean() ? QString() : QStringLiteral(" *")));
+  return path.isEmpty() ? QString::fromStdString(controller_->design().name) : QFileInfo(path).fileName();
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(QStringLiteral("%1[*] — Gerotor Studio").arg(documentName()));
+  setWindowModified(controller_->isModified());
+}
+
+bool MainWindow::settleUnsavedChanges(const QString& action) {
+  if (!controller_->isModified()) return true;
+  const QString question = QStringLiteral("“%1” has unsaved changes. Save them before %2?").arg(documentName(), action);
+  switch (prompts_.unsaved_changes(question)) {
+    case QMessageBox::Save: return saveDesign(false);  // a failed or cancelled save aborts the action
+    case QMessageBox::Discard: return true;  // the autosave goes when the next design is opened or the window closes
+    default: return false;
+  }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!settleUnsavedChanges(QStringLiteral("quitting"))) {
+    event->ignore();
+    return;
+  }
+  autosave_->remove();  // a clean exit: nothing to recover
+  event->accept();
+}
+
+bool MainWindow::offerAutosaveRestore() {
+  for (const Autosave::Orphan& orphan : autosave_->orphans()) {
+    if (!prompts_.restore_autosave(orphan)) {
+      Autosave::discard(orphan);
+      continue;
+    }
+    if (!settleUnsavedChanges(QStringLiteral("restoring the autosaved work"))) return false;
+    const QString error = autosave_->restore(orphan);
+    if (error.isEmpty()) {
+      statusBar()->showMessage(QStringLiteral("restored unsaved work (not saved yet)"), 10000);
+      return true;
+    }
+    prompts_.warning(QStringLiteral("Restore unsaved work"), error);  // its files stay for the next start
+  }
+  return false;
 }
 
 void MainWindow::buildMenus() {
@@ -193,10 +289,7 @@ void MainWindow::buildMenus() {
   file->addAction(QStringLiteral("Save &as…"), QKeySequence::SaveAs, this, [this] { saveDesign(true); });
   QMenu* presets = file->addMenu(QStringLiteral("&Presets"));
   for (const QString& name : QDir(QStringLiteral(":/examples")).entryList({QStringLiteral("*.json")})) {
-    presets->addAction(name, this, [this, name] {
-      const QString error = controller_->openResource(QStringLiteral(":/examples/") + name);
-      if (!error.isEmpty()) QMessageBox::warning(this, QStringLiteral("Preset"), error);
-    });
+    presets->addAction(name, this, [this, name] { openPreset(QStringLiteral(":/examples/") + name); });
   }
   file->addSeparator();
   file->addAction(QStringLiteral("&Quit"), QKeySequence::Quit, this, &QWidget::close);
@@ -235,22 +328,46 @@ void MainWindow::buildMenus() {
 void MainWindow::openDesign() {
   const QString path = QFileDialog::getOpenFileName(this, QStringLiteral("Open design"), QString(),
                                                     QStringLiteral("Design files (*.json);;All files (*)"));
-  if (path.isEmpty()) return;
-  const QString error = controller_->openFile(path);
-  if (!error.isEmpty()) QMessageBox::warning(this, QStringLiteral("Open design"), error);
+  if (!path.isEmpty()) openDesignFile(path);
+}
+
+bool MainWindow::openDesignFile(const QString& path) {
+  // Read first: a file that cannot be opened does not ask about the current design's changes.
+  Design design;
+  QString error = Controller::readDesign(path, design);
+  if (error.isEmpty()) {
+    if (!settleUnsavedChanges(QStringLiteral("opening %1").arg(QFileInfo(path).fileName()))) return false;
+    error = controller_->openFile(path);  // read again: "Save" may just have written this very file
+  }
+  if (!error.isEmpty()) {
+    prompts_.warning(QStringLiteral("Open design"), error);
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::openPreset(const QString& resource) {
+  if (!settleUnsavedChanges(QStringLiteral("loading the preset %1").arg(QFileInfo(resource).fileName()))) return false;
+  const QString error = controller_->openResource(resource);
+  if (!error.isEmpty()) {
+    prompts_.warning(QStringLiteral("Preset"), error);
+    return false;
+  }
+  return true;
 }
 
 bool MainWindow::saveDesign(bool ask_path) {
   QString path = controller_->filePath();
   if (ask_path || path.isEmpty()) {
-    path = QFileDialog::getSaveFileName(this, QStringLiteral("Save design"), path, QStringLiteral("Design files (*.json)"));
+    path = prompts_.save_path(path);
     if (path.isEmpty()) return false;
   }
-  const QString error = controller_->saveFile(path);
+  const QString error = controller_->saveFile(path);  // core's atomic writer; names the file and the reason
   if (!error.isEmpty()) {
-    QMessageBox::warning(this, QStringLiteral("Save design"), error);
+    prompts_.warning(QStringLiteral("Save design"), error);
     return false;
   }
+  autosave_->remove();
   return true;
 }
 
@@ -275,7 +392,7 @@ void MainWindow::exportInteractive(ExportKind kind) {
   const QString path = QFileDialog::getSaveFileName(this, QStringLiteral("Export"), QString(), filter);
   if (path.isEmpty()) return;
   const QString error = exportTo(kind, path, false);
-  if (!error.isEmpty()) QMessageBox::warning(this, QStringLiteral("Export"), error);
+  if (!error.isEmpty()) prompts_.warning(QStringLiteral("Export"), error);
   else statusBar()->showMessage(QStringLiteral("exported %1").arg(path), 5000);
 }
 
@@ -301,9 +418,9 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
         if (map == nullptr) return QStringLiteral("no efficiency map computed yet");
         return write_text(path, sweep_to_csv(*map));
       }
-      case ExportKind::plot_png: return currentPlotWidget()->grab().save(path, "PNG") ? QString() : QStringLiteral("cannot write ") + path;
+      case ExportKind::plot_png: return write_png(currentPlotWidget(), path);
       case ExportKind::plot_svg: return render_svg(currentPlotWidget(), path, plots_->tabText(plots_->currentIndex()));
-      case ExportKind::view2d_png: return profile_view_->grab().save(path, "PNG") ? QString() : QStringLiteral("cannot write ") + path;
+      case ExportKind::view2d_png: return write_png(profile_view_, path);
       case ExportKind::view2d_svg: return render_svg(profile_view_, path, QStringLiteral("rotor pair"));
       case ExportKind::step:
       case ExportKind::iges:
@@ -316,13 +433,20 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
   // CAD: build and write in a worker to a temporary file, renamed over the target unless cancelled.
   if (export_running_) return QStringLiteral("another export is still running");
   if (export_worker_.joinable()) export_worker_.join();
+  if (QFileInfo(path).isDir()) return QStringLiteral("cannot write '%1': it is a directory").arg(path);
+  const QString part = path + QStringLiteral(".part");
+  {
+    // Fail at once, with the OS reason, where the file cannot be written (OCCT's writers give none).
+    QFile probe(part);
+    if (!probe.open(QIODevice::WriteOnly)) return QStringLiteral("cannot write '%1': %2").arg(path, probe.errorString());
+  }
   export_running_ = true;
   auto cancel = std::make_shared<std::atomic<bool>>(false);
   export_cancel_ = cancel;
   auto outcome = std::make_shared<QString>();
   auto done = std::make_shared<std::atomic<bool>>(false);
   const PortGeometry ports = analysis->flow.ports;
-  const std::string temporary = (path + QStringLiteral(".part")).toStdString();
+  const std::string temporary = part.toStdString();
   export_worker_ = std::thread([design, ports, angle, kind, temporary, cancel, outcome, done] {
     try {
       auto pair = RotorPair::build(design);
@@ -353,17 +477,32 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
   if (export_worker_.joinable()) export_worker_.join();
   export_running_ = false;
   progress.reset();
-  const QString part = path + QStringLiteral(".part");
   if (cancel->load()) {
     QFile::remove(part);
     return QStringLiteral("cancelled: nothing written");
   }
   if (!outcome->isEmpty()) {
     QFile::remove(part);
-    return *outcome;
+    return QStringLiteral("cannot write '%1': %2").arg(path, *outcome);
   }
-  QFile::remove(path);
-  if (!QFile::rename(part, path)) return QStringLiteral("cannot move the export to %1").arg(path);
+  {
+    // On disk before the rename, so a crash leaves the old file or the whole new one.
+    QFile written(part);
+    QString reason;
+    if (!written.open(QIODevice::ReadWrite)) reason = written.errorString();
+    else if (::fsync(written.handle()) != 0) reason = QString::fromLocal8Bit(std::strerror(errno));
+    if (!reason.isEmpty()) {
+      QFile::remove(part);
+      return QStringLiteral("cannot write '%1': %2").arg(path, reason);
+    }
+  }
+  // rename(2) replaces the target atomically: the old file stays until the new one is complete.
+  std::error_code error;
+  std::filesystem::rename(part.toStdString(), path.toStdString(), error);
+  if (error) {
+    QFile::remove(part);
+    return QStringLiteral("cannot write '%1': %2").arg(path, QString::fromLocal8Bit(error.message().c_str()));
+  }
   return {};
 }
 

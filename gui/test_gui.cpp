@@ -4,8 +4,10 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QProgressDialog>
+#include <QScopeGuard>
 #include <QTimer>
 #include <QLineSeries>
 #include <QSignalSpy>
@@ -20,6 +22,7 @@
 #include <cmath>
 
 #include "comparison_dialog.hpp"
+#include "autosave.hpp"
 #include "controller.hpp"
 #include "design_panel.hpp"
 #include "gerotor/design_io.hpp"
@@ -96,6 +99,47 @@ bool wait_for(const std::function<bool()>& condition, int timeout_ms = 20000) {
   return condition();
 }
 
+QByteArray read_all(const QString& path) {
+  QFile file(path);
+  return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+/// What a test's stand-in for the user answered and was asked.
+struct Answers {
+  QMessageBox::StandardButton unsaved = QMessageBox::Cancel;
+  QString save_path;    ///< the path "typed" into the save dialog (empty: cancelled)
+  bool restore = false;
+  QStringList questions, warnings;
+  std::vector<Autosave::Orphan> offered;
+};
+
+/// Replaces every dialog of the window by `answers` (no test ever waits for a human).
+void answer_with(MainWindow& window, Answers& answers) {
+  auto& prompts = window.prompts();
+  prompts.unsaved_changes = [&answers](const QString& question) {
+    answers.questions << question;
+    return answers.unsaved;
+  };
+  prompts.save_path = [&answers](const QString&) { return answers.save_path; };
+  prompts.restore_autosave = [&answers](const Autosave::Orphan& orphan) {
+    answers.offered.push_back(orphan);
+    return answers.restore;
+  };
+  prompts.warning = [&answers](const QString& title, const QString& text) { answers.warnings << title + QStringLiteral(": ") + text; };
+}
+
+/// A window as the user sees it, with `answers` standing in for the user.
+std::unique_ptr<MainWindow> make_window(Answers& answers) {
+  auto window = std::make_unique<MainWindow>();
+  answer_with(*window, answers);
+  window->resize(1280, 800);
+  window->show();
+  return window;
+}
+
+/// Sets one parameter through the window's own design panel (as the user would).
+void edit(MainWindow& window, const char* key, double display_value) { set_spin(window.designPanel()->editor(key), display_value); }
+
 }  // namespace
 
 class GuiTest : public QObject {
@@ -103,11 +147,14 @@ class GuiTest : public QObject {
 
  private:
   std::unique_ptr<MainWindow> window_;
+  Answers answers_;
   [[nodiscard]] Controller* controller() const { return window_->controller(); }
 
  private slots:
   void init() {
+    answers_ = Answers{};
     window_ = std::make_unique<MainWindow>();
+    answer_with(*window_, answers_);
     window_->resize(1280, 800);
     window_->show();
     QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
@@ -257,6 +304,352 @@ class GuiTest : public QObject {
     // Loading it back in the app gives the same design again.
     QVERIFY(controller()->openFile(saved).isEmpty());
     QCOMPARE(design_to_json(controller()->design()), design_to_json(design));
+  }
+
+  void undoAfterOpenNeverSavesIntoAnotherFile() {
+    // Open A, edit it, open B, then every mix of undo and redo before Ctrl+S: whatever is saved goes
+    // to the file it came from. A's file is never touched (B is the current file), B's file only ever
+    // receives designs derived from B.
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    Design a = controller()->design();
+    a.name = "design A";
+    a.geometry.axial_clearance_m = 21 * units::um;
+    Design b = a;
+    b.name = "design B";
+    b.geometry.axial_clearance_m = 33 * units::um;
+    const QString path_a = dir.filePath(QStringLiteral("a.json"));
+    const QString path_b = dir.filePath(QStringLiteral("b.json"));
+    const auto read = [](const QString& path) {
+      QFile file(path);
+      return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+    };
+    for (int undos = 0; undos <= 4; ++undos) {
+      for (int redos = 0; redos <= 2; ++redos) {
+        const QString step = QStringLiteral("undo x%1, redo x%2").arg(undos).arg(redos);
+        write_design_file(path_a.toStdString(), a);
+        write_design_file(path_b.toStdString(), b);
+        const QByteArray bytes_a = read(path_a);
+        QVERIFY(controller()->openFile(path_a).isEmpty());
+        set_spin(window_->designPanel()->editor("jc"), 25.0);
+        QVERIFY(controller()->openFile(path_b).isEmpty());
+        QCOMPARE(controller()->design().name, b.name);
+        set_spin(window_->designPanel()->editor("jp"), 40.0);
+        for (int i = 0; i < undos; ++i) controller()->undoStack()->undo();
+        for (int i = 0; i < redos; ++i) controller()->undoStack()->redo();
+        const std::string shown = design_to_json(controller()->design());
+        const QString target = controller()->filePath();
+        QVERIFY2(!target.isEmpty(), qPrintable(step));
+        QVERIFY2(controller()->saveFile(target).isEmpty(), qPrintable(step));
+        QVERIFY2(read(path_a) == bytes_a, qPrintable(step + QStringLiteral(": A's file was overwritten")));
+        auto saved_b = read_design_file(path_b.toStdString());
+        QVERIFY(saved_b.ok());
+        QVERIFY2(saved_b.value().name == b.name, qPrintable(step + QStringLiteral(": B's file got ") +
+                                                             QString::fromStdString(saved_b.value().name)));
+        QVERIFY2(target == path_b && design_to_json(saved_b.value()) == shown, qPrintable(step));
+      }
+    }
+    // A preset after A: undo cannot bring A back under the preset's (empty) path, nor the preset under A's.
+    const QByteArray bytes_a = read(path_a);
+    QVERIFY(controller()->openFile(path_a).isEmpty());
+    set_spin(window_->designPanel()->editor("jc"), 25.0);
+    QVERIFY(controller()->openResource(QStringLiteral(":/examples/aerospace-fuel-pump.json")).isEmpty());
+    for (int i = 0; i < 3; ++i) controller()->undoStack()->undo();
+    QVERIFY(controller()->filePath().isEmpty());
+    QVERIFY(controller()->design().name != a.name);
+    QCOMPARE(read(path_a), bytes_a);
+  }
+
+  void aDesignJustOpenedIsNotModified() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("opened.json"));
+    Design design = controller()->design();
+    design.geometry.axial_clearance_m = 27 * units::um;
+    write_design_file(path.toStdString(), design);
+    set_spin(window_->designPanel()->editor("jp"), 40.0);
+    QVERIFY(window_->isWindowModified());
+    QVERIFY(controller()->openFile(path).isEmpty());
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(!controller()->undoStack()->canUndo());  // the open starts a new history
+    set_spin(window_->designPanel()->editor("jc"), 31.0);
+    QVERIFY(window_->isWindowModified());
+    controller()->undoStack()->undo();
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(design_to_json(controller()->design()), design_to_json(design));
+    QVERIFY(controller()->openResource(QStringLiteral(":/examples/conjugate-coolant-pump.json")).isEmpty());
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(controller()->filePath().isEmpty());
+  }
+
+  void closeWithUnsavedChangesAsksSaveDiscardCancel() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("pump.json"));
+    write_design_file(path.toStdString(), controller()->design());
+    const QByteArray original = read_all(path);
+    {  // nothing changed: no question
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->close());
+      QVERIFY(answers.questions.isEmpty());
+    }
+    {  // Cancel: the window stays, with its changes
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(path));
+      edit(*window, "jc", 31.0);
+      answers.unsaved = QMessageBox::Cancel;
+      QVERIFY(!window->close());
+      QCOMPARE(answers.questions.size(), 1);
+      QVERIFY2(answers.questions[0].contains(QStringLiteral("pump.json")) && answers.questions[0].contains(QStringLiteral("quitting")),
+               qPrintable(answers.questions[0]));
+      QVERIFY(window->isVisible());
+      QVERIFY(window->isWindowModified());
+      QCOMPARE(window->controller()->design().geometry.axial_clearance_m, 31.0 * units::um);
+      QCOMPARE(read_all(path), original);
+    }
+    {  // Discard: closes, the file is untouched, the autosave is gone
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(path));
+      edit(*window, "jc", 31.0);
+      QVERIFY(window->autosave()->writeNow().isEmpty());
+      QVERIFY(QFile::exists(window->autosave()->designPath()));
+      answers.unsaved = QMessageBox::Discard;
+      QVERIFY(window->close());
+      QCOMPARE(answers.questions.size(), 1);
+      QCOMPARE(read_all(path), original);
+      QVERIFY(!QFile::exists(window->autosave()->designPath()));
+    }
+    {  // Save: written to the file, then closed
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(path));
+      edit(*window, "jc", 31.0);
+      const std::string edited = design_to_json(window->controller()->design());
+      answers.unsaved = QMessageBox::Save;
+      QVERIFY(window->close());
+      QCOMPARE(read_all(path).toStdString(), edited);
+      QVERIFY(!window->isWindowModified());
+      write_design_file(path.toStdString(), controller()->design());
+    }
+    {  // Save of an untitled design, cancelled in the file dialog: stays open
+      Answers answers;
+      auto window = make_window(answers);
+      edit(*window, "jc", 31.0);
+      answers.unsaved = QMessageBox::Save;
+      answers.save_path.clear();
+      QVERIFY(!window->close());
+      QVERIFY(window->isWindowModified());
+    }
+    {  // Save that fails (its folder is gone): stays open, says why
+      QTemporaryDir gone;
+      const QString lost = gone.filePath(QStringLiteral("lost.json"));
+      write_design_file(lost.toStdString(), controller()->design());
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(lost));
+      edit(*window, "jc", 31.0);
+      QVERIFY(gone.remove());
+      answers.unsaved = QMessageBox::Save;
+      QVERIFY(!window->close());
+      QVERIFY(window->isWindowModified());
+      QCOMPARE(answers.warnings.size(), 1);
+      QVERIFY2(answers.warnings[0].contains(lost) && answers.warnings[0].contains(QStringLiteral("No such file or directory")),
+               qPrintable(answers.warnings[0]));
+    }
+  }
+
+  void openAndPresetWithUnsavedChangesAskSaveDiscardCancel() {
+    QTemporaryDir dir;
+    const QString path_a = dir.filePath(QStringLiteral("a.json"));
+    const QString path_b = dir.filePath(QStringLiteral("b.json"));
+    Design a = controller()->design();
+    a.name = "design A";
+    Design b = a;
+    b.name = "design B";
+    write_design_file(path_a.toStdString(), a);
+    write_design_file(path_b.toStdString(), b);
+    const QByteArray bytes_a = read_all(path_a);
+    QVERIFY(window_->openDesignFile(path_a));
+    QVERIFY(answers_.questions.isEmpty());  // the example at start was not modified
+    edit(*window_, "jc", 31.0);
+    const std::string edited_a = design_to_json(controller()->design());
+    // Cancel: nothing happens.
+    answers_.unsaved = QMessageBox::Cancel;
+    QVERIFY(!window_->openDesignFile(path_b));
+    QCOMPARE(answers_.questions.size(), 1);
+    QVERIFY(answers_.questions[0].contains(QStringLiteral("a.json")) && answers_.questions[0].contains(QStringLiteral("b.json")));
+    QCOMPARE(design_to_json(controller()->design()), edited_a);
+    QCOMPARE(controller()->filePath(), path_a);
+    QVERIFY(window_->isWindowModified());
+    QVERIFY(!window_->openPreset(QStringLiteral(":/examples/aerospace-fuel-pump.json")));
+    QCOMPARE(answers_.questions.size(), 2);
+    QCOMPARE(design_to_json(controller()->design()), edited_a);
+    // A file that cannot be read is refused before asking anything.
+    QVERIFY(!window_->openDesignFile(dir.filePath(QStringLiteral("missing.json"))));
+    QCOMPARE(answers_.questions.size(), 2);
+    QCOMPARE(answers_.warnings.size(), 1);
+    QCOMPARE(design_to_json(controller()->design()), edited_a);
+    // Save that fails: A's folder is replaced by nothing → B is not opened, A's edits stay.
+    {
+      QTemporaryDir gone;
+      const QString lost = gone.filePath(QStringLiteral("lost.json"));
+      write_design_file(lost.toStdString(), a);
+      answers_.unsaved = QMessageBox::Discard;
+      QVERIFY(window_->openDesignFile(lost));
+      QCOMPARE(answers_.questions.size(), 3);
+      edit(*window_, "jc", 29.0);
+      const std::string edited_lost = design_to_json(controller()->design());
+      QVERIFY(gone.remove());
+      answers_.unsaved = QMessageBox::Save;
+      QVERIFY(!window_->openDesignFile(path_b));
+      QCOMPARE(design_to_json(controller()->design()), edited_lost);
+      QCOMPARE(answers_.warnings.size(), 2);
+      QVERIFY(answers_.warnings[1].contains(lost));
+      answers_.unsaved = QMessageBox::Discard;
+      QVERIFY(window_->openDesignFile(path_a));
+      edit(*window_, "jc", 31.0);
+    }
+    // Discard: B opens, A's file untouched.
+    answers_.unsaved = QMessageBox::Discard;
+    QVERIFY(window_->openDesignFile(path_b));
+    QCOMPARE(controller()->design().name, b.name);
+    QCOMPARE(controller()->filePath(), path_b);
+    QVERIFY(!window_->isWindowModified());
+    QCOMPARE(read_all(path_a), bytes_a);
+    // Save: A's edits are written to A, then B opens.
+    QVERIFY(window_->openDesignFile(path_a));
+    edit(*window_, "jc", 31.0);
+    answers_.unsaved = QMessageBox::Save;
+    QVERIFY(window_->openDesignFile(path_b));
+    QCOMPARE(read_all(path_a).toStdString(), edited_a);
+    QCOMPARE(controller()->design().name, b.name);
+    QVERIFY(!window_->isWindowModified());
+    // A preset with changes: Discard loads it, untitled and unmodified.
+    edit(*window_, "jp", 40.0);
+    answers_.unsaved = QMessageBox::Discard;
+    const int asked = static_cast<int>(answers_.questions.size());
+    QVERIFY(window_->openPreset(QStringLiteral(":/examples/aerospace-fuel-pump.json")));
+    QCOMPARE(answers_.questions.size(), asked + 1);
+    QVERIFY(controller()->filePath().isEmpty());
+    QVERIFY(!window_->isWindowModified());
+    QVERIFY(design_to_json(read_design_file(path_b.toStdString()).value()) == design_to_json(b));
+  }
+
+  void saveAndExportErrorsNameTheFileAndTheReason() {
+    QTemporaryDir dir;
+    const QString missing = dir.filePath(QStringLiteral("no-such-folder"));
+    const QString reason = QStringLiteral("No such file or directory");
+    // Save as into a folder that does not exist.
+    answers_.save_path = missing + QStringLiteral("/design.json");
+    QVERIFY(!window_->saveDesign(true));
+    QCOMPARE(answers_.warnings.size(), 1);
+    QVERIFY2(answers_.warnings[0].contains(answers_.save_path) && answers_.warnings[0].contains(reason), qPrintable(answers_.warnings[0]));
+    QVERIFY(controller()->filePath().isEmpty());  // the path of a failed save is not taken
+    // Every export kind.
+    const std::pair<ExportKind, const char*> kinds[] = {
+        {ExportKind::dxf, "p.dxf"},          {ExportKind::svg_profiles, "p.svg"}, {ExportKind::results_csv, "r.csv"},
+        {ExportKind::results_json, "r.json"}, {ExportKind::plot_png, "plot.png"}, {ExportKind::plot_svg, "plot.svg"},
+        {ExportKind::view2d_png, "v.png"},   {ExportKind::view2d_svg, "v.svg"},   {ExportKind::step, "s.step"}};
+    for (const auto& [kind, name] : kinds) {
+      const QString target = missing + QLatin1Char('/') + QString::fromLatin1(name);
+      const QString error = window_->exportTo(kind, target, true);
+      QVERIFY2(error.contains(target) && error.contains(reason), qPrintable(target + QStringLiteral(": ") + error));
+    }
+    // A directory in the way names itself; an existing file survives a failed export untouched.
+    const QString folder = dir.filePath(QStringLiteral("folder.csv"));
+    QVERIFY(QDir().mkpath(folder));
+    const QString error = window_->exportTo(ExportKind::results_csv, folder);
+    QVERIFY2(error.contains(folder) && error.contains(QStringLiteral("directory")), qPrintable(error));
+    const QString step_folder = dir.filePath(QStringLiteral("folder.step"));
+    QVERIFY(QDir().mkpath(step_folder));
+    const QString step_error = window_->exportTo(ExportKind::step, step_folder, true);
+    QVERIFY2(step_error.contains(step_folder) && step_error.contains(QStringLiteral("directory")), qPrintable(step_error));
+    // Nothing half-written is left behind.
+    const QStringList left = QDir(dir.path()).entryList(QDir::Files | QDir::Hidden);
+    QVERIFY2(left.isEmpty(), qPrintable(left.join(QLatin1Char(' '))));
+  }
+
+  void autosaveBringsBackWorkAfterACrash() {
+    QTemporaryDir autosave_dir;
+    const QByteArray previous_dir = qgetenv("GEROTOR_AUTOSAVE_DIR");
+    qputenv("GEROTOR_AUTOSAVE_DIR", autosave_dir.path().toLocal8Bit());
+    const auto restore_env = qScopeGuard([&previous_dir] { qputenv("GEROTOR_AUTOSAVE_DIR", previous_dir); });
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("pump.json"));
+    write_design_file(path.toStdString(), controller()->design());
+    const QByteArray original = read_all(path);
+    std::string modified;
+    QString autosaved;
+    {
+      Answers answers;
+      auto window = make_window(answers);
+      QVERIFY(window->openDesignFile(path));
+      QVERIFY(!window->autosave()->isPending());
+      edit(*window, "jc", 31.0);
+      edit(*window, "jp", 40.0);
+      QVERIFY(window->autosave()->isPending());  // debounced: written 2 s after the last change
+      QVERIFY(window->autosave()->writeNow().isEmpty());
+      modified = design_to_json(window->controller()->design());
+      autosaved = window->autosave()->designPath();
+      QVERIFY(autosaved.startsWith(autosave_dir.path()));
+      QCOMPARE(read_all(autosaved).toStdString(), modified);  // the design itself, untouched
+      // A second window while the first is alive: its work is not offered.
+      Answers other_answers;
+      auto other = make_window(other_answers);
+      QVERIFY(!other->offerAutosaveRestore());
+      QVERIFY(other_answers.offered.empty());
+      // The window goes without its close prompt: a crash.
+    }
+    QVERIFY(QFile::exists(autosaved));
+    QCOMPARE(read_all(path), original);
+    {
+      Answers answers;
+      answers.restore = true;
+      auto window = make_window(answers);
+      QVERIFY(window->offerAutosaveRestore());
+      QCOMPARE(answers.offered.size(), std::size_t{1});
+      QCOMPARE(answers.offered[0].original_path, path);
+      QCOMPARE(answers.offered[0].design_name, QString::fromStdString(controller()->design().name));
+      QCOMPARE(design_to_json(window->controller()->design()), modified);
+      QVERIFY(window->isWindowModified());
+      QCOMPARE(window->controller()->filePath(), path);
+      QVERIFY(!window->controller()->undoStack()->canUndo());
+      QVERIFY(!QFile::exists(autosaved));  // taken over by this window's own autosave
+      QCOMPARE(read_all(window->autosave()->designPath()).toStdString(), modified);
+      // Undo cannot make it look saved; Save writes it to the original file and removes the autosave.
+      window->controller()->undoStack()->undo();
+      QVERIFY(window->isWindowModified());
+      QVERIFY(window->saveDesign(false));
+      QCOMPARE(read_all(path).toStdString(), modified);
+      QVERIFY(!window->isWindowModified());
+      QVERIFY(!QFile::exists(window->autosave()->designPath()));
+      // Undoing back to the saved state removes the autosave; a clean close leaves nothing.
+      edit(*window, "jc", 35.0);
+      QVERIFY(window->autosave()->writeNow().isEmpty());
+      QVERIFY(QFile::exists(window->autosave()->designPath()));
+      window->controller()->undoStack()->undo();
+      QVERIFY(!QFile::exists(window->autosave()->designPath()));
+      QVERIFY(window->close());
+    }
+    QVERIFY(QDir(autosave_dir.path()).entryList(QDir::Files).isEmpty());
+    {  // Discard at the next start removes it for good.
+      Answers answers;
+      auto window = make_window(answers);
+      edit(*window, "jc", 36.0);
+      QVERIFY(window->autosave()->writeNow().isEmpty());
+    }
+    {
+      Answers answers;
+      answers.restore = false;
+      auto window = make_window(answers);
+      QVERIFY(!window->offerAutosaveRestore());
+      QCOMPARE(answers.offered.size(), std::size_t{1});
+      QVERIFY(answers.offered[0].original_path.isEmpty());  // it was untitled
+      QVERIFY(!window->isWindowModified());
+      QVERIFY(window->close());
+    }
+    QVERIFY(QDir(autosave_dir.path()).entryList(QDir::Files).isEmpty());
   }
 
   void openingABadFileNamesTheProblem() {
@@ -495,6 +888,9 @@ class GuiTest : public QObject {
 int main(int argc, char** argv) {
   gerotor::gui::OcctView::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
+  // Autosaves of every test window go to a folder of their own, never to the user's.
+  QTemporaryDir autosave_dir;
+  qputenv("GEROTOR_AUTOSAVE_DIR", autosave_dir.path().toLocal8Bit());
   GuiTest test;
   return QTest::qExec(&test, argc, argv);
 }
