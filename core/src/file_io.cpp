@@ -101,99 +101,27 @@ std::string read_file_bounded(const std::filesystem::path& path, std::size_t max
 }
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view text) {
-  if (path.empty()) throw FileError("cannot write a file with an empty name");
-  std::filesystem::path target = path;
-  std::error_code error;
-  // A symbolic link is followed: the file it points to is replaced, the link stays.
-  if (std::filesystem::is_symlink(target, error)) {
-    const auto resolved = std::filesystem::canonical(target, error);
-    if (!error) target = resolved;
-  }
-  const std::string target_name = target.string();
-  struct stat existing {};
-  const bool exists = ::stat(target_name.c_str(), &existing) == 0;
-  if (exists && S_ISDIR(existing.st_mode)) throw FileError("cannot write '" + path.string() + "': it is a directory");
-  if (exists && !S_ISREG(existing.st_mode)) {
+  FileReplacement replacement(path);
+  if (replacement.in_place()) {
     // A device or pipe (/dev/stdout, /dev/null, a FIFO) cannot be replaced: write into it.
-    const int fd = ::open(target_name.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
+    const int fd = ::open(replacement.path().c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY);
     if (fd < 0) throw FileError("cannot write '" + path.string() + "': " + os_reason(errno));
     Descriptor out(fd);
     if (const int e = write_all(fd, text); e != 0) throw FileError("cannot write '" + path.string() + "': " + os_reason(e));
     if (const int e = out.close_now(); e != 0) throw FileError("cannot write '" + path.string() + "': " + os_reason(e));
     return;
   }
-
-  // Mode of the result: the replaced file's, or the usual one for a new file (0666 less the umask).
-  mode_t mode = 0;
-  if (exists) {
-    mode = existing.st_mode & 07777;
-  } else {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    mode = static_cast<mode_t>(0666 & ~mask);
+  if (const int e = write_all(replacement.descriptor(), text); e != 0) {
+    throw FileError("cannot write '" + path.string() + "': " + os_reason(e));  // the destructor removes the temporary
   }
-  const std::string directory = target.has_parent_path() ? target.parent_path().string() : std::string(".");
-
-  // First choice: an unnamed file in the target's directory (O_TMPFILE), given a name only once it is
-  // complete and on disk, so that even a kill -9 leaves nothing behind. Where the file system has no
-  // O_TMPFILE, a named temporary file that every failure path removes.
-  const int unnamed = ::open(directory.c_str(), O_TMPFILE | O_WRONLY | O_CLOEXEC, mode);
-  if (unnamed >= 0) {
-    Descriptor out(unnamed);
-    if (const int e = write_all(unnamed, text); e != 0) throw FileError("cannot write '" + path.string() + "': " + os_reason(e));
-    if (::fchmod(unnamed, mode) != 0 || ::fsync(unnamed) != 0) {
-      throw FileError("cannot write '" + path.string() + "': " + os_reason(errno));
-    }
-    const std::string fd_path = "/proc/self/fd/" + std::to_string(unnamed);
-    for (int attempt = 0; attempt < 100; ++attempt) {
-      const std::string temporary = target_name + strprintf(".%d-%d", static_cast<int>(::getpid()), attempt) +
-                                    temporary_file_suffix;
-      if (::linkat(AT_FDCWD, fd_path.c_str(), AT_FDCWD, temporary.c_str(), AT_SYMLINK_FOLLOW) != 0) {
-        if (errno == EEXIST) continue;
-        break;  // no /proc, or linking not allowed here: fall back to a named temporary file
-      }
-      if (::rename(temporary.c_str(), target_name.c_str()) != 0) {
-        const int e = errno;
-        ::unlink(temporary.c_str());
-        throw FileError("cannot replace '" + path.string() + "': " + os_reason(e));
-      }
-      if (const int e = out.close_now(); e != 0) throw FileError("cannot write '" + path.string() + "': " + os_reason(e));
-      return;
-    }
-  } else if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL && errno != ENOENT) {
-    throw FileError("cannot write '" + path.string() + "': " + os_reason(errno));
-  } else if (errno == ENOENT) {
-    throw FileError("cannot write '" + path.string() + "': " + os_reason(ENOENT) + " (no directory '" + directory + "')");
-  }
-
-  std::string temporary = target_name + ".XXXXXX" + temporary_file_suffix;
-  const int suffix_length = static_cast<int>(std::strlen(temporary_file_suffix));
-  const int fd = ::mkstemps(temporary.data(), suffix_length);
-  if (fd < 0) throw FileError("cannot write '" + path.string() + "': " + os_reason(errno));
-  Descriptor out(fd);
-  auto fail = [&](int error_number) {
-    out.close_now();
-    ::unlink(temporary.c_str());
-    throw FileError("cannot write '" + path.string() + "': " + os_reason(error_number));
-  };
-  if (const int e = write_all(fd, text); e != 0) fail(e);
-  if (::fchmod(fd, mode) != 0) fail(errno);
-  if (::fsync(fd) != 0) fail(errno);
-  if (const int e = out.close_now(); e != 0) {
-    ::unlink(temporary.c_str());
-    throw FileError("cannot write '" + path.string() + "': " + os_reason(e));
-  }
-  if (::rename(temporary.c_str(), target_name.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(temporary.c_str());
-    throw FileError("cannot replace '" + path.string() + "': " + os_reason(e));
-  }
+  replacement.commit();
 }
 
 FileReplacement::FileReplacement(const std::filesystem::path& target) : target_(target) {
   if (target.empty()) throw FileError("cannot write a file with an empty name");
   resolved_ = target;
   std::error_code error;
+  // A symbolic link is followed: the file it points to is replaced, the link stays.
   if (std::filesystem::is_symlink(resolved_, error)) {
     const auto canonical = std::filesystem::canonical(resolved_, error);
     if (!error) resolved_ = canonical;
@@ -206,7 +134,34 @@ FileReplacement::FileReplacement(const std::filesystem::path& target) : target_(
     temporary_ = resolved_;
     return;
   }
-  mode_ = exists_ ? (existing.st_mode & 07777) : 0;
+  if (exists_) {
+    mode_ = existing.st_mode & 07777;
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode_ = 0666 & ~mask;
+  }
+  const std::string directory = resolved_.has_parent_path() ? resolved_.parent_path().string() : std::string(".");
+
+  // First choice: an unnamed file in the target's directory (O_TMPFILE), reached by writers through
+  // /proc/self/fd/N and given a name only once it is complete and on disk, so that even a kill -9
+  // leaves nothing behind. Where the file system (or /proc) does not allow it, a named temporary file
+  // that every failure path removes.
+  const int unnamed = ::open(directory.c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, static_cast<mode_t>(mode_));
+  if (unnamed >= 0) {
+    const std::string fd_path = "/proc/self/fd/" + std::to_string(unnamed);
+    if (::access(fd_path.c_str(), W_OK) == 0) {
+      fd_ = unnamed;
+      unnamed_ = true;
+      temporary_ = fd_path;
+      return;
+    }
+    ::close(unnamed);
+  } else if (errno == ENOENT) {
+    throw FileError("cannot write '" + target.string() + "': " + os_reason(ENOENT) + " (no directory '" + directory + "')");
+  } else if (errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL) {
+    throw FileError("cannot write '" + target.string() + "': " + os_reason(errno));
+  }
   std::string name = resolved_.string() + ".XXXXXX" + temporary_file_suffix;
   const int fd = ::mkstemps(name.data(), static_cast<int>(std::strlen(temporary_file_suffix)));
   if (fd < 0) throw FileError("cannot write '" + target.string() + "': " + os_reason(errno));
@@ -222,9 +177,9 @@ void FileReplacement::discard() noexcept {
   if (done_) return;
   done_ = true;
   if (in_place_) return;
-  if (fd_ >= 0) ::close(fd_);
+  if (fd_ >= 0) ::close(fd_);  // an unnamed file vanishes with its last descriptor
   fd_ = -1;
-  ::unlink(temporary_.c_str());
+  if (!unnamed_) ::unlink(temporary_.c_str());
 }
 
 void FileReplacement::commit() {
@@ -237,15 +192,31 @@ void FileReplacement::commit() {
     discard();
     throw FileError(std::string("cannot ") + verb + " '" + target_.string() + "': " + os_reason(error_number));
   };
-  // mkstemps makes the file 0600; give it the mode the file had, or the usual one for a new file.
-  mode_t mode = static_cast<mode_t>(mode_);
-  if (!exists_) {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    mode = static_cast<mode_t>(0666 & ~mask);
-  }
-  if (::fchmod(fd_, mode) != 0) fail("write", errno);
+  // The temporary file was made 0600 (mkstemps) or by a writer's open; give it the target's mode.
+  if (::fchmod(fd_, static_cast<mode_t>(mode_)) != 0) fail("write", errno);
   if (::fsync(fd_) != 0) fail("write", errno);
+  if (unnamed_) {
+    // Name it (a unique name beside the target) for the instant before the rename.
+    for (int attempt = 0;; ++attempt) {
+      const std::string named = resolved_.string() + strprintf(".%d-%d", static_cast<int>(::getpid()), attempt) +
+                                temporary_file_suffix;
+      if (::linkat(AT_FDCWD, temporary_.c_str(), AT_FDCWD, named.c_str(), AT_SYMLINK_FOLLOW) != 0) {
+        if (errno == EEXIST && attempt < 100) continue;
+        fail("write", errno);
+      }
+      if (::rename(named.c_str(), resolved_.c_str()) != 0) {
+        const int e = errno;
+        ::unlink(named.c_str());
+        fail("replace", e);
+      }
+      break;
+    }
+    const int closed = ::close(fd_);
+    fd_ = -1;
+    done_ = true;
+    if (closed != 0) throw FileError("cannot write '" + target_.string() + "': " + os_reason(errno));
+    return;
+  }
   const int closed = ::close(fd_);
   fd_ = -1;
   if (closed != 0) fail("write", errno);

@@ -45,8 +45,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view t
 /// Suffix of the temporary files write_file_atomically() makes (and removes on failure).
 inline constexpr const char* temporary_file_suffix = ".saving";
 
-/// For writers that only take a path (OpenCASCADE's STEP, IGES and STL writers): a unique temporary
-/// file beside the target (`<target>.XXXXXX.saving`, made by mkstemps) to write to, and commit() to
+/// For writers that only take a path (OpenCASCADE's STEP, IGES and STL writers): a temporary file in
+/// the target's directory to write to (unnamed, O_TMPFILE, reached as /proc/self/fd/N; or where that
+/// is not possible `<target>.XXXXXX.saving`, made by mkstemps), and commit() to
 /// flush it to disk and rename it over the target, with the same guarantees as write_file_atomically:
 /// a kill -9 or a full disk leaves the old file intact. Destroying it uncommitted removes the
 /// temporary file, so every failure path (an exception included) cleans up. A symbolic link is
@@ -64,6 +65,8 @@ class FileReplacement {
   [[nodiscard]] const std::filesystem::path& path() const { return temporary_; }
   /// True when the target is a device or pipe written in place (nothing to rename).
   [[nodiscard]] bool in_place() const { return in_place_; }
+  /// The temporary file's descriptor, open for reading and writing (-1 when in_place()).
+  [[nodiscard]] int descriptor() const { return fd_; }
   /// Gives the file the target's mode (a new file: 0666 less the umask), fsyncs it and renames it
   /// over the target; on failure removes it and throws FileError. Only the first call does anything.
   void commit();
@@ -76,6 +79,7 @@ class FileReplacement {
   std::filesystem::path temporary_;
   int fd_ = -1;
   bool in_place_ = false;
+  bool unnamed_ = false;  ///< an O_TMPFILE file: path() is /proc/self/fd/N, no name until commit()
   bool exists_ = false;
   unsigned mode_ = 0;
   bool done_ = false;
