@@ -261,6 +261,18 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       return emit(out, err, "Wrote " + svg_path + " (shaft angle " + strprintf("%g", angle_deg) + " deg)\n");
     }
     if (export_command->parsed()) {
+      for (const char* name : {"--step", "--stl", "--iges", "--dxf", "--svg"}) {
+        const CLI::Option* option = export_command->get_option(name);
+        if (option->count() > 0 && option->as<std::string>().empty()) {
+          err << "error: argument: " << name << " needs a file name, not an empty one\n";
+          return exit_invalid;
+        }
+      }
+      if (!outputs_are_distinct(err, {{"design file", export_path}},
+                                {{"--step", export_step}, {"--iges", export_iges}, {"--stl", export_stl},
+                                 {"--dxf", export_dxf}, {"--svg", export_svg}})) {
+        return exit_invalid;
+      }
       if (export_step.empty() && export_stl.empty() && export_iges.empty() && export_dxf.empty() && export_svg.empty()) {
         err << "error: export needs at least one of --step, --iges, --stl, --dxf, --svg FILE\n";
         return exit_invalid;

@@ -16,6 +16,7 @@
 #include "gerotor/svg_plot.hpp"
 #include "gerotor/text.hpp"
 #include "gerotor/validation.hpp"
+#include "strict_json.hpp"
 
 namespace gerotor {
 namespace {
@@ -268,7 +269,9 @@ std::string optimization_run_to_json(const OptimizationRun& run) {
 Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
   auto bad = [](const std::string& why) { return Result<OptimizationRun>::failure("optimization_file", why); };
   try {
-    const auto root = nlohmann::json::parse(text);
+    auto parsed = parse_strict_json(text, "optimization_file");  // depth bounded, duplicate keys refused
+    if (!parsed) return parsed.diagnostics();
+    const nlohmann::json root = std::move(parsed).value();
     if (!root.is_object() || root.value("format", "") != "gerotor-studio-optimization-run") {
       return bad("not a gerotor-studio-optimization-run JSON file");
     }
@@ -328,7 +331,7 @@ Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
     for (const auto& h : root.at("feasible_history")) run.feasible_history.emplace_back(h.at(0).get<double>(), h.at(1).get<double>());
     return run;
   } catch (const std::exception& error) {
-    return bad(std::string("malformed optimization file: ") + error.what());
+    return bad(std::string("malformed optimization file: ") + one_line_excerpt(error.what(), 200));
   }
 }
 

@@ -15,6 +15,7 @@
 #include "gerotor/design_io.hpp"
 #include "gerotor/svg_plot.hpp"
 #include "gerotor/text.hpp"
+#include "strict_json.hpp"
 
 namespace gerotor {
 Result<SweepAxis> parse_sweep_axis(const std::string& text) {
@@ -259,13 +260,15 @@ namespace gerotor {
 Result<SweepResult> sweep_from_json(const std::string& text) {
   auto bad = [](const std::string& why) { return Result<SweepResult>::failure("sweep_file", why); };
   try {
-    const auto root = nlohmann::json::parse(text);
+    auto parsed = parse_strict_json(text, "sweep_file");  // depth bounded, duplicate keys refused
+    if (!parsed) return parsed.diagnostics();
+    const nlohmann::json root = std::move(parsed).value();
     if (!root.is_object() || root.value("format", "") != "gerotor-studio-sweep") return bad("not a gerotor-studio-sweep JSON file");
     if (root.value("version", 0) != 1) return bad("unsupported sweep file version");
     SweepResult sweep;
     sweep.study = root.value("study", "sweep");
     sweep.metric = root.value("metric", "");
-    if (!sweep.metric.empty() && find_study_metric(sweep.metric) < 0) return bad("unknown metric '" + sweep.metric + "'");
+    if (!sweep.metric.empty() && find_study_metric(sweep.metric) < 0) return bad("unknown metric '" + one_line_excerpt(sweep.metric) + "'");
     sweep.shared_geometry = root.at("shared_geometry").get<bool>();
     sweep.cancelled = root.at("cancelled").get<bool>();
     sweep.total_points = root.at("total_points").get<std::size_t>();
@@ -304,7 +307,7 @@ Result<SweepResult> sweep_from_json(const std::string& text) {
       grid *= axis.values.size();
       if (grid > max_sweep_points) return bad(strprintf("the grid has more than %zu points", max_sweep_points));
       const DesignParameter* p = find_design_parameter(axis.parameter);
-      if (p == nullptr || !(axis.unit_factor > 0) || !std::isfinite(axis.unit_factor)) return bad("axis '" + axis.parameter + "' is not a parameter with a unit");
+      if (p == nullptr || !(axis.unit_factor > 0) || !std::isfinite(axis.unit_factor)) return bad("axis '" + one_line_excerpt(axis.parameter) + "' is not a parameter with a unit");
     }
     if (sweep.total_points != grid) return bad(strprintf("total_points %zu is not the grid's %zu", sweep.total_points, grid));
     if (sweep.shard.count == 0 || sweep.shard.count > 100000 || sweep.shard.index >= sweep.shard.count ||
@@ -326,7 +329,7 @@ Result<SweepResult> sweep_from_json(const std::string& text) {
     }
     return sweep;
   } catch (const nlohmann::json::exception& error) {
-    return bad(std::string("malformed sweep file: ") + error.what());
+    return bad(std::string("malformed sweep file: ") + one_line_excerpt(error.what(), 200));
   }
 }
 

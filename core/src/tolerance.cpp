@@ -14,6 +14,7 @@
 #include "gerotor/svg_plot.hpp"
 #include "gerotor/text.hpp"
 #include "gerotor/validation.hpp"
+#include "strict_json.hpp"
 
 namespace gerotor {
 namespace {
@@ -200,7 +201,9 @@ std::string tolerance_run_to_json(const ToleranceRun& run) {
 Result<ToleranceRun> tolerance_run_from_json(const std::string& text) {
   auto bad = [](const std::string& why) { return Result<ToleranceRun>::failure("tolerance_file", why); };
   try {
-    const auto root = nlohmann::json::parse(text);
+    auto parsed = parse_strict_json(text, "tolerance_file");  // depth bounded, duplicate keys refused
+    if (!parsed) return parsed.diagnostics();
+    const nlohmann::json root = std::move(parsed).value();
     if (!root.is_object() || root.value("format", "") != "gerotor-studio-tolerance-run") {
       return bad("not a gerotor-studio-tolerance-run JSON file");
     }
@@ -255,7 +258,7 @@ Result<ToleranceRun> tolerance_run_from_json(const std::string& text) {
     }
     return run;
   } catch (const std::exception& error) {
-    return bad(std::string("malformed tolerance file: ") + error.what());
+    return bad(std::string("malformed tolerance file: ") + one_line_excerpt(error.what(), 200));
   }
 }
 
