@@ -19,6 +19,18 @@ gerotor::Design load(const char* name) {
   return gerotor::read_design_file(std::string(GEROTOR_EXAMPLES_DIR) + "/" + name).value();
 }
 
+/// Issue 11: the aerospace example with a small lobe radius, S/R2 = 0.003 (S = 0.045 mm; e = 0.03 mm
+/// and G = 15.04 mm keep it valid, R2 + 2e − S ≤ G ≤ R2 + S). The root circle is then G/S ≈ 334 lobe
+/// radii long per gap; its cost must not follow that ratio.
+gerotor::Design small_lobe_design() {
+  gerotor::Design design = load("aerospace-fuel-pump.json");
+  design.name = "aerospace, S/R2 = 0.003";
+  design.geometry.lobe_radius_m = 0.045 * gerotor::units::mm;
+  design.geometry.eccentricity_m = 0.03 * gerotor::units::mm;
+  design.geometry.root_radius_m = 15.04 * gerotor::units::mm;
+  return design;
+}
+
 /// Validation, both profiles, 360 angles × Z exact chamber areas, refined extremes and flow ripple.
 void full_analysis(benchmark::State& state, const char* file) {
   const gerotor::Design design = load(file);
@@ -98,6 +110,26 @@ void full_pump_analysis(benchmark::State& state, const char* file) {
 }
 BENCHMARK_CAPTURE(full_pump_analysis, aerospace_fuel_pump_Z9_arcs, "aerospace-fuel-pump.json")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(full_pump_analysis, coolant_pump_Z6_conjugate, "conjugate-coolant-pump.json")->Unit(benchmark::kMicrosecond);
+
+/// Issue 11: no valid design may take more than a second; a small S/R2 used to make the root circle,
+/// and with it every chamber polygon and port overlap, ∝ G/S points long.
+void full_pump_analysis_small_lobe(benchmark::State& state) {
+  const gerotor::Design design = small_lobe_design();
+  for (auto _ : state) {
+    auto analysis = gerotor::analyze_pump(design);
+    benchmark::DoNotOptimize(analysis);
+  }
+}
+BENCHMARK(full_pump_analysis_small_lobe)->Unit(benchmark::kMicrosecond);
+
+void chamber_polygons_one_angle_small_lobe(benchmark::State& state) {
+  const auto rotors = gerotor::RotorPair::build(small_lobe_design()).value();
+  for (auto _ : state) {
+    auto polygons = rotors.chamber_polygons(0.3);
+    benchmark::DoNotOptimize(polygons);
+  }
+}
+BENCHMARK(chamber_polygons_one_angle_small_lobe)->Unit(benchmark::kMicrosecond);
 
 /// Issue 3 budget: a 41×41 (jp, jc) map ≤ 50 ms, end to end (one geometry build included), on one
 /// thread and on all cores.
