@@ -9,6 +9,7 @@
 #include "gerotor/analysis.hpp"
 #include "gerotor/polygon.hpp"
 #include "gerotor/rotor_pair.hpp"
+#include "small_lobe_design.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
@@ -108,6 +109,66 @@ TEST(Chambers, PolygonAreasConvergeToExactAreasAtSecondOrder) {
     EXPECT_GT(order, 1.7) << "refinement " << i;
     EXPECT_LT(order, 2.3) << "refinement " << i;
   }
+}
+
+TEST(Chambers, PolygonSizeDoesNotGrowAsTheLobeRadiusShrinks) {
+  // Issue 11: the root circle was sampled at the lobe arcs' chord length, G/S times their angular
+  // density, so a chamber polygon had ~5600 vertices at S/R2 = 0.003 (and every port overlap and
+  // drawing paid for them). The lobe arcs have samples_per_tooth/4 segments per radian (≤ π·samples/4
+  // each), the root circle now at most the inner profile's angular density (≤ samples), the inner
+  // boundary comes from the cached grid (≤ samples): fewer than 4·samples vertices.
+  for (double s_over_R2 : {0.2667, 0.03, 0.01, 0.003, 0.002}) {
+    const Design d = testing::small_lobe_design(s_over_R2);
+    const auto rotors = RotorPair::build(d).value();
+    const auto samples = static_cast<std::size_t>(d.resolution.profile_samples_per_tooth);
+    EXPECT_LE(rotors.outer().root_piece().size(), samples + 1) << testing::label(d);
+    for (double phi : {0.0, 0.3, 1.1, 2.0, 3.14159}) {
+      for (const auto& polygon : rotors.chamber_polygons(phi)) {
+        EXPECT_LE(polygon.size(), 4 * samples) << testing::label(d) << " at " << phi;
+      }
+    }
+  }
+}
+
+TEST(Chambers, SmallLobeRadiusKeepsTheAccuracyOfTheExamples) {
+  // S/R2 = 0.003: displacement against the closed form to the examples' tolerance, the same extreme
+  // volumes at a finer angular step, and polygon areas that converge to the exact ones at second
+  // order from the default resolution on (the root circle now at the angular density of the inner
+  // profile it faces; their chord errors have opposite signs and nearly cancel on these thin
+  // chambers, so below the default the error is not yet in its asymptotic regime), and at the
+  // default no larger than the aerospace example's own (worst chamber, relative to its area).
+  Design d = testing::small_lobe_design(0.003);
+  const auto coarse = analyze_geometry(d).value().summary;
+  EXPECT_NEAR(coarse.displacement_m3_per_rev / coarse.displacement_closed_form_m3_per_rev, 1.0, 1e-9);
+  d.resolution.angular_step_rad = 0.25 * units::degree;
+  const auto fine = analyze_geometry(d).value().summary;
+  EXPECT_NEAR(fine.minimum.volume_m3 / coarse.minimum.volume_m3, 1.0, 1e-12);
+  EXPECT_NEAR(fine.maximum.volume_m3 / coarse.maximum.volume_m3, 1.0, 1e-12);
+  EXPECT_NEAR(fine.displacement_m3_per_rev / fine.displacement_closed_form_m3_per_rev, 1.0, 1e-9);
+
+  const double phi = 0.3;
+  auto worst_relative_error = [&](const Design& design) {
+    const auto rotors = RotorPair::build(design).value();
+    const auto polygons = rotors.chamber_polygons(phi);
+    double worst = 0;
+    for (int k = 0; k < rotors.tooth_count(); ++k) {
+      const double exact = rotors.chamber_area(k, phi);
+      worst = std::max(worst, std::abs(signed_area(polygons[static_cast<std::size_t>(k)]) - exact) / exact);
+    }
+    return worst;
+  };
+  std::vector<double> errors;
+  for (int samples : {96, 192, 384, 768}) {
+    d.resolution.profile_samples_per_tooth = samples;
+    errors.push_back(worst_relative_error(d));
+  }
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    const double order = std::log2(errors[i - 1] / errors[i]);
+    EXPECT_GT(order, 1.7) << "refinement " << i;
+    EXPECT_LT(order, 2.3) << "refinement " << i << ": " << errors[i - 1] << " then " << errors[i];
+  }
+  const double example_error = worst_relative_error(testing::example_design("aerospace-fuel-pump.json"));
+  EXPECT_LT(errors[0], example_error) << "relative polygon error at the default 96 samples per tooth";
 }
 
 TEST(Chambers, PolygonsAreCounterclockwiseAndCloseOnTheContacts) {

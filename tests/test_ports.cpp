@@ -8,6 +8,7 @@
 #include "gerotor/analysis.hpp"
 #include "gerotor/polygon.hpp"
 #include "gerotor/ports.hpp"
+#include "small_lobe_design.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
@@ -73,6 +74,37 @@ TEST(Ports, TableOverlapsAgreeWithClipperOnEveryChamberAndAngle) {
       }
     }
   }
+}
+
+TEST(Ports, SmallLobeRadiusTableAgreesWithClipperAndFollowsTheRates) {
+  // Issue 11: S/R2 = 0.003, where the chamber polygons are thin slivers ~0.1 mm thick and 2 mm long.
+  // The wedge fast path against Clipper on every third angle, and connections that follow the rates.
+  const Design d = testing::small_lobe_design(0.003);
+  const auto rotors = RotorPair::build(d).value();
+  const auto ports = build_ports(rotors, d.ports).value();
+  const auto table = port_table(rotors, ports).value();
+  const double largest = rotors.chamber_area(0, -pi / (d.geometry.tooth_count - 1));
+  int outlet_cells = 0, inlet_cells = 0;
+  for (std::size_t j = 0; j < table.angle_count(); j += 3) {
+    for (int k = 0; k < rotors.tooth_count(); ++k) {
+      const auto polygon = rotors.chamber_polygon(k, table.shaft_angle_rad[j]);
+      const std::size_t i = table.index(j, k);
+      // Polygon vs exact area where a chamber is wholly inside: the polygon's own error (≈1e-3 here).
+      ASSERT_NEAR(table.inlet_overlap_m2[i], intersection_area_m2(polygon, ports.inlet), 3e-3 * largest) << j << " " << k;
+      ASSERT_NEAR(table.outlet_overlap_m2[i], intersection_area_m2(polygon, ports.outlet), 3e-3 * largest) << j << " " << k;
+      const double rate = rotors.chamber_area_rate(k, table.shaft_angle_rad[j]);
+      if (table.connection[i] == PortSide::outlet) {
+        ++outlet_cells;
+        ASSERT_LT(rate, 1e-6 * largest) << j << " " << k;
+      }
+      if (table.connection[i] == PortSide::inlet) {
+        ++inlet_cells;
+        ASSERT_GT(rate, -1e-6 * largest) << j << " " << k;
+      }
+    }
+  }
+  EXPECT_GT(outlet_cells, 0);
+  EXPECT_EQ(outlet_cells, inlet_cells);  // mirror-image ports
 }
 
 TEST(Ports, SumRulesHold) {

@@ -8,6 +8,7 @@
 #include "gerotor/profile.hpp"
 #include "gerotor/polygon.hpp"
 #include "gerotor/rotor_pair.hpp"
+#include "small_lobe_design.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
@@ -250,6 +251,28 @@ TEST(OuterProfile, EnclosedAreaMatchesItsPolyline) {
     const auto rotors = RotorPair::build(d).value();
     const double exact = rotors.outer().enclosed_area_m2();
     EXPECT_NEAR(signed_area(rotors.outer().polyline(2000)) / exact, 1.0, 1e-6) << testing::label(d);
+  }
+}
+
+TEST(OuterProfile, RootCircleSegmentsAreBoundedWhateverTheRatioOfGToS) {
+  // Issue 11: the root circle's segment count grew as G/S. It is now at most the inner profile's
+  // mean angular density (samples_per_tooth per 2π/(Z−1)) over its span, its points lie on the
+  // circle, and the outer polyline still converges to the exact enclosed area.
+  for (double s_over_R2 : {0.2667, 0.01, 0.003, 0.002}) {
+    for (int samples : {96, 1024}) {
+      Design d = testing::small_lobe_design(s_over_R2);
+      d.resolution.profile_samples_per_tooth = samples;
+      const auto rotors = RotorPair::build(d).value();
+      const auto& root = rotors.outer().root_piece();
+      const double span = std::atan2(root.back().y, root.back().x) - std::atan2(root.front().y, root.front().x);
+      const double most = std::max(8.0, std::ceil(span * (d.geometry.tooth_count - 1) * samples / (2 * pi)));
+      EXPECT_LE(static_cast<double>(root.size() - 1), most) << testing::label(d) << " samples " << samples;
+      for (const Vec2 q : root) EXPECT_NEAR(norm(q), d.geometry.root_radius_m, 1e-12 * d.geometry.root_radius_m);
+      if (samples == 1024) {
+        const double exact = rotors.outer().enclosed_area_m2();
+        EXPECT_NEAR(signed_area(rotors.outer().polyline(2000)) / exact, 1.0, 1e-6) << testing::label(d);
+      }
+    }
   }
 }
 

@@ -359,11 +359,16 @@ Result<OuterProfile> OuterProfile::build_profile(const RotorGeometry& g, const I
     const double beta_j = std::atan2(junction.y, junction.x);
     profile.root_integral_ = 0.5 * G * G * (pitch - 2 * beta_j);
     profile.root_radius_ = G;
-    // Same angular density as the lobe arcs of the drawings (samples_per_tooth/4 per radian of
-    // lobe arc), scaled by G/S so that the chord sagitta is alike on both.
+    // Chords as long as the lobe arcs' (samples_per_tooth/4 per radian of lobe arc, hence G/S times
+    // that per radian of root), but never a finer angular step than the inner profile's mean one,
+    // 2π/((Z−1)·samples_per_tooth): the root faces the inner profile across the chamber, whose chords
+    // set the outline's error, so finer root chords only lengthen every chamber polygon. Without
+    // that bound the count grew as G/S (5600 points per gap at S/R2 = 0.003, issue 11); with it a
+    // gap has at most samples_per_tooth·(Z−1)/Z segments, whatever the ratios.
     const double root_span = pitch - 2 * beta_j;
-    const int segments = std::max(
-        8, static_cast<int>(std::ceil(root_span * G / S * resolution.profile_samples_per_tooth / 4.0)));
+    const double per_radian = std::min(G / S * resolution.profile_samples_per_tooth / 4.0,
+                                       (g.tooth_count - 1) * resolution.profile_samples_per_tooth / (2 * pi));
+    const int segments = std::max(8, static_cast<int>(std::ceil(root_span * per_radian)));
     for (int i = 0; i <= segments; ++i) {
       profile.root_piece_.push_back(polar(G, beta_j + root_span * i / segments));
     }
