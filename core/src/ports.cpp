@@ -82,9 +82,11 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
 
 /// Area of polygon ∩ {p : cross(u_a, p − c) ≥ 0 and cross(p − c, u_b) ≥ 0}, the convex wedge from
 /// direction u_a to u_b (span ≤ π) about c: Sutherland–Hodgman against each edge line, then shoelace.
-double wedge_intersection_area(const std::vector<Vec2>& polygon, Vec2 c, Vec2 u_a, Vec2 u_b) {
-  auto clip = [](const std::vector<Vec2>& in, auto&& inside_distance) {
-    std::vector<Vec2> out;
+/// `first` and `second` are scratch buffers the caller keeps across calls.
+double wedge_intersection_area(const std::vector<Vec2>& polygon, Vec2 c, Vec2 u_a, Vec2 u_b, std::vector<Vec2>& first,
+                               std::vector<Vec2>& second) {
+  auto clip = [](const std::vector<Vec2>& in, std::vector<Vec2>& out, auto&& inside_distance) {
+    out.clear();
     out.reserve(in.size() + 4);
     for (std::size_t i = 0; i < in.size(); ++i) {
       const Vec2 p = in[i], q = in[(i + 1) % in.size()];
@@ -92,10 +94,9 @@ double wedge_intersection_area(const std::vector<Vec2>& polygon, Vec2 c, Vec2 u_
       if (dp >= 0) out.push_back(p);
       if ((dp >= 0) != (dq >= 0)) out.push_back(p + (dp / (dp - dq)) * (q - p));
     }
-    return out;
   };
-  const auto first = clip(polygon, [&](Vec2 p) { return cross(u_a, p - c); });
-  const auto second = clip(first, [&](Vec2 p) { return cross(p - c, u_b); });
+  clip(polygon, first, [&](Vec2 p) { return cross(u_a, p - c); });
+  clip(first, second, [&](Vec2 p) { return cross(p - c, u_b); });
   return std::max(0.0, signed_area(second));
 }
 
@@ -176,9 +177,8 @@ Result<PortGeometry> build_ports(const RotorPair& rotors, const PortSettings& se
   }
   // Extreme chambers: chamber 0 is smallest at φ = π (gap centred at 180°) and largest at
   // φ = −π/(Z−1) (gap centred at 0°).
-  ports.smallest_chamber_half_width_rad = half_width(rotors.chamber_polygons(pi).front(), outer_centre, pi);
-  ports.largest_chamber_half_width_rad =
-      half_width(rotors.chamber_polygons(-pi / (Z - 1)).front(), outer_centre, 0.0);
+  ports.smallest_chamber_half_width_rad = half_width(rotors.chamber_polygon(0, pi), outer_centre, pi);
+  ports.largest_chamber_half_width_rad = half_width(rotors.chamber_polygon(0, -pi / (Z - 1)), outer_centre, 0.0);
   const double seal = 1e-6;  // rad: the extreme chamber is sealed at the extreme instant, not open to both
   const double half_land = 0.5 * settings.extra_land_rad;
   ports.outlet_open_rad = ports.largest_chamber_half_width_rad + seal + half_land - settings.outlet_open_advance_rad;
@@ -250,8 +250,8 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   const Vec2 c = rotors.outer_centre();
   const bool default_band = ports.inner_radius_m <= rotors.inner().root_radius_m() * (1 + 1e-12) &&
                             ports.outer_radius_m >= rotors.outer().root_radius_m() * (1 - 1e-12);
-  auto overlap = [&](const std::vector<Vec2>& polygon, const std::vector<Vec2>& port, double open, double close,
-                     double exact_area) {
+  std::vector<Vec2> polygon, first_clip, second_clip;  // reused at every angle
+  auto overlap = [&](const std::vector<Vec2>& port, double open, double close, double exact_area) {
     if (default_band) {
       const Vec2 u_open = polar(1, open), u_close = polar(1, close);
       bool all_inside = true, all_before = true, all_after = true;
@@ -264,15 +264,16 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
       }
       if (all_inside) return exact_area;
       if (all_before || all_after) return 0.0;
-      return wedge_intersection_area(polygon, c, u_open, u_close);  // the band holds the chamber: only the wedge cuts
+      // The band holds the chamber: only the wedge cuts.
+      return wedge_intersection_area(polygon, c, u_open, u_close, first_clip, second_clip);
     }
     return intersection_area_m2(polygon, port);
   };
   auto overlaps_of_chamber_0 = [&](double phi, double& inlet, double& outlet) {
-    const std::vector<Vec2> polygon = rotors.chamber_polygon(0, phi);
+    rotors.chamber_polygon(0, phi, polygon);  // built once per angle, for both ports
     const double area = rotors.chamber_area(0, phi);
-    inlet = overlap(polygon, ports.inlet, ports.inlet_open_rad, ports.inlet_close_rad, area);
-    outlet = overlap(polygon, ports.outlet, ports.outlet_open_rad, ports.outlet_close_rad, area);
+    inlet = overlap(ports.inlet, ports.inlet_open_rad, ports.inlet_close_rad, area);
+    outlet = overlap(ports.outlet, ports.outlet_open_rad, ports.outlet_close_rad, area);
   };
   if (commensurate) {
     const auto shift = static_cast<std::size_t>(std::llround(shift_steps));

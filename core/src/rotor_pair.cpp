@@ -141,6 +141,12 @@ std::vector<std::vector<Vec2>> RotorPair::chamber_polygons(double shaft_angle_ra
 }
 
 std::vector<Vec2> RotorPair::chamber_polygon(int k, double shaft_angle_rad) const {
+  std::vector<Vec2> polygon;
+  chamber_polygon(k, shaft_angle_rad, polygon);
+  return polygon;
+}
+
+void RotorPair::chamber_polygon(int k, double shaft_angle_rad, std::vector<Vec2>& polygon) const {
   const int Z = tooth_count();
   const int samples = resolution_.profile_samples_per_tooth;
   const double t_j = outer_.junction_angle_rad();
@@ -150,7 +156,7 @@ std::vector<Vec2> RotorPair::chamber_polygon(int k, double shaft_angle_rad) cons
   const auto contact_a = inner_.contact_sample(theta_a), contact_b = inner_.contact_sample(theta_b);
   const double phi_ext = outer_angle_rad(shaft_angle_rad);
   const Vec2 centre = outer_centre();
-  std::vector<Vec2> polygon;
+  polygon.clear();
   polygon.reserve(static_cast<std::size_t>(samples) * 2);
   // Points of lobe `lobe` in the fixed frame for t from t0 by n steps of dt (first point included,
   // last excluded), by rotating the radius vector step by step.
@@ -194,7 +200,6 @@ std::vector<Vec2> RotorPair::chamber_polygon(int k, double shaft_angle_rad) cons
     if (theta <= low) break;
     polygon.push_back(rotate(inner_grid_points_[i % n], cos_phi, sin_phi));
   }
-  return polygon;
 }
 
 std::vector<Vec2> RotorPair::inner_outline(double shaft_angle_rad) const {

@@ -65,6 +65,9 @@ class RotorPair {
   [[nodiscard]] std::vector<std::vector<Vec2>> chamber_polygons(double shaft_angle_rad) const;
   /// The polygon of chamber k alone.
   [[nodiscard]] std::vector<Vec2> chamber_polygon(int chamber, double shaft_angle_rad) const;
+  /// The same, written into a caller-owned buffer (its old content replaced), so that a loop over
+  /// angles reuses one allocation.
+  void chamber_polygon(int chamber, double shaft_angle_rad, std::vector<Vec2>& polygon) const;
   /// Outlines of the rotors' profiles placed at φ (fixed frame, closed, counterclockwise).
   [[nodiscard]] std::vector<Vec2> inner_outline(double shaft_angle_rad) const;
   [[nodiscard]] std::vector<Vec2> outer_outline(double shaft_angle_rad) const;
