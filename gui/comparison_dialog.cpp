@@ -4,7 +4,6 @@
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
-#include <QFile>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -18,6 +17,7 @@
 #include <numbers>
 
 #include "controller.hpp"
+#include "gerotor/file_io.hpp"
 #include "gerotor/data_import.hpp"
 #include "gerotor/units.hpp"
 #include "map_view.hpp"
@@ -162,13 +162,15 @@ void ComparisonDialog::browse() {
 }
 
 QString ComparisonDialog::loadFile(const QString& path) {
-  QFile file(path);
-  if (!file.open(QIODevice::ReadOnly)) return QStringLiteral("cannot open %1: %2").arg(path, file.errorString());
-  if (file.size() > static_cast<qint64>(max_import_bytes)) {
-    return QStringLiteral("import_too_large: %1 has %2 bytes, more than %3").arg(path).arg(file.size()).arg(max_import_bytes);
+  // Bounded on what is read (a device or an endless pipe ends with a message, never a hang).
+  std::string bytes;
+  try {
+    bytes = read_file_bounded(path.toStdString(), max_import_bytes, "data file");
+  } catch (const FileError& error) {
+    return QStringLiteral("%1%2").arg(error.kind() == FileError::Kind::too_large ? QStringLiteral("import_too_large: ") : QString(),
+                                      QString::fromUtf8(error.what()));
   }
-  const QByteArray bytes = file.readAll();
-  auto parsed = parse_data_table(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())));
+  auto parsed = parse_data_table(bytes);
   if (!parsed) return QString::fromStdString(format_diagnostics(parsed.diagnostics()));
   table_->data = std::move(parsed).value();
   path_->setText(path);

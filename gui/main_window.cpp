@@ -459,7 +459,7 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
       if (!cancel->load()) {
         if (kind == ExportKind::step) cad::write_step(temporary, shapes);
         else if (kind == ExportKind::iges) cad::write_iges(temporary, shapes);
-        else cad::write_stl(temporary, shapes, 0.01);
+        else cad::write_stl(temporary, shapes, cad::plan_stl_mesh(shapes, std::nullopt).value().chordal_mm);  // scaled to the part
       }
     } catch (const std::exception& error) {
       *outcome = QString::fromUtf8(error.what());

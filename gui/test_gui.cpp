@@ -1,5 +1,7 @@
 // QtTest interaction and screenshot tests of gerotor-studio, run under Xvfb (ctest label "gui").
 // Screenshots are saved as PNG in GEROTOR_SCREENSHOT_DIR for a reviewer; the tests check their pixels.
+#include <sys/stat.h>
+
 #include <QChartView>
 #include <QDir>
 #include <QDoubleSpinBox>
@@ -871,6 +873,13 @@ class GuiTest : public QObject {
     bad.close();
     const QString error = dialog.loadFile(dir.filePath(QStringLiteral("bad.csv")));
     QVERIFY2(error.contains(QStringLiteral("import_bad_cell")) && error.contains(QStringLiteral("line 3, column 2")), qPrintable(error));
+    // Devices and pipes end at once with a message (they used to be read until memory ran out or forever).
+    const QString device = dialog.loadFile(QStringLiteral("/dev/zero"));
+    QVERIFY2(device.contains(QStringLiteral("character device")), qPrintable(device));
+    const QString fifo = dir.filePath(QStringLiteral("fifo"));
+    QVERIFY(::mkfifo(fifo.toLocal8Bit().constData(), 0600) == 0);
+    const QString empty_pipe = dialog.loadFile(fifo);
+    QVERIFY2(!empty_pipe.isEmpty(), "an empty pipe is not a table");
   }
 
   void fullWindowScreenshot() {
