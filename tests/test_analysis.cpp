@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gerotor/design_io.hpp"
 #include "gerotor/analysis.hpp"
 #include "gerotor/pump.hpp"
 #include "gerotor/results_io.hpp"
@@ -142,6 +143,10 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
     g.lobe_centre_radius_m = (2 + 60 * unit(random)) * units::mm;
     g.eccentricity_m = g.lobe_centre_radius_m / g.tooth_count * (0.05 + 1.0 * unit(random));
     g.lobe_radius_m = g.lobe_centre_radius_m * (0.02 + 0.5 * unit(random));
+    if (unit(random) < 0.1) {  // small lobes (S/R2 down to 0.002), whose cost once grew as G/S
+      g.lobe_radius_m = g.lobe_centre_radius_m * (0.002 + 0.01 * unit(random));
+      g.eccentricity_m = g.lobe_radius_m * (0.2 + 0.7 * unit(random));
+    }
     g.outer_kind = unit(random) < 0.2 ? OuterRotorKind::conjugate : OuterRotorKind::circular_arc;
     g.root_radius_m = g.lobe_centre_radius_m + g.eccentricity_m * (4 * unit(random) - 1);
     g.width_m = g.lobe_centre_radius_m * unit(random);
@@ -158,6 +163,11 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
     d.resolution.angular_step_rad = 2 * units::degree;
     d.resolution.envelope_positions = 60;
     d.resolution.envelope_samples_per_tooth = 128;
+    // Saved and read back, every design (valid or not) is the same design: the same file text.
+    const std::string saved = design_to_json(d);
+    const auto reread = parse_design_json(saved);
+    ASSERT_TRUE(reread.ok()) << format_diagnostics(reread.diagnostics());
+    ASSERT_EQ(design_to_json(*reread), saved) << "design " << i;
     const auto result = analyze_pump(d);
     if (!result) {
       ++invalid;
@@ -165,6 +175,10 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
       for (const auto& diagnostic : result.diagnostics()) {
         ASSERT_FALSE(diagnostic.rule.empty());
         ASSERT_FALSE(diagnostic.message.empty());
+        // One line, no NaN or infinity shown for a value (a rule never judged on a meaningless number).
+        ASSERT_EQ(diagnostic.message.find('\n'), std::string::npos) << diagnostic.message;
+        ASSERT_EQ(diagnostic.message.find("nan"), std::string::npos) << diagnostic.rule << ": " << diagnostic.message;
+        ASSERT_EQ(diagnostic.message.find("inf "), std::string::npos) << diagnostic.rule << ": " << diagnostic.message;
       }
       continue;
     }
