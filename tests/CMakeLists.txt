@@ -8,6 +8,7 @@ add_executable(gerotor_tests
   test_analysis.cpp
   test_design_io.cpp
   test_file_io.cpp
+  test_golden.cpp
   test_data_import.cpp
   test_cli.cpp
   test_ports.cpp
@@ -88,3 +89,12 @@ add_test(NAME cli_device_and_fifo_inputs_end
                  $<TARGET_FILE:gerotor>)
 set_tests_properties(cli_closed_pipe_exit_1 cli_help_to_full_disk_exit_1 cli_device_and_fifo_inputs_end
                      PROPERTIES LABELS cli TIMEOUT 20)
+
+# Every SVG the CLI writes parses and renders (librsvg's rsvg-convert) to a non-blank picture.
+find_program(RSVG_CONVERT rsvg-convert)
+if(RSVG_CONVERT)
+  add_test(NAME cli_svg_outputs_render
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/svg_outputs.sh $<TARGET_FILE:gerotor> ${PROJECT_SOURCE_DIR}/examples)
+  set_tests_properties(cli_svg_outputs_render PROPERTIES LABELS cli TIMEOUT 300
+                       PASS_REGULAR_EXPRESSION "[78] SVG files rendered")
+endif()

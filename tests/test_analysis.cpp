@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gerotor/random.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/analysis.hpp"
 #include "gerotor/pump.hpp"
@@ -133,33 +134,33 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
   // (geometry, ports, flows, leakages, torques). Valid: every summary figure finite, no negative
   // chamber, D equal to the closed form, leakages ≥ 0, 0 ≤ η ≤ 1 with η_total ≤ η_vol, the paper's
   // η_mec below ½, the mean shaft torque ΔP·D/(2π). Invalid: at least one named rule.
-  std::mt19937_64 random(42);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  // The project's own generator (the standard distributions differ between standard libraries).
+  Random random(42);
   int valid = 0, invalid = 0;
   for (int i = 0; i < 3000; ++i) {
     Design d;
     RotorGeometry& g = d.geometry;
-    g.tooth_count = 3 + static_cast<int>(unit(random) * 12);
-    g.lobe_centre_radius_m = (2 + 60 * unit(random)) * units::mm;
-    g.eccentricity_m = g.lobe_centre_radius_m / g.tooth_count * (0.05 + 1.0 * unit(random));
-    g.lobe_radius_m = g.lobe_centre_radius_m * (0.02 + 0.5 * unit(random));
-    if (unit(random) < 0.1) {  // small lobes (S/R2 down to 0.002), whose cost once grew as G/S
-      g.lobe_radius_m = g.lobe_centre_radius_m * (0.002 + 0.01 * unit(random));
-      g.eccentricity_m = g.lobe_radius_m * (0.2 + 0.7 * unit(random));
+    g.tooth_count = 3 + static_cast<int>(random.uniform() * 12);
+    g.lobe_centre_radius_m = (2 + 60 * random.uniform()) * units::mm;
+    g.eccentricity_m = g.lobe_centre_radius_m / g.tooth_count * (0.05 + 1.0 * random.uniform());
+    g.lobe_radius_m = g.lobe_centre_radius_m * (0.02 + 0.5 * random.uniform());
+    if (random.uniform() < 0.1) {  // small lobes (S/R2 down to 0.002), whose cost once grew as G/S
+      g.lobe_radius_m = g.lobe_centre_radius_m * (0.002 + 0.01 * random.uniform());
+      g.eccentricity_m = g.lobe_radius_m * (0.2 + 0.7 * random.uniform());
     }
-    g.outer_kind = unit(random) < 0.2 ? OuterRotorKind::conjugate : OuterRotorKind::circular_arc;
-    g.root_radius_m = g.lobe_centre_radius_m + g.eccentricity_m * (4 * unit(random) - 1);
-    g.width_m = g.lobe_centre_radius_m * unit(random);
-    g.bore_diameter_m = g.lobe_centre_radius_m * unit(random);
-    g.outer_diameter_m = g.lobe_centre_radius_m * (1.5 + 2 * unit(random));
-    g.profile_clearance_m = 60e-6 * unit(random);
-    g.axial_clearance_m = 60e-6 * unit(random) - 2e-6;  // sometimes zero or negative
-    g.outer_diameter_clearance_m = 100e-6 * unit(random);
-    d.operating.speed_rad_s = (100 + 20000 * unit(random)) * units::rpm;
-    d.operating.outlet_pressure_Pa = d.operating.inlet_pressure_Pa + 20e5 * (unit(random) - 0.05);
-    d.operating.viscosity_Pa_s = std::pow(10.0, -3.5 + 3 * unit(random));
-    d.leakage.model = unit(random) < 0.5 ? LeakageModel::paper : LeakageModel::refined;
-    d.ports.extra_land_rad = (unit(random) < 0.3 ? 10 * unit(random) : 0.0) * units::degree;
+    g.outer_kind = random.uniform() < 0.2 ? OuterRotorKind::conjugate : OuterRotorKind::circular_arc;
+    g.root_radius_m = g.lobe_centre_radius_m + g.eccentricity_m * (4 * random.uniform() - 1);
+    g.width_m = g.lobe_centre_radius_m * random.uniform();
+    g.bore_diameter_m = g.lobe_centre_radius_m * random.uniform();
+    g.outer_diameter_m = g.lobe_centre_radius_m * (1.5 + 2 * random.uniform());
+    g.profile_clearance_m = 60e-6 * random.uniform();
+    g.axial_clearance_m = 60e-6 * random.uniform() - 2e-6;  // sometimes zero or negative
+    g.outer_diameter_clearance_m = 100e-6 * random.uniform();
+    d.operating.speed_rad_s = (100 + 20000 * random.uniform()) * units::rpm;
+    d.operating.outlet_pressure_Pa = d.operating.inlet_pressure_Pa + 20e5 * (random.uniform() - 0.05);
+    d.operating.viscosity_Pa_s = std::pow(10.0, -3.5 + 3 * random.uniform());
+    d.leakage.model = random.uniform() < 0.5 ? LeakageModel::paper : LeakageModel::refined;
+    d.ports.extra_land_rad = (random.uniform() < 0.3 ? 10 * random.uniform() : 0.0) * units::degree;
     d.resolution.angular_step_rad = 2 * units::degree;
     d.resolution.envelope_positions = 60;
     d.resolution.envelope_samples_per_tooth = 128;

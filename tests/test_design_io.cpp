@@ -20,6 +20,7 @@
 
 #include "commands.hpp"
 #include "gerotor/design_io.hpp"
+#include "gerotor/random.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
@@ -69,11 +70,10 @@ TEST(DesignFile, EmbeddedDefaultIsTheShippedExample) {
 }
 
 TEST(DesignFile, RandomValuesTypedByAUserSurviveSaveAndLoad) {
-  std::mt19937_64 random(20261213);
-  std::uniform_real_distribution<double> mm(0.1, 80.0);
-  std::uniform_int_distribution<int> digits(0, 4);
+  Random random(20261213);  // the project's generator: the same values with every standard library
+  auto mm = [](Random& r) { return r.uniform(0.1, 80.0); };
   auto typed = [&](double value) {  // a value as a user types it: a few decimals
-    const double scale = std::pow(10.0, digits(random));
+    const double scale = std::pow(10.0, static_cast<double>(random.below(5)));
     return std::round(value * scale) / scale;
   };
   for (int i = 0; i < 2000; ++i) {
@@ -252,14 +252,14 @@ TEST(DesignFile, NumbersComeBackExactlyAsTyped) {
   // Several decimals convert to the same SI double (x * 1e-3 rounds); the one in the file is kept.
   std::string text = read_text(std::string(GEROTOR_EXAMPLES_DIR) + "/aerospace-fuel-pump.json");
   nlohmann::ordered_json file = nlohmann::ordered_json::parse(text);
-  std::mt19937_64 random(20261215);
+  Random random(20261215);
   int replaced = 0;
   for (auto& [section, object] : file.items()) {
     if (!object.is_object()) continue;
     for (auto& [key, value] : object.items()) {
       if (!value.is_number_float()) continue;
       // 16-17 significant digits, as a spreadsheet or a script writes them.
-      const double typed = value.get<double>() * (1.0 + static_cast<double>(random() % 1000000) * 1e-9);
+      const double typed = value.get<double>() * (1.0 + static_cast<double>(random.below(1000000)) * 1e-9);
       value = typed;
       ++replaced;
     }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "gerotor/random.hpp"
 #include "gerotor/pump.hpp"
 #include "gerotor/results_io.hpp"
 #include "gerotor/torque.hpp"
@@ -75,8 +76,8 @@ TEST(PressureTorque, VirtualWorkHoldsAtEveryAngleForAnyPressures) {
   const auto rotors = RotorPair::build(d).value();
   const int Z = d.geometry.tooth_count;
   const double H = d.geometry.width_m;
-  std::mt19937 random(7);
-  std::uniform_real_distribution<double> pressure(1e5, 2e6);
+  Random random(7);
+  auto pressure = [](Random& r) { return r.uniform(1e5, 2e6); };
   for (int step = 0; step < 40; ++step) {
     const double phi = 0.157 * step;
     const MeshState state = rotors.mesh_state(phi);
