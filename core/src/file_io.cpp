@@ -1,4 +1,5 @@
-// Bounded reads and atomic writes of whole files (POSIX: open/fstat/read, mkstemps/fsync/rename).
+// Bounded reads and atomic writes of whole files (POSIX: open/fstat/read; an O_TMPFILE file, or
+// mkstemps where that is not available, then fsync and rename).
 #include "gerotor/file_io.hpp"
 
 #include <cerrno>
