@@ -102,6 +102,8 @@ ChamberExtreme refine_extreme(const RotorPair& rotors, int chamber, double phi0,
 }  // namespace
 
 double closed_form_displacement_m3(const RotorGeometry& g) {
+  // D = H·[4·R2·r2·sin(π/Z) − S·∫_{−π/Z}^{π/Z} (sqrt(R2²+r2²+2R2r2·cos u) − sqrt(R2²+r2²−2R2r2·cos u)) du]
+  // (docs/geometry.md §Displacement): neither G nor the outer rotor's kind enters.
   const double Z = g.tooth_count;
   const double R2 = g.lobe_centre_radius_m;
   const double r2 = g.outer_pitch_radius_m();
@@ -115,8 +117,8 @@ double closed_form_displacement_m3(const RotorGeometry& g) {
 }
 
 double ideal_theoretical_flow_m3_s(const RotorPair& rotors, double speed_rad_s, double shaft_angle_rad) {
-  // Σ_k max(0, −dA_k/dφ) with dA_k/dφ = (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z): Z profile points, each shared
-  // by two chambers (inner frame).
+  // Eq. 3 with ideal ports: Σ_k max(0, −dA_k/dφ) with dA_k/dφ = (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z):
+  // Z profile points, each shared by two chambers (inner frame).
   const int Z = rotors.tooth_count();
   const Vec2 pitch = rotate(rotors.pitch_point(), -shaft_angle_rad);
   const double first = norm_squared(rotors.inner().point(rotors.contact_parameter_rad(0, shaft_angle_rad)) - pitch);
@@ -172,6 +174,7 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
       if (table.chamber_volume_m3[index] < table.chamber_volume_m3[min_index] - tie) min_index = index;
       if (table.chamber_volume_m3[index] > table.chamber_volume_m3[max_index] + tie) max_index = index;
     }
+    // Eq. 3 with ideal ports: every shrinking chamber delivers (docs/flow-models.md §Theoretical flow).
     double shrinking = 0;
     for (double rate : rates) shrinking += std::max(0.0, -rate);
     table.ideal_flow_m3_s[j] = operating.speed_rad_s * g.width_m * shrinking;
@@ -181,6 +184,7 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   const auto z = static_cast<std::size_t>(Z);
   sum.minimum = refine_extreme(rotors, static_cast<int>(min_index % z), table.shaft_angle_rad[min_index / z], step, true);
   sum.maximum = refine_extreme(rotors, static_cast<int>(max_index % z), table.shaft_angle_rad[max_index / z], step, false);
+  // Z chambers, each (Z−1)/Z of a cycle per shaft turn (docs/geometry.md §Displacement).
   sum.displacement_m3_per_rev = (Z - 1) * (sum.maximum.volume_m3 - sum.minimum.volume_m3);
   sum.displacement_closed_form_m3_per_rev = closed_form_displacement_m3(g);
   sum.mean_theoretical_flow_m3_s = sum.displacement_m3_per_rev * operating.speed_rad_s / (2 * pi);

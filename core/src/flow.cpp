@@ -35,7 +35,8 @@ double irregularity(const std::vector<double>& values) {
 
 double vena_contracta_flow_m3_s(double width_m, double gap_m, double contraction_coefficient, double pressure_drop_Pa,
                                 double density_kg_m3) {
-  // Eq. 4: Q_vc = A_vc·sqrt(2ΔP/ρ), A_vc = H·(jp − H_p) = H·Cc·jp.
+  // Eq. 4: Q_vc = A_vc·sqrt(2ΔP/ρ), A_vc = H·(jp − H_p) = H·Cc·jp; the paper leaves H_p open, here
+  // jp − H_p = Cc·jp (docs/flow-models.md §Leakage: the paper's model).
   return width_m * contraction_coefficient * gap_m * std::sqrt(2 * std::max(0.0, pressure_drop_Pa) / density_kg_m3);
 }
 
@@ -69,7 +70,7 @@ double tip_gap_flow_per_width_m2_s(double h0, double radius, double dp, double m
 
 double poiseuille_film_flow_m3_s(double film_width_m, double gap_m, double pressure_drop_Pa, double viscosity_Pa_s,
                                  double length_m) {
-  // Eqs. 6–7: b·jc³·ΔP/(12·μ·l).
+  // Eq. 6 (land "sup") and Eq. 7 (land "inf"): b·jc³·ΔP/(12·μ·l), plane Poiseuille flow.
   return film_width_m * gap_m * gap_m * gap_m * pressure_drop_Pa / (12 * viscosity_Pa_s * length_m);
 }
 
@@ -96,6 +97,8 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     const double phi = t.shaft_angle_rad[j];
     const double* rates = &revolution.chamber_area_rate_m2_per_rad[j * static_cast<std::size_t>(Z)];
+    // Eq. 3: −dA/dφ over the chambers open to the outlet (real ports: a chamber still growing there
+    // counts negatively) and over every shrinking chamber (ideal ports); × ω·H in evaluate_volumetric.
     double real = 0, ideal = 0;
     const double step = 2 * pi / static_cast<double>(t.angle_count());
     for (int k = 0; k < Z; ++k) {
@@ -148,7 +151,9 @@ VolumetricResult evaluate_volumetric(const FlowGeometry& flow, const RotorGeomet
   const double jp = g.profile_clearance_m, jc = g.axial_clearance_m, H = g.width_m;
   const std::size_t n = flow.shaft_angle_rad.size();
 
-  // Inter-face films (angle-independent). Paper: two rotor sides × two lands, b from bore to OD.
+  // Inter-face films (angle-independent). Paper: Eq. 5, Q_if = Q_1,sup + Q_1,inf + Q_2,sup + Q_2,inf,
+  // two rotor sides (Q_1 = Q_2) × two lands: Eq. 6 at the land at the largest chamber ("sup"), Eq. 7 at
+  // the smallest ("inf"); b from bore to OD.
   const PortGeometry& ports = flow.ports;
   const double l_largest = ports.land_length_at_largest_m, l_smallest = ports.land_length_at_smallest_m;
   result.paper.inter_face_m3_s = 2 * (poiseuille_film_flow_m3_s(ports.film_width_at_largest_m, jc, dp, mu, l_largest) +
@@ -168,7 +173,8 @@ VolumetricResult evaluate_volumetric(const FlowGeometry& flow, const RotorGeomet
   result.refined.couette_at_largest_m3_s = -dragged;  // faces move from the inlet side into the outlet
   result.refined.couette_at_smallest_m3_s = +dragged;  // and out of it across the other land
 
-  // Inter-profile: one vena contracta (paper) or one tip-gap flow (refined) per leak path.
+  // Inter-profile: one vena contracta (paper, Eq. 4) or one tip-gap flow (refined) per leak path; with
+  // the usual two paths this is the paper's Q_ip = 2·Q_vc (printed there as "Q_if = 2·Q_vc").
   const double vena_contracta = vena_contracta_flow_m3_s(H, jp, leakage.contraction_coefficient, dp, rho);
   std::vector<double> refined_by_radius;
   refined_by_radius.reserve(flow.distinct_leak_radius_m.size());
@@ -217,6 +223,8 @@ VolumetricResult evaluate_volumetric(const FlowGeometry& flow, const RotorGeomet
     result.irregularity_ideal_ports = irregularity(ideal);
   }
   const double q_th = result.theoretical_flow_real_ports_m3_s;
+  // Q_r = Q_th − Q_ip − Q_if and η_vol = Q_r/Q_th (the paper's wording inverts the ratio;
+  // docs/flow-models.md).
   for (LeakageBreakdown* b : {&result.paper, &result.refined}) {
     b->real_flow_m3_s = q_th - b->inter_profile_m3_s - b->inter_face_m3_s;
     // Q_r itself may be negative (leakage above delivery, reported with a warning); η_vol stays in [0, 1].

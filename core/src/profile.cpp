@@ -131,12 +131,14 @@ Vec2 InnerProfile::unit_normal(double theta) const {
 }
 
 double InnerProfile::arc_centre_speed(double theta) const {
-  // Eq. 2 as corrected in SPEC §2: cos((Z−1)θ), not cos(θ)(Z−1).
+  // Eq. 2 of the paper, corrected: cos((Z−1)θ), not cos(θ)(Z−1) as printed, which is not |C'(θ)|
+  // (docs/geometry.md §Inner profile).
   return std::sqrt(R2_ * R2_ + r2_ * r2_ + 2 * R2_ * r2_ * std::cos((Z_ - 1) * theta));
 }
 
 Vec2 InnerProfile::point(double theta) const {
-  // Eq. 1 (unmirrored): P = C − S·n.
+  // Eq. 1, unmirrored: P = C − S·n, the paper's Eq. 1 mirrored back in the x axis (counterclockwise;
+  // docs/geometry.md §Inner profile).
   const double c1 = std::cos(theta), s1 = std::sin(theta);
   const double cz = std::cos(Z_ * theta), sz = std::sin(Z_ * theta);
   const Vec2 normal_dir{R2_ * c1 + r2_ * cz, R2_ * s1 + r2_ * sz};
@@ -179,6 +181,7 @@ InnerProfile::ContactSample InnerProfile::contact_sample(double theta) const {
   const double term_polar = (R2_ * R2_ + e_ * r2_) * theta + R2_ * (r2_ + e_) * sin_u / (Z_ - 1);
   const double turn = std::atan2(r2_ * sin_u, R2_ + r2_ * cos_u);  // ψ − θ; R2 > r2: never wraps
   const double psi = theta + turn;
+  // docs/geometry.md §Area primitive of the inner profile.
   const double twice_area = term_polar - S_ * cross(C, n) - 2.0 * S_ * arc_centre_path_length(theta) + S_ * S_ * psi;
   return {C - S_ * n, 0.5 * twice_area, pi + turn, -r2_ * sin_u / m};
 }

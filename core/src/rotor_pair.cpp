@@ -92,7 +92,7 @@ void RotorPair::chamber_areas_and_rates(double shaft_angle_rad, std::vector<doub
     }
     const double end_distance_squared = norm_squared(end.point - pitch);
     areas[static_cast<std::size_t>(k)] = chamber_area_from(c, start, end);
-    // SPEC §5: dA_k/dφ = (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z).
+    // Rate formula (docs/geometry.md §Rate formula): dA_k/dφ = (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z).
     rates[static_cast<std::size_t>(k)] = (end_distance_squared - start_distance_squared) / (2.0 * Z);
     start = end;
     start_distance_squared = end_distance_squared;
@@ -112,7 +112,8 @@ double RotorPair::chamber_area(int chamber, double shaft_angle_rad) const {
 }
 
 double RotorPair::chamber_area_rate(int chamber, double shaft_angle_rad) const {
-  // SPEC §5: dA_k/dφ = (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z), frame-independent; here in the inner frame.
+  // Rate formula (docs/geometry.md §Rate formula): dA_k/dφ = (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z),
+  // frame-independent; here in the inner frame.
   const Vec2 pitch = rotate(pitch_point(), -shaft_angle_rad);
   const Vec2 q0 = inner_.point(contact_parameter_rad(chamber, shaft_angle_rad));
   const Vec2 q1 = inner_.point(contact_parameter_rad(chamber + 1, shaft_angle_rad));

@@ -98,6 +98,8 @@ FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& fl
   faces.ring_radius_inner_m = equivalent_ring_radius_from_inside_m(r_bore, faces.face_area_inner_m2);
   faces.ring_radius_outer_m = equivalent_ring_radius_from_outside_m(R_o, faces.face_area_outer_m2);
   faces.gradient_length_m = 0.5 * (flow.ports.land_length_at_largest_m + flow.ports.land_length_at_smallest_m);
+  // Eq. 16 with Eqs. 17–18 in closed form (each wall's projected-area torque is P·H·(ρ_B² − ρ_A²)/2;
+  // docs/torque-models.md §Pressure forces and torques).
   // Outlet-side wall moments per angle, from the contact points only, in the inner frame (distances
   // do not depend on the frame): |Q_k|² about the inner centre, |Q_k − c|² about the outer one.
   const PortTable& t = flow.port_table;
@@ -132,7 +134,8 @@ MechanicalResult evaluate_mechanical(const FaceGeometry& faces, const RotorGeome
   const double dp = op.outlet_pressure_Pa - op.inlet_pressure_Pa;
   const double mu = op.viscosity_Pa_s, jc = g.axial_clearance_m, H = g.width_m;
 
-  // Pressure torques (opposing the rotation): −H·ΔP·moment, averaged over the revolution.
+  // Pressure torques (opposing the rotation, Eq. 16 in closed form): −H·ΔP·moment, averaged over the
+  // revolution.
   const std::size_t n = faces.inner_outlet_moment_m2.size();
   double inner = 0, outer = 0;
   if (per_angle) {
@@ -167,7 +170,10 @@ MechanicalResult evaluate_mechanical(const FaceGeometry& faces, const RotorGeome
   v.polar_moment_inner_m4 = faces.polar_moment_inner_m4;
   v.polar_moment_outer_m4 = faces.polar_moment_outer_m4;
   v.gradient_length_m = faces.gradient_length_m;
-  // Eq. 14 at y = 0: |dv/dy| = ΔP/L·jc/(2μ) + ω·r_er/jc; Eq. 12: F = A·μ·|dv/dy|, for two faces.
+  // Eq. 13 with h = jc and V = ω·r_er is Eq. 14; Eq. 14 of the paper, corrected: it writes ΔP where
+  // Eq. 13 needs the gradient dp/dx, here ΔP/L with L the mean land length (docs/torque-models.md
+  // §Viscous torques). At y = 0: |dv/dy| = ΔP/L·jc/(2μ) + ω·r_er/jc; Eq. 12: F = A·μ·|dv/dy|, for two
+  // faces.
   auto paper_force = [&](double area, double w, double r) {
     return 2 * area * (mu * w * r / jc + 0.5 * safe_ratio(dp, faces.gradient_length_m) * jc);
   };
@@ -189,6 +195,8 @@ MechanicalResult evaluate_mechanical(const FaceGeometry& faces, const RotorGeome
   // (the negative Q_r itself is reported, with a warning, by the volumetric result).
   const double q_r = std::max(0.0, volumetric.headline_breakdown().real_flow_m3_s);
   m.hydraulic_power_W = q_r * dp;  // Eq. 8
+  // η_mec as the paper defines it (Sect. 3.3): W_hyd/(W_hyd + W_loss), W_loss = W_vt (Eq. 9) + W_pt
+  // (Eq. 15); beside it the energy-consistent η_hm (docs/torque-models.md §Efficiencies, side by side).
   m.paper_mechanical_efficiency = safe_ratio(m.hydraulic_power_W, m.hydraulic_power_W + v.paper_power_W + m.pressure_power_W);
   m.hydromechanical_efficiency_paper_viscous = safe_ratio(m.pressure_power_W, m.pressure_power_W + v.paper_power_W);
   m.hydromechanical_efficiency_refined_viscous = safe_ratio(m.pressure_power_W, m.pressure_power_W + v.refined_power_W);

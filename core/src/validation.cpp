@@ -1,4 +1,5 @@
-// Validity rules of SPEC §3, each a named diagnostic with the values involved (lengths in mm).
+// Validity rules (docs/geometry.md §Validity rules), each a named diagnostic with the values involved
+// (lengths in mm).
 #include "gerotor/validation.hpp"
 
 #include "gerotor/parameters.hpp"

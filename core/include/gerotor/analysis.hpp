@@ -1,5 +1,6 @@
 // Geometric analysis over a revolution: chamber volumes at every angle, their extremes, displacement
-// and the ideal-porting theoretical flow and its ripple (SPEC §4–§6, Eq. 3 with ideal ports).
+// and the ideal-porting theoretical flow and its ripple (docs/geometry.md §Displacement, §Ideal-porting
+// flow and ripple; Eq. 3 with ideal ports).
 #pragma once
 
 #include <vector>
@@ -47,7 +48,7 @@ struct ChamberExtreme {
 
 struct GeometricSummary {
   double displacement_m3_per_rev = 0;              ///< D = (Z−1)·H·(A_max − A_min)
-  double displacement_closed_form_m3_per_rev = 0;  ///< SPEC §5 closed form, independent of G
+  double displacement_closed_form_m3_per_rev = 0;  ///< closed form (docs/geometry.md §Displacement), independent of G
   ChamberExtreme minimum;                          ///< least chamber volume (dead volume)
   ChamberExtreme maximum;
   double mean_theoretical_flow_m3_s = 0;           ///< D·n at the operating speed
@@ -64,7 +65,8 @@ struct GeometricAnalysis {
   GeometricSummary summary;
 };
 
-/// D from the closed form of SPEC §5 (m³ per shaft revolution), by Gauss–Legendre quadrature.
+/// D from its closed form (docs/geometry.md §Displacement; m³ per shaft revolution), by Gauss–Legendre
+/// quadrature.
 double closed_form_displacement_m3(const RotorGeometry& geometry);
 
 /// Ideal-porting theoretical flow at φ: ω·H·Σ_k max(0, −dA_k/dφ) (Eq. 3 with ports switching at the

@@ -1,5 +1,5 @@
 // The design of a gerotor pump as plain data, in SI units: rotor geometry, operating point and the
-// numerical resolution of the analysis. Conventions (SPEC §2):
+// numerical resolution of the analysis. Conventions (docs/geometry.md §Conventions):
 //   - Z teeth (lobes) on the outer rotor, Z−1 on the inner rotor;
 //   - fixed frame: inner-rotor centre at the origin, outer-rotor centre at (+e, 0), so the line of
 //     centres is the x axis and the pitch point lies at (−(Z−1)e, 0);
@@ -72,9 +72,11 @@ struct PortSettings {
   double outer_radius_m = 0;             ///< outer radial bound about the outer centre (0: outer root circle)
 };
 
+/// Leakage models: "paper" as in the paper's Sect. 3.2, "refined" beyond it (docs/flow-models.md §Leakage:
+/// the paper's model, §Leakage: the refined model).
 enum class LeakageModel {
   paper,    ///< Eq. 4 (inviscid vena contracta, contraction Cc) and Eqs. 5–7 (Poiseuille, land b from bore to OD)
-  refined,  ///< SPEC §8: viscous + inertial tip-gap flow (fitted to CFD) and face films over the rotor faces
+  refined,  ///< beyond the paper: viscous + inertial tip-gap flow (fitted to CFD) and face films over the rotor faces
 };
 
 struct LeakageSettings {

@@ -1,4 +1,5 @@
-// Theoretical and real flow, leakages and volumetric efficiency (paper Sect. 3.2, SPEC §6, §8).
+// Theoretical and real flow, leakages and volumetric efficiency (paper Sect. 3.2, Eqs. 3–7;
+// docs/flow-models.md).
 //
 // FlowGeometry holds everything the clearances, operating point and leakage settings do not change
 // (chamber rates, port connections, the transition contacts and their curvature, lands and film
@@ -6,11 +7,12 @@
 //
 // Leakage models (docs/flow-models.md):
 //  - "paper": inter-profile Eq. 4, Q_vc = H·Cc·jp·sqrt(2ΔP/ρ) per transition contact;
-//    inter-face Eqs. 5–7, 2·b·jc³·ΔP/(12μ·l) per land (two rotor sides), b from the bore to the outer
-//    rotor's outside circle along the line of centres, l the least distance between the ports.
+//    inter-face Eq. 5 (four films, each Eq. 6 or Eq. 7), 2·b·jc³·ΔP/(12μ·l) per land (two rotor
+//    sides), b from the bore to the outer rotor's outside circle along the line of centres, l the least
+//    distance between the ports.
 //  - "refined": inter-profile: lubrication flow through the gap between the lobe arc and the inner
 //    flank (equivalent radius 1/R = 1/S + κ_flank) plus an inertial loss K·½ρ(q/jp)² weighted by
-//    Re*/(Re* + c), fitted to the CFD of shared/validation (±8.1 % over its 20 cases);
+//    Re*/(Re* + c), fitted to the CFD of tests/data/tip-gap-cfd-R6mm.csv (±8.1 % over its 20 cases);
 //    inter-face: Couette–Poiseuille films over the rotor faces only (not the chamber zone), with the
 //    Couette drag of each face reported per land (it cancels between the two lands for rigid rotors).
 #pragma once
@@ -34,7 +36,7 @@ double vena_contracta_flow_m3_s(double width_m, double gap_m, double contraction
 double tip_gap_flow_per_width_m2_s(double gap_m, double equivalent_radius_m, double pressure_drop_Pa,
                                    double viscosity_Pa_s, double density_kg_m3, double inertial_loss,
                                    double transition_reynolds);
-/// Plane Poiseuille film: b·jc³·ΔP/(12μ·l) (m³/s).
+/// Plane Poiseuille film: b·jc³·ΔP/(12μ·l) (m³/s), one film of Eq. 6 (land "sup") or Eq. 7 (land "inf").
 double poiseuille_film_flow_m3_s(double film_width_m, double gap_m, double pressure_drop_Pa, double viscosity_Pa_s,
                                  double length_m);
 

@@ -1,6 +1,7 @@
-// Inlet and outlet kidney ports and their overlap with every chamber over a revolution (SPEC §4,
-// paper Sect. 3.2). Overlaps come from polygon clipping (Clipper); a chamber is connected to a port
-// while its overlap exceeds a small threshold (1e-5 of the largest chamber area).
+// Inlet and outlet kidney ports and their overlap with every chamber over a revolution
+// (docs/flow-models.md §Ports, paper Sect. 3.2). Overlaps come from polygon clipping (Clipper); a
+// chamber is connected to a port while its overlap exceeds a small threshold (1e-5 of the largest
+// chamber area).
 //
 // Port geometry (fixed frame): between a circle about the inner centre (default: the inner root
 // circle R2−e−S) and a circle about the outer centre (default: the outer root circle), cut by two
@@ -35,10 +36,11 @@ struct PortGeometry {
   /// Half the angular width, about the outer centre, of the chamber at its largest (0°) and smallest (180°).
   double largest_chamber_half_width_rad = 0, smallest_chamber_half_width_rad = 0;
   double inlet_area_m2 = 0, outlet_area_m2 = 0;
-  /// Paper's l (Eqs. 6–7): least distance between the ports across the land on the largest-chamber
-  /// side (x > e, "sup") and on the smallest-chamber side (x < e, "inf").
+  /// Paper's l of Eq. 6 (sup) and Eq. 7 (inf): least distance between the ports across the land on the
+  /// largest-chamber side (x > e, "sup") and on the smallest-chamber side (x < e, "inf").
   double land_length_at_largest_m = 0, land_length_at_smallest_m = 0;
-  /// Paper's b: along the line of centres, from the shaft bore to the outer rotor's outside circle.
+  /// Paper's b of Eqs. 6–7: along the line of centres, from the shaft bore to the outer rotor's outside
+  /// circle.
   double film_width_at_largest_m = 0, film_width_at_smallest_m = 0;
 };
 

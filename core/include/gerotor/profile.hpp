@@ -1,6 +1,6 @@
-// Rotor profiles in their own frames (SPEC §4).
+// Rotor profiles in their own frames (docs/geometry.md §Inner profile, §Outer profile, §Conjugate outer rotor).
 //
-// Inner rotor (Eqs. 1–2 with the SPEC's correction): the arc-centre path
+// Inner rotor (Eqs. 1–2 of the paper, Eq. 2 corrected: docs/geometry.md §Inner profile): the arc-centre path
 //     C(θ) = R2·e^{iθ} + e·e^{iZθ}
 // is the path of an outer lobe-arc centre seen from the inner rotor; the inner profile is its inner
 // offset by S,  P(θ) = C(θ) − S·n(θ),  n = (R2·e^{iθ} + r2·e^{iZθ}) / m,  m = |C'(θ)| (Eq. 2 corrected),
@@ -136,7 +136,8 @@ class OuterProfile {
 };
 
 /// The outer boundary of the region swept by the inner rotor, seen in the outer rotor's frame, as a
-/// polar function r(β) folded to one outer pitch [0, 2π/Z): the general envelope algorithm (SPEC §4b).
+/// polar function r(β) folded to one outer pitch [0, 2π/Z): the general envelope algorithm
+/// (docs/geometry.md §Conjugate outer rotor: the general envelope algorithm).
 /// Works for any closed inner profile given as a polyline in the inner frame (e.g. one offset by a
 /// clearance). r(β) = max over positions of the outermost crossing of the ray at β with the profile.
 struct PolarEnvelope {

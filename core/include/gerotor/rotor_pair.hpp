@@ -1,5 +1,6 @@
 // The built rotor pair: both profiles and the kinematics that place them at any shaft angle, with the
-// contact points and the Z chambers between them (SPEC §2, §4, §5).
+// contact points and the Z chambers between them (docs/geometry.md §Conventions; §Chamber areas, exactly;
+// §Rate formula).
 //
 // Fixed frame: inner centre O_int at the origin, outer centre O_ext at (+e, 0), pitch point I at
 // (−(Z−1)e, 0); shaft angle φ = inner-rotor angle, counterclockwise; outer angle φ_ext = (Z−1)/Z·φ.
@@ -25,7 +26,8 @@ struct MeshState {
   std::vector<double> contact_parameter_rad;  ///< θ_k: contact on lobe k is the inner-profile point P(θ_k)
   std::vector<Vec2> contact_points;           ///< Q_k, fixed frame
   std::vector<double> chamber_area_m2;        ///< A_k(φ)
-  /// dA_k/dφ from the contact points alone, (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z) (SPEC §5).
+  /// dA_k/dφ from the contact points alone, (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z)
+  /// (docs/geometry.md §Rate formula).
   std::vector<double> chamber_area_rate_m2_per_rad;
 };
 

@@ -1,4 +1,5 @@
-// Pressure and viscous torques, and mechanical efficiency (paper Sect. 3.3, SPEC §7, §8).
+// Pressure and viscous torques, and mechanical efficiency (paper Sect. 3.3, Eqs. 8–18;
+// docs/torque-models.md).
 //
 // Sign convention: torques about each rotor's own centre, positive when they OPPOSE the rotation
 // (counterclockwise), i.e. what the drive has to supply. Chamber pressures: P_out for chambers open to
@@ -13,7 +14,8 @@
 //
 // Viscous torque: "paper" model — equivalent ring of each rotor (Sect. 3.3.1), F_v = A·(μ·ω·r_er/jc +
 // ΔP·jc/(2L)) on each of the two faces, L = the mean land length (the distance over which ΔP falls in
-// the face film; the paper writes dp/dx = ΔP, which needs a length), M_v = F_v·r_er (Eqs. 10–14).
+// the face film; the paper writes dp/dx = ΔP, which needs a length: Eq. 14 corrected, see
+// docs/torque-models.md §Viscous torques), M_v = F_v·r_er (Eqs. 9–14).
 // "refined" — exact Couette face integrals 2·μ·ω·J/jc with J the polar moment of each face about its
 // rotor's centre (two faces), plus the outer rotor's outside-diameter film 2π·μ·ω_ext·R³·H/c (Petroff)
 // when a radial clearance c is given; the pressure-driven shear cancels between the two lands.

@@ -1,5 +1,6 @@
-// Validity of a design (SPEC §3). Every rule has a stable name; a violated rule yields one Diagnostic
-// whose message names the values involved. Nothing is computed from a design that fails.
+// Validity of a design (docs/geometry.md §Validity rules). Every rule has a stable name; a violated
+// rule yields one Diagnostic whose message names the values involved. Nothing is computed from a
+// design that fails.
 #pragma once
 
 #include "gerotor/design.hpp"
@@ -47,7 +48,8 @@ inline constexpr double min_density_kg_m3 = 1e-2, max_density_kg_m3 = 1e5;
 inline constexpr double max_envelope_work = 3e7;
 
 /// Least radius of curvature of the arc-centre path C(θ) on its convex part,
-/// ρ(θ) = (R2²+r2²+2R2r2c)^{3/2} / (R2²+Z·r2²+(Z+1)R2r2c), c = cos((Z−1)θ) (SPEC §3), in closed form.
+/// ρ(θ) = (R2²+r2²+2R2r2c)^{3/2} / (R2²+Z·r2²+(Z+1)R2r2c), c = cos((Z−1)θ), in closed form
+/// (docs/geometry.md §Validity rules: least radius of curvature).
 /// Returns +inf when C has no convex part (cannot happen for R2 > Z·e). Requires Z ≥ 2 and sizes > 0.
 double minimum_convex_curvature_radius_m(const RotorGeometry& geometry);
 
