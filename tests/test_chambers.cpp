@@ -1,4 +1,4 @@
-// Chamber identities of SPEC §5: constant sum, rate formula against differentiated areas (exact and
+// Chamber identities (docs/geometry.md §Identities the tests check): constant sum, rate formula against differentiated areas (exact and
 // polygon), integrated rate against area differences, polygon convergence, closed-form displacement,
 // independence of G, and the positions of the extreme volumes.
 #include <gtest/gtest.h>

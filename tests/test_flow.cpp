@@ -25,7 +25,7 @@ TEST(VenaContracta, IsEq4) {
 }
 
 TEST(TipGap, LubricationLimitAndInertialLimit) {
-  // Re* → 0: q = √2·Δp·h0^{5/2}/(9π·μ·√R) (validation/README).
+  // Re* → 0: q = √2·Δp·h0^{5/2}/(9π·μ·√R) (docs/flow-models.md §Leakage: the refined model).
   const double h0 = 10e-6, R = 6e-3, dp = 1e3, mu = 1.0, rho = 860;
   const double lubrication = std::sqrt(2.0) * dp * std::pow(h0, 2.5) / (9 * pi * mu * std::sqrt(R));
   EXPECT_NEAR(tip_gap_flow_per_width_m2_s(h0, R, dp, mu, rho, 0.9, 3.0) / lubrication, 1.0, 1e-6);

@@ -46,7 +46,8 @@ TEST(PressureTorque, ProjectedAreasEqualTheExactWallTorqueAndQuadratureChamberBy
         const Vec2 a = state.contact_points[static_cast<std::size_t>(k)], b = state.contact_points[static_cast<std::size_t>((k + 1) % Z)];
         const auto inner = projected_pressure_force(a, b, rotors.inner_centre(), p, H, +1);
         const auto outer = projected_pressure_force(a, b, rotors.outer_centre(), p, H, -1);
-        // Closed form p·H·(ρ_B² − ρ_A²)/2 (SPEC §7), with the wall's sense.
+        // Closed form p·H·(ρ_B² − ρ_A²)/2 (docs/torque-models.md §Pressure forces and torques), with the
+        // wall's sense.
         EXPECT_NEAR(inner.torque_ccw_Nm, p * H * (norm_squared(b) - norm_squared(a)) / 2, 1e-12);
         const Vec2 o = rotors.outer_centre();
         EXPECT_NEAR(outer.torque_ccw_Nm, -p * H * (norm_squared(b - o) - norm_squared(a - o)) / 2, 1e-12);

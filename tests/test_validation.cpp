@@ -1,4 +1,4 @@
-// Every validity rule of SPEC §3: the base designs pass; each violation is reported under its rule
+// Every validity rule (docs/geometry.md §Validity rules): the base designs pass; each violation is reported under its rule
 // name with the values involved; designs exactly on a boundary behave as documented.
 #include <gtest/gtest.h>
 
@@ -51,7 +51,7 @@ TEST(Validation, MinimumCurvatureRadiusMatchesDenseSampling) {
 }
 
 TEST(Validation, CurvatureFormulaMatchesNumericalCurvatureOfThePath) {
-  // ρ from SPEC §3 against the curvature of C(θ) by finite differences, at many θ.
+  // ρ (docs/geometry.md §Validity rules) against the curvature of C(θ) by finite differences, at many θ.
   const Design d = base();
   const RotorGeometry& g = d.geometry;
   const double Z = g.tooth_count, R2 = g.lobe_centre_radius_m, e = g.eccentricity_m, r2 = g.outer_pitch_radius_m();
