@@ -228,7 +228,7 @@ std::string analysis_report_text(const Design& design, const PumpAnalysis& pump)
   const GeometricSummary& s = a.summary;
   std::string r;
   r += strprintf("Gerotor Studio analysis: %s\n", design.name.empty() ? "(unnamed design)" : design.name.c_str());
-  r += "Design is VALID (all rules of SPEC section 3 pass).\n\n";
+  r += "Design is VALID (every validity rule of docs/geometry.md passes).\n\n";
   r += "Design\n";
   r += strprintf("  teeth Z (outer / inner)        %d / %d\n", g.tooth_count, g.tooth_count - 1);
   r += strprintf("  lobe centre radius R2          %10.4f mm\n", g.lobe_centre_radius_m / units::mm);
