@@ -377,8 +377,10 @@ bool refuse_clashing_paths(const std::vector<NamedPath>& inputs, const std::vect
 }
 
 void print_study_failure(std::ostream& err, const std::string& label, const Diagnostics& diagnostics) {
-  static const char* const argument_rules[] = {"sweep_axis", "shard", "study_parameter", "tolerance_samples", "optimization_variable",
-                                               "optimization_target", "optimization_settings", "sweep_metric"};
+  static const char* const argument_rules[] = {rule::sweep_axis,          rule::shard,
+                                               rule::study_parameter,     rule::tolerance_samples,
+                                               rule::optimization_variable, rule::optimization_target,
+                                               rule::optimization_settings, rule::sweep_metric};
   for (const Diagnostic& d : diagnostics) {
     const bool argument = std::any_of(std::begin(argument_rules), std::end(argument_rules), [&](const char* r) { return d.rule == r; });
     if (argument) {

@@ -124,7 +124,7 @@ AnalysisOutcome analyse(const Design& design) {
     if (!pump) out.diagnostics = pump.diagnostics();
     else out.analysis.emplace(std::move(pump).value());
   } catch (const std::exception& error) {
-    out.diagnostics = {Diagnostic{"internal_error", error.what()}};
+    out.diagnostics = {Diagnostic{rule::internal_error, error.what()}};
   }
   if (!out.analysis) out.rotors.reset();
   return out;
@@ -151,7 +151,7 @@ void Controller::recompute() {
       return;
     }
   } catch (const std::exception& error) {
-    diagnostics_ = {Diagnostic{"internal_error", error.what()}};
+    diagnostics_ = {Diagnostic{rule::internal_error, error.what()}};
     return;
   }
   if (is_expensive(design_)) {

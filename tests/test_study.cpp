@@ -20,12 +20,16 @@
 
 #include "commands.hpp"
 #include "gerotor/analysis.hpp"
+#include "gerotor/data_import.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/pump.hpp"
 #include "gerotor/optimize.hpp"
 #include "gerotor/parameters.hpp"
+#include "gerotor/ports.hpp"
 #include "gerotor/sweep.hpp"
 #include "gerotor/tolerance.hpp"
+#include "gerotor/units.hpp"
+#include "gerotor/validation.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
@@ -951,6 +955,75 @@ TEST(ExplorationCli, OutputsThatClashWithAnInputOrEachOtherAreRefusedBeforeAnyth
   EXPECT_FALSE(std::filesystem::exists(out));
   // Distinct outputs still work, and a device may take several.
   EXPECT_EQ(gerotor({"merge", s0, s1, "--json", out, "--svg", "/dev/null", "--csv", "/dev/null"}).exit_code, 0);
+}
+
+
+// ---- issue 12: named metrics, states and rules ----
+
+TEST(Rules, EveryRuleNameIsUniqueAndSnakeCase) {
+  // Every rule:: constant of the core's public headers (the CAD rules are in gerotor_cad's header and
+  // its tests). A new rule belongs here too.
+  const std::vector<std::string> names = {
+      rule::finite_numbers, rule::tooth_count, rule::positive_size, rule::size_range, rule::arc_centre_path_loop,
+      rule::inner_undercut, rule::outer_arcs_overlap, rule::root_circle_range, rule::bore_inside_inner_root,
+      rule::outer_rotor_wall, rule::clearance_range, rule::operating_point, rule::resolution, rule::outer_profile,
+      rule::leakage_settings, rule::keyway, rule::tolerances,                                             // validation.hpp
+      rule::import_too_large, rule::import_syntax, rule::import_empty, rule::import_bad_cell, rule::import_ragged_row,
+      rule::import_duplicate_column, rule::import_unknown_column, rule::import_unit_factor, rule::import_model_curve,  // data_import.hpp
+      rule::file_syntax, rule::file_format, rule::file_version, rule::unknown_key, rule::missing_key, rule::wrong_type,
+      rule::file_too_large, rule::duplicate_key,                                                          // design_io.hpp
+      rule::port_geometry, rule::ports_overlap, rule::port_cross_connection,                              // ports.hpp
+      rule::internal_error,                                                                               // result.hpp
+      rule::shard, rule::study_parameter, rule::merge, rule::invalid, rule::not_evaluated,                // study.hpp
+      rule::sweep_axis, rule::sweep_metric, rule::sweep_file,                                             // sweep.hpp
+      rule::tolerance_samples, rule::tolerance_file,                                                      // tolerance.hpp
+      rule::optimization_variable, rule::optimization_target, rule::optimization_settings, rule::optimization_file,  // optimize.hpp
+  };
+  std::vector<std::string> sorted = names;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "two rules share a name";
+  for (const auto& name : names) {
+    bool snake = !name.empty() && name.front() >= 'a' && name.front() <= 'z' && name.back() != '_';
+    for (std::size_t i = 0; i < name.size(); ++i) {
+      const char c = name[i];
+      snake = snake && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || (c == '_' && name[i - 1] != '_'));
+    }
+    EXPECT_TRUE(snake) << "'" << name << "' is not snake_case";
+  }
+}
+
+TEST(Rules, StudyFailuresCarryTheirRuleAndTheLinesNameIt) {
+  auto rule_of = [](const Diagnostics& d) { return d.empty() ? std::string() : d.front().rule; };
+  auto names = [](const Diagnostics& d, const char* rule_name) {
+    return format_diagnostics(d).rfind(std::string(rule_name) + ": ", 0) == 0;  // "rule: message"
+  };
+  const auto axis = parse_sweep_axis("jp=100:10:10um");
+  EXPECT_EQ(rule_of(axis.diagnostics()), rule::sweep_axis);
+  EXPECT_TRUE(names(axis.diagnostics(), rule::sweep_axis)) << format_diagnostics(axis.diagnostics());
+  EXPECT_EQ(rule_of(parse_shard("3/2").diagnostics()), rule::shard);
+  EXPECT_EQ(rule_of(parse_optimization_variable("jp=1:2um").diagnostics()), rule::optimization_variable);
+  const auto file = sweep_from_json("{}");
+  EXPECT_EQ(rule_of(file.diagnostics()), rule::sweep_file);
+  EXPECT_TRUE(names(file.diagnostics(), rule::sweep_file)) << format_diagnostics(file.diagnostics());
+  EXPECT_EQ(rule_of(tolerance_run_from_json("[]").diagnostics()), rule::tolerance_file);
+  EXPECT_EQ(rule_of(optimization_run_from_json("not json").diagnostics()), rule::optimization_file);
+  EXPECT_EQ(rule_of(merge_sweeps({}).diagnostics()), rule::merge);
+  EXPECT_EQ(rule_of(merge_tolerance_runs({}).diagnostics()), rule::merge);
+  EXPECT_EQ(rule_of(merge_optimization_runs({}).diagnostics()), rule::merge);
+  const Design base = example_design("aerospace-fuel-pump.json");
+  EXPECT_EQ(rule_of(evaluate_variants(base, {"no_such_parameter"}, {1.0}, StudyOptions{}).diagnostics()), rule::study_parameter);
+  SweepAxis jp = parse_sweep_axis("jp=10,20um").value();
+  const SweepResult sweep = run_sweep(base, {jp}, SweepOptions{}).value();
+  EXPECT_EQ(rule_of(sweep_to_svg(sweep, "no_such_metric", "t").diagnostics()), rule::sweep_metric);
+  ToleranceOptions too_many;
+  too_many.samples = max_tolerance_samples + 1;
+  EXPECT_EQ(rule_of(run_tolerance_study(base, too_many).diagnostics()), rule::tolerance_samples);
+  // The CLI's lines name the rule: a merge with a shard missing.
+  const std::string s0 = scratch("rule-s0.json");
+  ASSERT_EQ(gerotor({"sweep", "--vary", "jp=10,20,30um", "--shard", "0/2", "--json", s0}).exit_code, 0);
+  const CliRun merged = gerotor({"merge", s0});
+  EXPECT_EQ(merged.exit_code, 2);
+  EXPECT_NE(merged.err.find(std::string(": ") + rule::merge + ": "), std::string::npos) << merged.err;
 }
 
 }  // namespace

@@ -91,7 +91,7 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
   const double S = g.lobe_radius_m;
   const double radius_cap = 100 * g.lobe_centre_radius_m;  // conformal contact: a long, flat gap
   if (revolution.angle_count() != t.angle_count() || revolution.chamber_count != Z) {
-    return Result<FlowGeometry>::failure("internal", "revolution table and port table differ in size");
+    return Result<FlowGeometry>::failure(rule::internal_error, "revolution table and port table differ in size");
   }
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     const double phi = t.shaft_angle_rad[j];

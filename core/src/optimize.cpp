@@ -53,34 +53,34 @@ int metric_index(const char* name) { return find_study_metric(name); }
 /// The rules every optimisation's settings follow (checked before a run and when a run file is read).
 Diagnostics check_settings(const OptimizationSettings& s) {
   Diagnostics out;
-  if (s.variables.empty()) out.push_back({"optimization_variable", "give at least one variable with its bounds (--vary NAME=LOW:HIGH)"});
+  if (s.variables.empty()) out.push_back({rule::optimization_variable, "give at least one variable with its bounds (--vary NAME=LOW:HIGH)"});
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
     const OptimizationVariable& v = s.variables[i];
     const DesignParameter* p = find_design_parameter(v.parameter);
     if (p == nullptr || !p->changes_geometry || v.parameter == "H") {
-      out.push_back({"optimization_variable", "'" + v.parameter + "' cannot be a variable (geometry parameters but H: R2, e, S, G, Z, od, bore, extra_land)"});
+      out.push_back({rule::optimization_variable, "'" + v.parameter + "' cannot be a variable (geometry parameters but H: R2, e, S, G, Z, od, bore, extra_land)"});
     }
     if (!(v.lower_si < v.upper_si) || !std::isfinite(v.lower_si) || !std::isfinite(v.upper_si) || !(v.unit_factor > 0) ||
         !std::isfinite(v.unit_factor)) {
-      out.push_back({"optimization_variable", strprintf("bounds of %s [%g, %g] (SI) must be finite with lower < upper", v.parameter.c_str(),
+      out.push_back({rule::optimization_variable, strprintf("bounds of %s [%g, %g] (SI) must be finite with lower < upper", v.parameter.c_str(),
                                                         v.lower_si, v.upper_si)});
     }
     for (std::size_t j = 0; j < i; ++j) {
-      if (s.variables[j].parameter == v.parameter) out.push_back({"optimization_variable", "'" + v.parameter + "' is given twice"});
+      if (s.variables[j].parameter == v.parameter) out.push_back({rule::optimization_variable, "'" + v.parameter + "' is given twice"});
     }
   }
   if (!(s.target_displacement_m3 > 0) || !std::isfinite(s.target_displacement_m3)) {
-    out.push_back({"optimization_target", strprintf("target displacement %g cm3/rev must be positive", s.target_displacement_m3 / units::cm3)});
+    out.push_back({rule::optimization_target, strprintf("target displacement %g cm3/rev must be positive", s.target_displacement_m3 / units::cm3)});
   }
   if (!(s.max_outer_diameter_m > 0) || !std::isfinite(s.max_outer_diameter_m)) {
-    out.push_back({"optimization_target", strprintf("largest outer diameter %g mm must be positive", s.max_outer_diameter_m / units::mm)});
+    out.push_back({rule::optimization_target, strprintf("largest outer diameter %g mm must be positive", s.max_outer_diameter_m / units::mm)});
   }
   if (s.population < 4 || s.population > max_optimization_population || s.population % 2 != 0 || s.generations > max_optimization_generations) {
-    out.push_back({"optimization_settings", strprintf("population %zu must be even, 4 to %zu, and generations %zu at most %zu", s.population,
+    out.push_back({rule::optimization_settings, strprintf("population %zu must be even, 4 to %zu, and generations %zu at most %zu", s.population,
                                                       max_optimization_population, s.generations, max_optimization_generations)});
   }
   if (s.shard.count == 0 || s.shard.count > 100000 || s.shard.index >= s.shard.count) {
-    out.push_back({"shard", strprintf("island %zu/%zu does not exist (0 <= I < N <= 100000)", s.shard.index, s.shard.count)});
+    out.push_back({rule::shard, strprintf("island %zu/%zu does not exist (0 <= I < N <= 100000)", s.shard.index, s.shard.count)});
   }
   return out;
 }
@@ -88,13 +88,13 @@ Diagnostics check_settings(const OptimizationSettings& s) {
 }  // namespace
 
 Result<OptimizationVariable> parse_optimization_variable(const std::string& text) {
-  auto parsed = parse_parameter_text(text, "optimization_variable", "NAME=LOW:HIGH[UNIT]");
+  auto parsed = parse_parameter_text(text, rule::optimization_variable, "NAME=LOW:HIGH[UNIT]");
   if (!parsed) return parsed.diagnostics();
   OptimizationVariable v;
   v.parameter = parsed->parameter->name;
   v.unit = parsed->unit;
   v.unit_factor = parsed->unit_factor;
-  auto fail = [&](const std::string& why) { return Result<OptimizationVariable>::failure("optimization_variable", why); };
+  auto fail = [&](const std::string& why) { return Result<OptimizationVariable>::failure(rule::optimization_variable, why); };
   if (!parsed->parameter->changes_geometry) {
     return fail("'" + v.parameter + "' is not a geometry parameter; the optimiser varies the geometry (R2, e, S, G, Z, od, bore, extra_land)");
   }
@@ -181,7 +181,7 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
     study.exploration_resolution = settings.exploration_resolution;  // each candidate at its own Z's step
     auto evaluated = evaluate_variants(base, names, values, study);
     for (std::size_t i = 0; i < xs.size(); ++i) {
-      Evaluation e = evaluated ? (*evaluated)[i] : Evaluation{false, {"internal_error"}, "", {}};
+      Evaluation e = evaluated ? (*evaluated)[i] : Evaluation{false, {rule::internal_error}, "", {}};
       violation[i] = violation_of(e, designs[i], settings);
       if (e.valid) {
         objectives[i] = {-e.metrics[static_cast<std::size_t>(eta_total)], e.metrics[static_cast<std::size_t>(irregularity)]};
@@ -267,9 +267,9 @@ std::string optimization_run_to_json(const OptimizationRun& run) {
 }
 
 Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
-  auto bad = [](const std::string& why) { return Result<OptimizationRun>::failure("optimization_file", why); };
+  auto bad = [](const std::string& why) { return Result<OptimizationRun>::failure(rule::optimization_file, why); };
   try {
-    auto parsed = parse_strict_json(text, "optimization_file");  // depth bounded, duplicate keys refused
+    auto parsed = parse_strict_json(text, rule::optimization_file);  // depth bounded, duplicate keys refused
     if (!parsed) return parsed.diagnostics();
     const nlohmann::json root = std::move(parsed).value();
     if (!root.is_object() || root.value("format", "") != "gerotor-studio-optimization-run") {
@@ -336,7 +336,7 @@ Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
 }
 
 Result<OptimizationRun> merge_optimization_runs(std::vector<OptimizationRun> islands) {
-  auto bad = [](const std::string& why) { return Result<OptimizationRun>::failure("merge", why); };
+  auto bad = [](const std::string& why) { return Result<OptimizationRun>::failure(rule::merge, why); };
   if (islands.empty()) return bad("nothing to merge");
   std::sort(islands.begin(), islands.end(),
             [](const OptimizationRun& a, const OptimizationRun& b) { return a.settings.shard.index < b.settings.shard.index; });
@@ -421,7 +421,7 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
       ParetoMember& m = result.front[i];
       if ((*checked)[i].valid) m.metrics_checked = (*checked)[i].metrics;
       const auto& rules = (*checked)[i].rules;
-      if (!rules.empty() && rules.front() == "not_evaluated") ++result.not_rechecked;
+      if (!rules.empty() && rules.front() == rule::not_evaluated) ++result.not_rechecked;
       if (!m.metrics_checked.empty() && !m.metrics.empty()) {
         result.largest_eta_total_error = std::max(result.largest_eta_total_error, std::abs(m.metrics[eta] - m.metrics_checked[eta]));
         result.largest_irregularity_error =

@@ -122,7 +122,7 @@ Result<Shard> parse_shard(const std::string& text) {
   if (slash == std::string::npos || !whole_number(text.substr(0, slash), shard.index) ||
       !whole_number(text.substr(slash + 1), shard.count) || shard.count == 0 || shard.count > 100000 ||
       shard.index >= shard.count) {
-    return Result<Shard>::failure("shard", "--shard must be I/N with whole numbers 0 <= I < N <= 100000 (shards count from 0), got '" +
+    return Result<Shard>::failure(rule::shard, "--shard must be I/N with whole numbers 0 <= I < N <= 100000 (shards count from 0), got '" +
                                                text + "'");
   }
   return shard;
@@ -135,7 +135,7 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
   const std::size_t total = width == 0 ? 1 : values_si.size() / width;
   for (const auto& name : parameters) {
     if (find_design_parameter(name) == nullptr) {
-      return Result<std::vector<Evaluation>>::failure("study_parameter", "unknown parameter '" + name + "' (known: " +
+      return Result<std::vector<Evaluation>>::failure(rule::study_parameter, "unknown parameter '" + name + "' (known: " +
                                                                               design_parameter_names() + ")");
     }
   }
@@ -169,7 +169,7 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
     flow = std::move(flow_built).value();
   }
   std::vector<Evaluation> results(total);
-  for (auto& r : results) r.rules = {"not_evaluated"};
+  for (auto& r : results) r.rules = {rule::not_evaluated};
   auto evaluate = [&](std::size_t index) {
     Evaluation& result = results[index];
     result.rules.clear();
@@ -194,7 +194,7 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
                                   pump->geometry.summary.flow_irregularity);
       result.valid = true;
     } catch (const std::exception& error) {  // never lose the study to one variant
-      fail(result, {{"internal_error", error.what()}});
+      fail(result, {{rule::internal_error, error.what()}});
     }
   };
   std::atomic<std::size_t> next{0}, done{0};

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gerotor/study.hpp"
 #include "gerotor/text.hpp"
 
 namespace gerotor {
@@ -183,7 +184,7 @@ std::string feasibility_map_svg(const std::vector<double>& x, const std::vector<
   std::vector<std::size_t> rule_counts;
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (std::isfinite(values[i])) continue;
-    const std::string& r = i < rules.size() && !rules[i].empty() ? rules[i] : std::string("invalid");
+    const std::string& r = i < rules.size() && !rules[i].empty() ? rules[i] : std::string(rule::invalid);
     const auto it = std::find(rule_names.begin(), rule_names.end(), r);
     if (it == rule_names.end()) {
       rule_names.push_back(r);
@@ -214,7 +215,7 @@ std::string feasibility_map_svg(const std::vector<double>& x, const std::vector<
         fill = viridis(vr.empty() ? 0.5 : (v - vr.low) / vr.span());
         tip = strprintf("%.6g", v);
       } else {
-        const std::string& r = i < rules.size() && !rules[i].empty() ? rules[i] : std::string("invalid");
+        const std::string& r = i < rules.size() && !rules[i].empty() ? rules[i] : std::string(rule::invalid);
         fill = rule_colour(static_cast<std::size_t>(std::find(rule_names.begin(), rule_names.end(), r) - rule_names.begin()));
         tip = r;
       }

@@ -19,7 +19,7 @@
 
 namespace gerotor {
 Result<SweepAxis> parse_sweep_axis(const std::string& text) {
-  auto parsed = parse_parameter_text(text, "sweep_axis", "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]");
+  auto parsed = parse_parameter_text(text, rule::sweep_axis, "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]");
   if (!parsed) return parsed.diagnostics();
   SweepAxis axis;
   axis.parameter = parsed->parameter->name;
@@ -36,10 +36,10 @@ Result<SweepAxis> parse_sweep_axis(const std::string& text) {
     double start = 0, stop = 0, step = 0;
     if (c2 == std::string::npos || !number(body.substr(0, c1), start) || !number(body.substr(c1 + 1, c2 - c1 - 1), stop) ||
         !number(body.substr(c2 + 1), step) || !(step > 0) || stop < start) {
-      return Result<SweepAxis>::failure("sweep_axis", "range '" + text + "' must be START:STOP:STEP with STEP > 0 and STOP >= START");
+      return Result<SweepAxis>::failure(rule::sweep_axis, "range '" + text + "' must be START:STOP:STEP with STEP > 0 and STOP >= START");
     }
     const double count = std::floor((stop - start) / step + 1e-9) + 1;
-    if (count > 100000) return Result<SweepAxis>::failure("sweep_axis", "range '" + text + "' has more than 100000 values");
+    if (count > 100000) return Result<SweepAxis>::failure(rule::sweep_axis, "range '" + text + "' has more than 100000 values");
     for (int i = 0; i < static_cast<int>(count); ++i) axis.values.push_back(start + i * step);
   } else {
     std::size_t from = 0;
@@ -47,7 +47,7 @@ Result<SweepAxis> parse_sweep_axis(const std::string& text) {
       const auto comma = body.find(',', from);
       double v = 0;
       if (!number(body.substr(from, comma - from), v)) {
-        return Result<SweepAxis>::failure("sweep_axis", "value list '" + text + "' must be numbers separated by commas");
+        return Result<SweepAxis>::failure(rule::sweep_axis, "value list '" + text + "' must be numbers separated by commas");
       }
       axis.values.push_back(v);
       if (comma == std::string::npos) break;
@@ -58,7 +58,7 @@ Result<SweepAxis> parse_sweep_axis(const std::string& text) {
   }
   if (axis.parameter == "Z") {
     for (double v : axis.values) {
-      if (v != std::round(v)) return Result<SweepAxis>::failure("sweep_axis", strprintf("tooth count Z = %g is not a whole number", v));
+      if (v != std::round(v)) return Result<SweepAxis>::failure(rule::sweep_axis, strprintf("tooth count Z = %g is not a whole number", v));
     }
   }
   return axis;
@@ -71,18 +71,18 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   sweep.shard = options.shard;
   std::size_t total = 1;
   for (const auto& axis : axes) {
-    if (axis.values.empty()) return Result<SweepResult>::failure("sweep_axis", "axis '" + axis.parameter + "' has no values");
+    if (axis.values.empty()) return Result<SweepResult>::failure(rule::sweep_axis, "axis '" + axis.parameter + "' has no values");
     total *= axis.values.size();
     if (total > max_sweep_points) {
-      return Result<SweepResult>::failure("sweep_axis", strprintf("the sweep would have more than %zu points", max_sweep_points));
+      return Result<SweepResult>::failure(rule::sweep_axis, strprintf("the sweep would have more than %zu points", max_sweep_points));
     }
   }
   if (options.shard.count == 0 || options.shard.index >= options.shard.count) {
-    return Result<SweepResult>::failure("shard", strprintf("shard %zu/%zu does not exist (0 <= I < N)", options.shard.index, options.shard.count));
+    return Result<SweepResult>::failure(rule::shard, strprintf("shard %zu/%zu does not exist (0 <= I < N)", options.shard.index, options.shard.count));
   }
   if (options.shard.count > total) {
     // Some shards would hold no point (and could not be merged): refuse every one of them alike.
-    return Result<SweepResult>::failure("shard", strprintf("--shard %zu/%zu: %zu shards of a grid of %zu points would leave shards with no "
+    return Result<SweepResult>::failure(rule::shard, strprintf("--shard %zu/%zu: %zu shards of a grid of %zu points would leave shards with no "
                                                            "point; use at most %zu shards",
                                                            options.shard.index, options.shard.count, options.shard.count, total, total));
   }
@@ -94,7 +94,7 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
       const bool conflict = (axes[a].parameter == "dp" && axes[b].parameter == "outlet_pressure") ||
                             (axes[a].parameter == "outlet_pressure" && axes[b].parameter == "dp");
       if (same || conflict) {
-        return Result<SweepResult>::failure("sweep_axis", "axes '" + axes[a].parameter + "' and '" + axes[b].parameter +
+        return Result<SweepResult>::failure(rule::sweep_axis, "axes '" + axes[a].parameter + "' and '" + axes[b].parameter +
                                                               "' set the same quantity");
       }
     }
@@ -132,7 +132,7 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
     point.rules = std::move(e.rules);
     point.rule = point.rules.empty() ? std::string() : point.rules.front();
     point.message = std::move(e.message);
-    if (point.rule == "not_evaluated") sweep.cancelled = true;
+    if (point.rule == rule::not_evaluated) sweep.cancelled = true;
   }
   sweep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return sweep;
@@ -201,10 +201,10 @@ std::string sweep_to_json(const SweepResult& sweep) {
 
 Result<std::string> sweep_to_feasibility_svg(const SweepResult& sweep, const std::string& metric, const std::string& title) {
   const int column = find_study_metric(metric);
-  if (column < 0) return Result<std::string>::failure("sweep_metric", "unknown metric '" + metric + "' (known: " + study_metric_names() + ")");
-  if (sweep.axes.size() != 2) return Result<std::string>::failure("sweep_axis", "a feasible-region map needs two axes");
+  if (column < 0) return Result<std::string>::failure(rule::sweep_metric, "unknown metric '" + metric + "' (known: " + study_metric_names() + ")");
+  if (sweep.axes.size() != 2) return Result<std::string>::failure(rule::sweep_axis, "a feasible-region map needs two axes");
   if (sweep.points.size() != sweep.axes[0].values.size() * sweep.axes[1].values.size()) {
-    return Result<std::string>::failure("sweep_axis", "a map of one shard cannot be drawn: merge the shards first");
+    return Result<std::string>::failure(rule::sweep_axis, "a map of one shard cannot be drawn: merge the shards first");
   }
   std::vector<double> values;
   std::vector<std::string> rules;
@@ -223,14 +223,14 @@ Result<std::string> sweep_to_feasibility_svg(const SweepResult& sweep, const std
 
 Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& metric, const std::string& title) {
   if (sweep.points.size() != sweep.total_points && sweep.total_points != 0) {
-    return Result<std::string>::failure("sweep_axis", "a plot of one shard cannot be drawn: merge the shards first");
+    return Result<std::string>::failure(rule::sweep_axis, "a plot of one shard cannot be drawn: merge the shards first");
   }
   const auto& metrics = sweep_metrics();
   const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const SweepMetric& m) { return metric == m.name; });
   if (it == metrics.end()) {
     std::string names;
     for (const auto& m : metrics) names += (names.empty() ? "" : ", ") + std::string(m.name);
-    return Result<std::string>::failure("sweep_metric", "unknown metric '" + metric + "' (known: " + names + ")");
+    return Result<std::string>::failure(rule::sweep_metric, "unknown metric '" + metric + "' (known: " + names + ")");
   }
   const auto column = static_cast<std::size_t>(it - metrics.begin());
   std::vector<double> values;
@@ -250,7 +250,7 @@ Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& me
     labels.y_label = axis_label(sweep.axes[0]);
     return heat_map_svg(sweep.axes[1].values, sweep.axes[0].values, values, labels);
   }
-  return Result<std::string>::failure("sweep_axis", "an SVG plot needs one or two axes");
+  return Result<std::string>::failure(rule::sweep_axis, "an SVG plot needs one or two axes");
 }
 
 }  // namespace gerotor
@@ -258,9 +258,9 @@ Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& me
 namespace gerotor {
 
 Result<SweepResult> sweep_from_json(const std::string& text) {
-  auto bad = [](const std::string& why) { return Result<SweepResult>::failure("sweep_file", why); };
+  auto bad = [](const std::string& why) { return Result<SweepResult>::failure(rule::sweep_file, why); };
   try {
-    auto parsed = parse_strict_json(text, "sweep_file");  // depth bounded, duplicate keys refused
+    auto parsed = parse_strict_json(text, rule::sweep_file);  // depth bounded, duplicate keys refused
     if (!parsed) return parsed.diagnostics();
     const nlohmann::json root = std::move(parsed).value();
     if (!root.is_object() || root.value("format", "") != "gerotor-studio-sweep") return bad("not a gerotor-studio-sweep JSON file");
@@ -334,7 +334,7 @@ Result<SweepResult> sweep_from_json(const std::string& text) {
 }
 
 Result<SweepResult> merge_sweeps(std::vector<SweepResult> shards) {
-  auto bad = [](const std::string& why) { return Result<SweepResult>::failure("merge", why); };
+  auto bad = [](const std::string& why) { return Result<SweepResult>::failure(rule::merge, why); };
   if (shards.empty()) return bad("nothing to merge");
   std::sort(shards.begin(), shards.end(), [](const SweepResult& a, const SweepResult& b) { return a.shard.index < b.shard.index; });
   const SweepResult& first = shards.front();

@@ -95,22 +95,22 @@ Result<ToleranceRun> run_tolerance_study(const Design& design, const ToleranceOp
                                                            "(see docs/exploration.md)");
   }
   if (options.samples < 1 || options.samples > max_tolerance_samples) {
-    return Result<ToleranceRun>::failure("tolerance_samples", strprintf("--samples %zu must be between 1 and %zu", options.samples,
+    return Result<ToleranceRun>::failure(rule::tolerance_samples, strprintf("--samples %zu must be between 1 and %zu", options.samples,
                                                                        max_tolerance_samples));
   }
   if (options.shard.count == 0 || options.shard.count > 100000 || options.shard.index >= options.shard.count) {
-    return Result<ToleranceRun>::failure("shard", "the shard does not exist (0 <= I < N <= 100000)");
+    return Result<ToleranceRun>::failure(rule::shard, "the shard does not exist (0 <= I < N <= 100000)");
   }
   if (options.shard.count > options.samples) {
     // Some shards would hold no sample (and could not be summarised or merged): refuse every one alike.
-    return Result<ToleranceRun>::failure("shard", strprintf("--shard %zu/%zu: %zu shards of %zu samples would leave shards with no sample; "
+    return Result<ToleranceRun>::failure(rule::shard, strprintf("--shard %zu/%zu: %zu shards of %zu samples would leave shards with no sample; "
                                                             "use at most %zu shards",
                                                             options.shard.index, options.shard.count, options.shard.count,
                                                             options.samples, options.samples));
   }
   const std::size_t in_shard = options.shard.end(options.samples) - options.shard.begin(options.samples);
   if (in_shard > max_tolerance_samples_per_shard) {
-    return Result<ToleranceRun>::failure("tolerance_samples", strprintf("%zu samples in one run is more than %zu: split the study with "
+    return Result<ToleranceRun>::failure(rule::tolerance_samples, strprintf("%zu samples in one run is more than %zu: split the study with "
                                                                        "--shard I/N (N >= %zu)", in_shard, max_tolerance_samples_per_shard,
                                                                        (options.samples + max_tolerance_samples_per_shard - 1) / max_tolerance_samples_per_shard));
   }
@@ -137,7 +137,7 @@ Result<ToleranceRun> run_tolerance_study(const Design& design, const ToleranceOp
   if (!nominal_run) return nominal_run.diagnostics();
   run.nominal = nominal_run->front();
   if (!run.nominal.valid) {
-    return Result<ToleranceRun>::failure(run.nominal.rules.empty() ? std::string("invalid") : run.nominal.rules.front(),
+    return Result<ToleranceRun>::failure(run.nominal.rules.empty() ? std::string(rule::invalid) : run.nominal.rules.front(),
                                          "the nominal design cannot be analysed: " + run.nominal.message);
   }
 
@@ -171,7 +171,7 @@ Result<ToleranceRun> run_tolerance_study(const Design& design, const ToleranceOp
   for (auto* list : {&run.samples, &run.corners}) {
     for (auto& s : *list) {
       s.evaluation = std::move((*evaluated)[n++]);
-      if (!s.evaluation.rules.empty() && s.evaluation.rules.front() == "not_evaluated") run.cancelled = true;
+      if (!s.evaluation.rules.empty() && s.evaluation.rules.front() == rule::not_evaluated) run.cancelled = true;
     }
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -199,9 +199,9 @@ std::string tolerance_run_to_json(const ToleranceRun& run) {
 }
 
 Result<ToleranceRun> tolerance_run_from_json(const std::string& text) {
-  auto bad = [](const std::string& why) { return Result<ToleranceRun>::failure("tolerance_file", why); };
+  auto bad = [](const std::string& why) { return Result<ToleranceRun>::failure(rule::tolerance_file, why); };
   try {
-    auto parsed = parse_strict_json(text, "tolerance_file");  // depth bounded, duplicate keys refused
+    auto parsed = parse_strict_json(text, rule::tolerance_file);  // depth bounded, duplicate keys refused
     if (!parsed) return parsed.diagnostics();
     const nlohmann::json root = std::move(parsed).value();
     if (!root.is_object() || root.value("format", "") != "gerotor-studio-tolerance-run") {
@@ -263,7 +263,7 @@ Result<ToleranceRun> tolerance_run_from_json(const std::string& text) {
 }
 
 Result<ToleranceRun> merge_tolerance_runs(std::vector<ToleranceRun> shards) {
-  auto bad = [](const std::string& why) { return Result<ToleranceRun>::failure("merge", why); };
+  auto bad = [](const std::string& why) { return Result<ToleranceRun>::failure(rule::merge, why); };
   if (shards.empty()) return bad("nothing to merge");
   std::sort(shards.begin(), shards.end(), [](const ToleranceRun& a, const ToleranceRun& b) { return a.shard.index < b.shard.index; });
   const std::size_t count = shards.front().shard.count;
@@ -314,8 +314,8 @@ Result<ToleranceSummary> summarise_tolerance_run(const ToleranceRun& run) {
       valid.push_back(&s);
       continue;
     }
-    const std::string r = s.evaluation.rules.empty() ? std::string("invalid") : s.evaluation.rules.front();
-    if (r == "not_evaluated") {
+    const std::string r = s.evaluation.rules.empty() ? std::string(rule::invalid) : s.evaluation.rules.front();
+    if (r == rule::not_evaluated) {
       ++summary.not_evaluated;
       continue;
     }
@@ -329,7 +329,7 @@ Result<ToleranceSummary> summarise_tolerance_run(const ToleranceRun& run) {
   summary.valid_samples = valid.size();
   for (const auto& c : run.corners) {
     summary.valid_corners += c.evaluation.valid ? 1 : 0;
-    const bool reached = c.evaluation.valid || c.evaluation.rules.empty() || c.evaluation.rules.front() != "not_evaluated";
+    const bool reached = c.evaluation.valid || c.evaluation.rules.empty() || c.evaluation.rules.front() != rule::not_evaluated;
     summary.not_evaluated_corners += reached ? 0 : 1;
   }
   // The worst of a part of the corners is not the worst corner: a corner study cut short gives none.

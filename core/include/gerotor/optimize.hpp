@@ -44,6 +44,17 @@ struct OptimizationSettings {
   StudyOptions study;                  ///< threads and cancel; progress is per generation
 };
 
+namespace rule {
+/// A variable that cannot be optimised or whose bounds are wrong (--vary NAME=LOW:HIGH).
+inline constexpr const char* optimization_variable = "optimization_variable";
+/// A target displacement or largest outer diameter that is not positive.
+inline constexpr const char* optimization_target = "optimization_target";
+/// A population or number of generations out of range.
+inline constexpr const char* optimization_settings = "optimization_settings";
+/// An optimisation run JSON file (an island to merge) that cannot be read.
+inline constexpr const char* optimization_file = "optimization_file";
+}  // namespace rule
+
 /// One design of the final population.
 struct Candidate {
   std::vector<double> x;         ///< variable values, SI

@@ -17,6 +17,12 @@ struct Diagnostic {
 
 using Diagnostics = std::vector<Diagnostic>;
 
+namespace rule {
+/// Not the input's fault: an exception or an inconsistency inside the tool (a study goes on without
+/// the variant it hit; the GUI shows it instead of a result).
+inline constexpr const char* internal_error = "internal_error";
+}  // namespace rule
+
 /// One line per diagnostic: "rule: message".
 std::string format_diagnostics(const Diagnostics& diagnostics);
 

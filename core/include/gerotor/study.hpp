@@ -17,6 +17,20 @@
 
 namespace gerotor {
 
+namespace rule {
+/// A shard that does not exist or would hold nothing (--shard I/N).
+inline constexpr const char* shard = "shard";
+/// A study parameter that is not in the registry (design_parameters()).
+inline constexpr const char* study_parameter = "study_parameter";
+/// Shards or islands that are not the parts of one study (gerotor merge).
+inline constexpr const char* merge = "merge";
+/// An invalid variant whose file names no rule (what reports count it under).
+inline constexpr const char* invalid = "invalid";
+/// Not a rule of the design: what the rule column and rule lists of the study files say for a variant
+/// a cancel left unevaluated.
+inline constexpr const char* not_evaluated = "not_evaluated";
+}  // namespace rule
+
 struct StudyMetric {
   const char* name;
   const char* unit;

@@ -36,6 +36,15 @@ using SweepMetric = StudyMetric;
 /// Metrics every sweep point reports, in order.
 inline const std::vector<SweepMetric>& sweep_metrics() { return study_metrics(); }
 
+namespace rule {
+/// A sweep axis that cannot be parsed or used, or a plot the axes cannot give.
+inline constexpr const char* sweep_axis = "sweep_axis";
+/// A metric that is not in the study metrics table.
+inline constexpr const char* sweep_metric = "sweep_metric";
+/// A sweep or map JSON file (a shard to merge) that cannot be read.
+inline constexpr const char* sweep_file = "sweep_file";
+}  // namespace rule
+
 struct SweepPoint {
   std::vector<double> axis_values;  ///< in the axis units
   bool valid = false;

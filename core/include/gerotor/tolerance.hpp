@@ -22,6 +22,13 @@ inline constexpr std::size_t max_tolerance_samples_per_shard = 500000;
 /// Corner study (every tolerance at −t or +t) up to this many tolerances (2¹⁰ = 1024 corners).
 inline constexpr std::size_t max_corner_tolerances = 10;
 
+namespace rule {
+/// A number of samples out of range (--samples, or too many in one shard).
+inline constexpr const char* tolerance_samples = "tolerance_samples";
+/// A tolerance run JSON file (a shard to merge) that cannot be read.
+inline constexpr const char* tolerance_file = "tolerance_file";
+}  // namespace rule
+
 struct ToleranceOptions {
   std::size_t samples = 1000;
   std::uint64_t seed = 1;
