@@ -435,7 +435,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       const SweepPoint* best = nullptr;
       const SweepPoint* worst = nullptr;
       for (const auto& p : s.points) {
-        if (!p.valid) continue;
+        if (!p.valid()) continue;
         ++valid;
         if (best == nullptr || p.metrics[column] > best->metrics[column]) best = &p;
         if (worst == nullptr || p.metrics[column] < worst->metrics[column]) worst = &p;
@@ -457,8 +457,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         // Still a result (which rule each point breaks), written and exit code 0, as for a map.
         std::vector<std::pair<std::string, std::size_t>> rules;
         for (const auto& p : s.points) {
-          auto it = std::find_if(rules.begin(), rules.end(), [&](const auto& r) { return r.first == p.rule; });
-          if (it == rules.end()) rules.emplace_back(p.rule, 1);
+          auto it = std::find_if(rules.begin(), rules.end(), [&](const auto& r) { return r.first == p.rule(); });
+          if (it == rules.end()) rules.emplace_back(p.rule(), 1);
           else ++it->second;
         }
         const auto most = std::max_element(rules.begin(), rules.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
@@ -467,8 +467,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       }
       std::size_t shown = 0;
       for (const auto& p : s.points) {
-        if (p.valid || shown >= 10) continue;
-        text += "  invalid at " + where(p) + ": " + p.rule + ": " + p.message + "\n";
+        if (p.valid() || shown >= 10) continue;
+        text += "  invalid at " + where(p) + ": " + p.rule() + ": " + p.message + "\n";
         ++shown;
       }
       if (s.points.size() - valid > shown) text += strprintf("  ... and %zu more invalid points\n", s.points.size() - valid - shown);

@@ -152,16 +152,16 @@ int finish_map(const SweepResult& s, const ExplorationCommands& c, std::ostream&
   const SweepPoint* best = nullptr;
   const SweepPoint* worst = nullptr;
   for (const auto& p : s.points) {
-    if (p.valid) {
+    if (p.valid()) {
       ++valid;
       const double v = p.metrics[static_cast<std::size_t>(column)];
       if (best == nullptr || v > best->metrics[static_cast<std::size_t>(column)]) best = &p;
       if (worst == nullptr || v < worst->metrics[static_cast<std::size_t>(column)]) worst = &p;
       continue;
     }
-    auto it = std::find_if(rules.begin(), rules.end(), [&](const auto& r) { return r.first == p.rule; });
+    auto it = std::find_if(rules.begin(), rules.end(), [&](const auto& r) { return r.first == p.rule(); });
     if (it == rules.end()) {
-      rules.emplace_back(p.rule, 1);
+      rules.emplace_back(p.rule(), 1);
     } else {
       ++it->second;
     }
@@ -184,10 +184,10 @@ int finish_map(const SweepResult& s, const ExplorationCommands& c, std::ostream&
     for (std::size_t iy = 0; iy < ny; ++iy) {
       for (std::size_t ix = 0; ix < nx; ++ix) {
         const SweepPoint& p = s.points[iy * nx + ix];
-        if (p.valid || std::find(bounding.begin(), bounding.end(), p.rule) != bounding.end()) continue;
-        const bool next_to_valid = (ix > 0 && s.points[iy * nx + ix - 1].valid) || (ix + 1 < nx && s.points[iy * nx + ix + 1].valid) ||
-                                   (iy > 0 && s.points[(iy - 1) * nx + ix].valid) || (iy + 1 < ny && s.points[(iy + 1) * nx + ix].valid);
-        if (next_to_valid) bounding.push_back(p.rule);
+        if (p.valid() || std::find(bounding.begin(), bounding.end(), p.rule()) != bounding.end()) continue;
+        const bool next_to_valid = (ix > 0 && s.points[iy * nx + ix - 1].valid()) || (ix + 1 < nx && s.points[iy * nx + ix + 1].valid()) ||
+                                   (iy > 0 && s.points[(iy - 1) * nx + ix].valid()) || (iy + 1 < ny && s.points[(iy + 1) * nx + ix].valid());
+        if (next_to_valid) bounding.push_back(p.rule());
       }
     }
   }

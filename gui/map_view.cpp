@@ -256,7 +256,7 @@ std::vector<double> MapView::metricValues() const {
   for (std::size_t ix = 0; ix < nx; ++ix) {
     for (std::size_t iy = 0; iy < ny; ++iy) {
       const SweepPoint& p = result_->points[ix * ny + iy];
-      if (p.valid && column < p.metrics.size()) values[iy * nx + ix] = p.metrics[column];
+      if (p.valid() && column < p.metrics.size()) values[iy * nx + ix] = p.metrics[column];
     }
   }
   return values;

@@ -62,7 +62,7 @@ TEST(ExplorationResolution, MetricsStayCloseToTheDefaultResolution) {
     coarse.resolution = exploration_resolution(d.geometry);
     const auto fine = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
     const auto fast = evaluate_variants(coarse, {}, {}, StudyOptions{}).value().front();
-    ASSERT_TRUE(fine.valid && fast.valid) << d.name;
+    ASSERT_TRUE(fine.valid() && fast.valid()) << d.name;
     EXPECT_NEAR(fast.metrics[metric("displacement")] / fine.metrics[metric("displacement")], 1.0, 1e-9) << d.name;
     EXPECT_NEAR(fast.metrics[metric("eta_vol")], fine.metrics[metric("eta_vol")], 2e-4) << d.name;
     EXPECT_NEAR(fast.metrics[metric("eta_total")], fine.metrics[metric("eta_total")], 5e-4) << d.name;
@@ -121,7 +121,7 @@ TEST(Study, ExplorationResolutionFollowsEachVariantsOwnToothCount) {
   z8.geometry.eccentricity_m = 1.1e-3;
   z8.resolution = exploration_resolution(z8.geometry);
   const auto direct = evaluate_variants(z8, {}, {}, StudyOptions{}).value().front();
-  ASSERT_TRUE(varied.valid && direct.valid);
+  ASSERT_TRUE(varied.valid() && direct.valid());
   EXPECT_EQ(varied.metrics, direct.metrics);
   EXPECT_NE(exploration_resolution(z8.geometry).angular_step_rad, exploration_resolution(base.geometry).angular_step_rad);
 }
@@ -148,7 +148,7 @@ TEST(Shards, HostileSweepFilesAreRefused) {
 TEST(Study, EveryBrokenRuleIsKeptAndTheFirstComesFirst) {
   Design d = example_design("aerospace-fuel-pump.json");
   const auto evaluated = evaluate_variants(d, {"e", "bore"}, {3e-3, 40e-3}, StudyOptions{}).value();
-  ASSERT_FALSE(evaluated[0].valid);
+  ASSERT_FALSE(evaluated[0].valid());
   EXPECT_GE(evaluated[0].rules.size(), 2u);
   EXPECT_TRUE(evaluated[0].metrics.empty());
   EXPECT_FALSE(evaluate_variants(d, {"nonsense"}, {1.0}, StudyOptions{}).ok());
@@ -216,13 +216,13 @@ TEST(Tolerance, StatisticsOfAHandMadeRun) {
   run.design_json = design_to_json(d);
   run.total_samples = 5;
   const std::size_t m = study_metrics().size();
-  run.nominal = {true, {}, "", std::vector<double>(m, 2.0)};
+  run.nominal = Evaluation::valid_with(std::vector<double>(m, 2.0));
   for (int i = 0; i < 4; ++i) {
-    Evaluation e{true, {}, "", std::vector<double>(m, 1.0)};
+    Evaluation e = Evaluation::valid_with(std::vector<double>(m, 1.0));
     e.metrics[metric("displacement")] = i + 1.0;
     run.samples.push_back({static_cast<std::size_t>(i), {0.1 * (i + 1), 0.4 - 0.1 * i}, e});
   }
-  run.samples.push_back({4, {0, 0}, Evaluation{false, {"inner_undercut"}, "too deep", {}}});
+  run.samples.push_back({4, {0, 0}, Evaluation::invalid_with({"inner_undercut"}, "too deep")});
   const auto s = summarise_tolerance_run(run).value();
   EXPECT_EQ(s.valid_samples, 4u);
   ASSERT_EQ(s.invalid_by_rule.size(), 1u);
@@ -579,14 +579,14 @@ TEST(Study, SharedGeometryAcceptsAValidDesignWithASmallR2) {
   ASSERT_TRUE(analyze_pump(d).ok()) << "the design is valid for 'gerotor check'";
   const auto speed = evaluate_variants(d, {"speed"}, {1000 * units::rpm}, StudyOptions{});
   ASSERT_TRUE(speed.ok()) << format_diagnostics(speed.diagnostics());
-  EXPECT_TRUE(speed->front().valid) << speed->front().message;
+  EXPECT_TRUE(speed->front().valid()) << speed->front().message;
   const auto sweep = run_sweep(d, {parse_sweep_axis("jc=1,2,4um").value()}, {});
   ASSERT_TRUE(sweep.ok()) << format_diagnostics(sweep.diagnostics());
-  for (const auto& p : sweep->points) EXPECT_TRUE(p.valid) << p.rule << ": " << p.message;
+  for (const auto& p : sweep->points) EXPECT_TRUE(p.valid()) << p.rule() << ": " << p.message;
   // The shared geometry gives the same metrics as a full analysis of the design.
   const auto full = analyze_pump(d).value();
   const auto nominal = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
-  ASSERT_TRUE(nominal.valid) << nominal.message;
+  ASSERT_TRUE(nominal.valid()) << nominal.message;
   EXPECT_NEAR(nominal.metrics[metric("eta_vol")], full.volumetric.headline_breakdown().volumetric_efficiency, 1e-12);
   ToleranceOptions options;
   options.samples = 20;
@@ -605,7 +605,7 @@ TEST(Tolerance, CornersCutShortByACancelAreNotClaimed) {
   ToleranceRun run = run_tolerance_study(d, options).value();
   ASSERT_FALSE(run.corners.empty());
   // As a Ctrl-C leaves it: the samples done, the corners (evaluated last) only partly.
-  for (std::size_t i = run.corners.size() / 2; i < run.corners.size(); ++i) run.corners[i].evaluation = Evaluation{false, {"not_evaluated"}, "", {}};
+  for (std::size_t i = run.corners.size() / 2; i < run.corners.size(); ++i) run.corners[i].evaluation = Evaluation::left_by_cancel();
   run.cancelled = true;
   const auto summary = summarise_tolerance_run(run).value();
   const std::string report = tolerance_report(run, summary);
@@ -1024,6 +1024,66 @@ TEST(Rules, StudyFailuresCarryTheirRuleAndTheLinesNameIt) {
   const CliRun merged = gerotor({"merge", s0});
   EXPECT_EQ(merged.exit_code, 2);
   EXPECT_NE(merged.err.find(std::string(": ") + rule::merge + ": "), std::string::npos) << merged.err;
+}
+
+TEST(States, EachVariantHasAStateAndTheFilesKeepTheirWords) {
+  const Design d = example_design("aerospace-fuel-pump.json");
+  // Valid, invalid (jc far too large), and cancelled (a cancel before the start leaves all three).
+  const std::vector<double> jc = {20e-6, 5e-3};
+  const auto evaluated = evaluate_variants(d, {"jc"}, jc, StudyOptions{}).value();
+  EXPECT_EQ(evaluated[0].state, EvaluationState::valid);
+  EXPECT_EQ(evaluated[0].rule(), "");
+  EXPECT_EQ(evaluated[1].state, EvaluationState::invalid);
+  EXPECT_EQ(evaluated[1].rule(), rule::clearance_range);
+  const std::atomic<bool> stop{true};
+  StudyOptions cancelled;
+  cancelled.cancel = &stop;
+  const auto left = evaluate_variants(d, {"jc"}, jc, cancelled).value();
+  for (const auto& e : left) {
+    EXPECT_EQ(e.state, EvaluationState::cancelled);
+    EXPECT_TRUE(e.rules.empty());
+    EXPECT_EQ(e.rule(), rule::not_evaluated) << "the files' word for it";
+  }
+  EXPECT_EQ(Evaluation{}.state, EvaluationState::not_evaluated);
+  EXPECT_STREQ(to_string(EvaluationState::cancelled), "cancelled");
+  // A cancelled sweep point is written as today (rule and rules "not_evaluated") and read back cancelled.
+  SweepOptions options;
+  options.cancel = &stop;
+  SweepResult sweep = run_sweep(d, {parse_sweep_axis("jc=10,20um").value()}, options).value();
+  EXPECT_TRUE(sweep.cancelled);
+  const std::string json = sweep_to_json(sweep);
+  const auto point = nlohmann::json::parse(json)["points"][0];
+  EXPECT_EQ(point["valid"], false);
+  EXPECT_EQ(point["rule"], "not_evaluated");
+  EXPECT_EQ(point["rules"], nlohmann::json::array({"not_evaluated"}));
+  EXPECT_EQ(point["message"], "");
+  EXPECT_NE(sweep_to_csv(sweep).find(",not_evaluated\n"), std::string::npos);
+  const SweepResult read = sweep_from_json(json).value();
+  EXPECT_EQ(read.points[0].state, EvaluationState::cancelled);
+  auto points_of = [](const std::string& text) { return nlohmann::ordered_json::parse(text)["points"].dump(1); };
+  EXPECT_EQ(points_of(sweep_to_json(read)), points_of(json)) << "the points read and written again, byte for byte";
+  // An invalid point keeps its rules through the file; a rule that is not the first of its rules is refused.
+  SweepResult invalid = run_sweep(d, {parse_sweep_axis("jc=20,5000um").value()}, SweepOptions{}).value();
+  ASSERT_EQ(invalid.points[1].state, EvaluationState::invalid);
+  const std::string invalid_json = sweep_to_json(invalid);
+  EXPECT_EQ(points_of(sweep_to_json(sweep_from_json(invalid_json).value())), points_of(invalid_json));
+  auto edited = nlohmann::json::parse(invalid_json);
+  edited["points"][1]["rule"] = "inner_undercut";
+  EXPECT_EQ(sweep_from_json(edited.dump()).diagnostics().front().rule, rule::sweep_file);
+  // Tolerance run files alike: a cancelled sample reads back cancelled and is written as before.
+  ToleranceOptions t;
+  t.samples = 4;
+  t.exploration_resolution = true;
+  t.corners = false;
+  ToleranceRun run = run_tolerance_study(d, t).value();
+  run.samples.back().evaluation = Evaluation::left_by_cancel();
+  run.cancelled = true;
+  const std::string run_json = tolerance_run_to_json(run);
+  EXPECT_NE(run_json.find("\"rules\": [\n    \"not_evaluated\"\n   ]"), std::string::npos) << run_json.substr(0, 2000);
+  const ToleranceRun back = tolerance_run_from_json(run_json).value();
+  EXPECT_EQ(back.samples.back().evaluation.state, EvaluationState::cancelled);
+  EXPECT_EQ(tolerance_run_to_json(back), run_json);
+  EXPECT_EQ(summarise_tolerance_run(back).value().not_evaluated, 1u);
 }
 
 }  // namespace

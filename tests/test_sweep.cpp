@@ -66,15 +66,15 @@ TEST(Sweep, AnOutOfRangeBaseValueThatIsSweptDoesNotBlockTheSweep) {
   base.operating.speed_rad_s = 0;              // invalid, swept below
   const auto sweep = run_sweep(base, {parse_sweep_axis("jp=10:30:10um").value(), parse_sweep_axis("speed=1000,2000rpm").value()}, {});
   ASSERT_TRUE(sweep.ok()) << format_diagnostics(sweep.diagnostics());
-  for (const auto& p : sweep->points) EXPECT_TRUE(p.valid) << p.rule << " " << p.message;
+  for (const auto& p : sweep->points) EXPECT_TRUE(p.valid()) << p.rule() << " " << p.message;
 }
 
 TEST(Sweep, LeakageSettingsAreValidatedPerPoint) {
   const Design base = testing::example_design("aerospace-fuel-pump.json");
   const auto sweep = run_sweep(base, {parse_sweep_axis("cc=0.61,50").value()}, {}).value();
-  EXPECT_TRUE(sweep.points[0].valid);
-  EXPECT_FALSE(sweep.points[1].valid);
-  EXPECT_EQ(sweep.points[1].rule, "leakage_settings");
+  EXPECT_TRUE(sweep.points[0].valid());
+  EXPECT_FALSE(sweep.points[1].valid());
+  EXPECT_EQ(sweep.points[1].rule(), "leakage_settings");
 }
 
 TEST(Sweep, PerPointGeometryResultsDoNotDependOnTheThreadCount) {
@@ -86,7 +86,7 @@ TEST(Sweep, PerPointGeometryResultsDoNotDependOnTheThreadCount) {
   const auto a = run_sweep(base, {e}, one).value(), b = run_sweep(base, {e}, two).value();
   EXPECT_FALSE(a.shared_geometry);
   for (std::size_t i = 0; i < a.points.size(); ++i) {
-    EXPECT_EQ(a.points[i].valid, b.points[i].valid);
+    EXPECT_EQ(a.points[i].valid(), b.points[i].valid());
     EXPECT_EQ(a.points[i].metrics, b.points[i].metrics);
   }
 }
@@ -102,7 +102,7 @@ TEST(Sweep, SharedGeometryPointsEqualFullAnalyses) {
     d.geometry.profile_clearance_m = point.axis_values[0] * units::um;
     d.geometry.axial_clearance_m = point.axis_values[1] * units::um;
     const auto full = analyze_pump(d).value();
-    ASSERT_TRUE(point.valid);
+    ASSERT_TRUE(point.valid());
     EXPECT_NEAR(point.metrics[0], full.volumetric.headline_breakdown().volumetric_efficiency, 1e-12);
     EXPECT_NEAR(point.metrics[2], full.volumetric.refined.volumetric_efficiency, 1e-12);
   }
@@ -115,15 +115,15 @@ TEST(Sweep, InvalidPointsAreKeptAndNamed) {
   const auto sweep = run_sweep(base, {e}, {}).value();
   EXPECT_FALSE(sweep.shared_geometry);
   ASSERT_EQ(sweep.points.size(), 3U);
-  EXPECT_TRUE(sweep.points[1].valid);
-  EXPECT_FALSE(sweep.points[2].valid);
-  EXPECT_EQ(sweep.points[2].rule, "arc_centre_path_loop");
+  EXPECT_TRUE(sweep.points[1].valid());
+  EXPECT_FALSE(sweep.points[2].valid());
+  EXPECT_EQ(sweep.points[2].rule(), "arc_centre_path_loop");
   // Clearances beyond the rule on a shared geometry: invalid too.
   const auto jp = parse_sweep_axis("jp=20,500um").value();
   const auto shared = run_sweep(base, {jp}, {}).value();
-  EXPECT_TRUE(shared.points[0].valid);
-  EXPECT_FALSE(shared.points[1].valid);
-  EXPECT_EQ(shared.points[1].rule, "clearance_range");
+  EXPECT_TRUE(shared.points[0].valid());
+  EXPECT_FALSE(shared.points[1].valid());
+  EXPECT_EQ(shared.points[1].rule(), "clearance_range");
   EXPECT_NE(sweep_to_csv(shared).find(",clearance_range"), std::string::npos);
 }
 
@@ -170,7 +170,7 @@ TEST(Sweep, CancelDuringARunStopsItAndMarksTheRest) {
   EXPECT_TRUE(sweep.cancelled);
   std::size_t evaluated = 0, not_evaluated = 0;
   for (const auto& p : sweep.points) {
-    if (p.rule == "not_evaluated") ++not_evaluated;
+    if (p.rule() == "not_evaluated") ++not_evaluated;
     else ++evaluated;
   }
   EXPECT_GT(evaluated, 0U);

@@ -36,9 +36,10 @@ double outer_root_radius(const RotorGeometry& g) {
 }
 
 /// Constraint violation: 0 when feasible; the relative excess of the outer diameter for a valid design
-/// that is too large; 10 + the number of broken rules for an invalid one (always behind valid ones).
+/// that is too large; 10 + the number of broken rules for an invalid one (always behind valid ones; a
+/// variant a cancel left unevaluated counts one rule).
 double violation_of(const Evaluation& e, const Design& d, const OptimizationSettings& s) {
-  if (!e.valid) return 10.0 + static_cast<double>(e.rules.size());
+  if (!e.valid()) return 10.0 + (e.unevaluated() ? 1.0 : static_cast<double>(e.rules.size()));
   return std::max(0.0, d.geometry.outer_diameter_m / s.max_outer_diameter_m - 1.0);
 }
 
@@ -47,6 +48,7 @@ std::uint64_t island_seed(std::uint64_t seed, std::size_t island) {
   std::uint64_t state = seed ^ (0xa0761d6478bd642fULL * island);
   return splitmix64(state);
 }
+
 
 int metric_index(const char* name) { return find_study_metric(name); }
 
@@ -181,9 +183,9 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
     study.exploration_resolution = settings.exploration_resolution;  // each candidate at its own Z's step
     auto evaluated = evaluate_variants(base, names, values, study);
     for (std::size_t i = 0; i < xs.size(); ++i) {
-      Evaluation e = evaluated ? (*evaluated)[i] : Evaluation{false, {rule::internal_error}, "", {}};
+      Evaluation e = evaluated ? (*evaluated)[i] : Evaluation::invalid_with({rule::internal_error}, "");
       violation[i] = violation_of(e, designs[i], settings);
-      if (e.valid) {
+      if (e.valid()) {
         objectives[i] = {-e.metrics[static_cast<std::size_t>(eta_total)], e.metrics[static_cast<std::size_t>(irregularity)]};
         // Every feasible design seen, thinned to at most max_history points (every stride-th kept).
         if (violation[i] <= 0 && history_seen++ % history_stride == 0) {
@@ -419,9 +421,8 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
     const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
     for (std::size_t i = 0; i < result.front.size(); ++i) {
       ParetoMember& m = result.front[i];
-      if ((*checked)[i].valid) m.metrics_checked = (*checked)[i].metrics;
-      const auto& rules = (*checked)[i].rules;
-      if (!rules.empty() && rules.front() == rule::not_evaluated) ++result.not_rechecked;
+      if ((*checked)[i].valid()) m.metrics_checked = (*checked)[i].metrics;
+      if ((*checked)[i].unevaluated()) ++result.not_rechecked;
       if (!m.metrics_checked.empty() && !m.metrics.empty()) {
         result.largest_eta_total_error = std::max(result.largest_eta_total_error, std::abs(m.metrics[eta] - m.metrics_checked[eta]));
         result.largest_irregularity_error =

@@ -33,13 +33,11 @@ std::vector<double> metrics_of(const VolumetricResult& v, const MechanicalResult
 }
 
 void fail(Evaluation& e, const Diagnostics& problems) {
-  e.valid = false;
-  e.metrics.clear();
-  e.rules.clear();
+  std::vector<std::string> rules;
   for (const auto& p : problems) {
-    if (std::find(e.rules.begin(), e.rules.end(), p.rule) == e.rules.end()) e.rules.push_back(p.rule);
+    if (std::find(rules.begin(), rules.end(), p.rule) == rules.end()) rules.push_back(p.rule);
   }
-  e.message = problems.empty() ? std::string() : problems.front().message;
+  e = Evaluation::invalid_with(std::move(rules), problems.empty() ? std::string() : problems.front().message);
 }
 
 }  // namespace
@@ -77,6 +75,42 @@ std::string study_metric_names() {
   std::string names;
   for (const auto& m : study_metrics()) names += (names.empty() ? "" : ", ") + std::string(m.name);
   return names;
+}
+
+const char* to_string(EvaluationState state) {
+  switch (state) {
+    case EvaluationState::valid: return "valid";
+    case EvaluationState::invalid: return "invalid";
+    case EvaluationState::cancelled: return "cancelled";
+    case EvaluationState::not_evaluated: break;
+  }
+  return "not_evaluated";
+}
+
+std::string Evaluation::rule() const {
+  if (unevaluated()) return rule::not_evaluated;
+  return state == EvaluationState::invalid && !rules.empty() ? rules.front() : std::string();
+}
+
+Evaluation Evaluation::valid_with(std::vector<double> metrics) {
+  Evaluation e;
+  e.state = EvaluationState::valid;
+  e.metrics = std::move(metrics);
+  return e;
+}
+
+Evaluation Evaluation::invalid_with(std::vector<std::string> rules, std::string message) {
+  Evaluation e;
+  e.state = EvaluationState::invalid;
+  e.rules = std::move(rules);
+  e.message = std::move(message);
+  return e;
+}
+
+Evaluation Evaluation::left_by_cancel() {
+  Evaluation e;
+  e.state = EvaluationState::cancelled;
+  return e;
 }
 
 bool parameters_change_geometry(const std::vector<std::string>& parameters) {
@@ -168,11 +202,10 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
     faces = build_face_geometry(*built, *flow_built);
     flow = std::move(flow_built).value();
   }
-  std::vector<Evaluation> results(total);
-  for (auto& r : results) r.rules = {rule::not_evaluated};
+  // What a cancel leaves unreached stays cancelled.
+  std::vector<Evaluation> results(total, Evaluation::left_by_cancel());
   auto evaluate = [&](std::size_t index) {
     Evaluation& result = results[index];
-    result.rules.clear();
     Design d = base;
     if (width > 0) set_design_parameters(d, parameters, &values_si[index * width]);
     if (options.exploration_resolution) d.resolution = exploration_resolution(d.geometry);
@@ -184,15 +217,13 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
         if (!problems.empty()) return fail(result, problems);
         const VolumetricResult v = evaluate_volumetric(*flow, d.geometry, d.operating, d.leakage, false);
         const MechanicalResult m = evaluate_mechanical(*faces, d.geometry, d.operating, v, displacement, false);
-        result.metrics = metrics_of(v, m, displacement, irregularity);
-        result.valid = true;
+        result = Evaluation::valid_with(metrics_of(v, m, displacement, irregularity));
         return;
       }
       auto pump = analyze_pump(d);
       if (!pump) return fail(result, pump.diagnostics());
-      result.metrics = metrics_of(pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
-                                  pump->geometry.summary.flow_irregularity);
-      result.valid = true;
+      result = Evaluation::valid_with(metrics_of(pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
+                                                 pump->geometry.summary.flow_irregularity));
     } catch (const std::exception& error) {  // never lose the study to one variant
       fail(result, {{rule::internal_error, error.what()}});
     }

@@ -127,12 +127,8 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   for (std::size_t n = 0; n < count; ++n) {
     Evaluation& e = evaluations[n];
     SweepPoint& point = sweep.points[n];
-    point.valid = e.valid;
-    point.metrics = std::move(e.metrics);
-    point.rules = std::move(e.rules);
-    point.rule = point.rules.empty() ? std::string() : point.rules.front();
-    point.message = std::move(e.message);
-    if (point.rule == rule::not_evaluated) sweep.cancelled = true;
+    static_cast<Evaluation&>(point) = std::move(e);
+    if (point.state == EvaluationState::cancelled) sweep.cancelled = true;
   }
   sweep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return sweep;
@@ -154,9 +150,9 @@ std::string sweep_to_csv(const SweepResult& sweep) {
   csv += ",rule\n";
   for (const auto& p : sweep.points) {
     for (double v : p.axis_values) csv += strprintf("%.10g,", v);
-    csv += p.valid ? "1" : "0";
-    for (std::size_t i = 0; i < sweep_metrics().size(); ++i) csv += p.valid ? strprintf(",%.10g", p.metrics[i]) : ",";
-    csv += "," + p.rule + "\n";
+    csv += p.valid() ? "1" : "0";
+    for (std::size_t i = 0; i < sweep_metrics().size(); ++i) csv += p.valid() ? strprintf(",%.10g", p.metrics[i]) : ",";
+    csv += "," + p.rule() + "\n";
   }
   return csv;
 }
@@ -185,12 +181,13 @@ std::string sweep_to_json(const SweepResult& sweep) {
   for (const auto& p : sweep.points) {
     nlohmann::ordered_json point;
     point["axis_values"] = p.axis_values;
-    point["valid"] = p.valid;
-    if (p.valid) {
+    point["valid"] = p.valid();
+    if (p.valid()) {
       point["metrics"] = p.metrics;
     } else {
-      point["rule"] = p.rule;
-      point["rules"] = p.rules;
+      // A point a cancel left: rule and rules say not_evaluated.
+      point["rule"] = p.rule();
+      point["rules"] = p.unevaluated() ? std::vector<std::string>{rule::not_evaluated} : p.rules;
       point["message"] = p.message;
     }
     points.push_back(point);
@@ -209,8 +206,8 @@ Result<std::string> sweep_to_feasibility_svg(const SweepResult& sweep, const std
   std::vector<double> values;
   std::vector<std::string> rules;
   for (const auto& p : sweep.points) {
-    values.push_back(p.valid ? p.metrics[static_cast<std::size_t>(column)] : std::numeric_limits<double>::quiet_NaN());
-    rules.push_back(p.valid ? std::string() : p.rule);
+    values.push_back(p.valid() ? p.metrics[static_cast<std::size_t>(column)] : std::numeric_limits<double>::quiet_NaN());
+    rules.push_back(p.rule());
   }
   const StudyMetric& m = study_metrics()[static_cast<std::size_t>(column)];
   PlotLabels labels;
@@ -234,7 +231,7 @@ Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& me
   }
   const auto column = static_cast<std::size_t>(it - metrics.begin());
   std::vector<double> values;
-  for (const auto& p : sweep.points) values.push_back(p.valid ? p.metrics[column] : std::numeric_limits<double>::quiet_NaN());
+  for (const auto& p : sweep.points) values.push_back(p.valid() ? p.metrics[column] : std::numeric_limits<double>::quiet_NaN());
   auto axis_label = [](const SweepAxis& a) { return a.parameter + (a.unit.empty() ? "" : " [" + a.unit + "]"); };
   PlotLabels labels;
   labels.title = title;
@@ -289,14 +286,21 @@ Result<SweepResult> sweep_from_json(const std::string& text) {
     for (const auto& p : root.at("points")) {
       SweepPoint point;
       point.axis_values = p.at("axis_values").get<std::vector<double>>();
-      point.valid = p.at("valid").get<bool>();
-      if (point.valid) {
+      if (p.at("valid").get<bool>()) {
+        point.state = EvaluationState::valid;
         point.metrics = p.at("metrics").get<std::vector<double>>();
         if (point.metrics.size() != metric_count) return bad("a point has the wrong number of metrics");
       } else {
-        point.rule = p.at("rule").get<std::string>();
+        const auto rule = p.at("rule").get<std::string>();
         point.rules = p.at("rules").get<std::vector<std::string>>();
         point.message = p.at("message").get<std::string>();
+        // Only a cancel writes not_evaluated; a point's rule is the first of its rules.
+        const bool cancelled = rule == rule::not_evaluated || (!point.rules.empty() && point.rules.front() == rule::not_evaluated);
+        point.state = cancelled ? EvaluationState::cancelled : EvaluationState::invalid;
+        if (cancelled) point.rules.clear();
+        if (!cancelled && rule != (point.rules.empty() ? std::string() : point.rules.front())) {
+          return bad("a point's rule '" + one_line_excerpt(rule) + "' is not the first of its rules");
+        }
       }
       if (point.axis_values.size() != sweep.axes.size()) return bad("a point has the wrong number of axis values");
       sweep.points.push_back(std::move(point));

@@ -21,27 +21,30 @@ namespace {
 
 using nlohmann::ordered_json;
 
+/// An evaluation as the run file holds it: valid and its metrics, or its rules and message (a sample a
+/// cancel left: rules ["not_evaluated"]).
 ordered_json evaluation_json(const Evaluation& e) {
   ordered_json j;
-  j["valid"] = e.valid;
-  if (e.valid) {
+  j["valid"] = e.valid();
+  if (e.valid()) {
     j["metrics"] = e.metrics;
   } else {
-    j["rules"] = e.rules;
+    j["rules"] = e.unevaluated() ? std::vector<std::string>{rule::not_evaluated} : e.rules;
     j["message"] = e.message;
   }
   return j;
 }
 
 Evaluation evaluation_from(const nlohmann::json& j) {
-  Evaluation e;
-  e.valid = j.at("valid").get<bool>();
-  if (e.valid) {
-    e.metrics = j.at("metrics").get<std::vector<double>>();
+  if (j.at("valid").get<bool>()) {
+    Evaluation e = Evaluation::valid_with(j.at("metrics").get<std::vector<double>>());
     if (e.metrics.size() != study_metrics().size()) throw std::runtime_error("an evaluation has the wrong number of metrics");
-  } else {
-    e.rules = j.at("rules").get<std::vector<std::string>>();
-    e.message = j.at("message").get<std::string>();
+    return e;
+  }
+  Evaluation e = Evaluation::invalid_with(j.at("rules").get<std::vector<std::string>>(), j.at("message").get<std::string>());
+  if (!e.rules.empty() && e.rules.front() == rule::not_evaluated) {  // only a cancel writes it
+    e.state = EvaluationState::cancelled;
+    e.rules.clear();
   }
   return e;
 }
@@ -136,8 +139,8 @@ Result<ToleranceRun> run_tolerance_study(const Design& design, const ToleranceOp
   auto nominal_run = evaluate_variants(base, {}, {}, StudyOptions{});
   if (!nominal_run) return nominal_run.diagnostics();
   run.nominal = nominal_run->front();
-  if (!run.nominal.valid) {
-    return Result<ToleranceRun>::failure(run.nominal.rules.empty() ? std::string(rule::invalid) : run.nominal.rules.front(),
+  if (!run.nominal.valid()) {
+    return Result<ToleranceRun>::failure(run.nominal.rule().empty() ? std::string(rule::invalid) : run.nominal.rule(),
                                          "the nominal design cannot be analysed: " + run.nominal.message);
   }
 
@@ -171,7 +174,7 @@ Result<ToleranceRun> run_tolerance_study(const Design& design, const ToleranceOp
   for (auto* list : {&run.samples, &run.corners}) {
     for (auto& s : *list) {
       s.evaluation = std::move((*evaluated)[n++]);
-      if (!s.evaluation.rules.empty() && s.evaluation.rules.front() == rule::not_evaluated) run.cancelled = true;
+      if (s.evaluation.unevaluated()) run.cancelled = true;
     }
   }
   run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -228,7 +231,7 @@ Result<ToleranceRun> tolerance_run_from_json(const std::string& text) {
       return bad(strprintf("%zu samples in shard %zu/%zu is out of range", run.total_samples, run.shard.index, run.shard.count));
     }
     run.nominal = evaluation_from(root.at("nominal"));
-    if (!run.nominal.valid) return bad("the nominal design is not valid");
+    if (!run.nominal.valid()) return bad("the nominal design is not valid");
     run.samples = samples_from(root.at("samples"), width);
     run.corners = samples_from(root.at("corners"), width);
     if (run.samples.size() != run.shard.end(run.total_samples) - run.shard.begin(run.total_samples)) {
@@ -310,15 +313,15 @@ Result<ToleranceSummary> summarise_tolerance_run(const ToleranceRun& run) {
   summary.corners = run.corners.size();
   std::vector<const ToleranceSample*> valid;
   for (const auto& s : run.samples) {
-    if (s.evaluation.valid) {
+    if (s.evaluation.valid()) {
       valid.push_back(&s);
       continue;
     }
-    const std::string r = s.evaluation.rules.empty() ? std::string(rule::invalid) : s.evaluation.rules.front();
-    if (r == rule::not_evaluated) {
+    if (s.evaluation.unevaluated()) {
       ++summary.not_evaluated;
       continue;
     }
+    const std::string r = s.evaluation.rule().empty() ? std::string(rule::invalid) : s.evaluation.rule();
     auto it = std::find_if(summary.invalid_by_rule.begin(), summary.invalid_by_rule.end(), [&](const auto& p) { return p.first == r; });
     if (it == summary.invalid_by_rule.end()) {
       summary.invalid_by_rule.emplace_back(r, 1);
@@ -328,9 +331,8 @@ Result<ToleranceSummary> summarise_tolerance_run(const ToleranceRun& run) {
   }
   summary.valid_samples = valid.size();
   for (const auto& c : run.corners) {
-    summary.valid_corners += c.evaluation.valid ? 1 : 0;
-    const bool reached = c.evaluation.valid || c.evaluation.rules.empty() || c.evaluation.rules.front() != rule::not_evaluated;
-    summary.not_evaluated_corners += reached ? 0 : 1;
+    summary.valid_corners += c.evaluation.valid() ? 1 : 0;
+    summary.not_evaluated_corners += c.evaluation.unevaluated() ? 1 : 0;
   }
   // The worst of a part of the corners is not the worst corner: a corner study cut short gives none.
   const bool corners_complete = summary.not_evaluated_corners == 0;
@@ -340,7 +342,7 @@ Result<ToleranceSummary> summarise_tolerance_run(const ToleranceRun& run) {
     d.name = metrics[m].name;
     d.unit = metrics[m].unit;
     d.higher_is_better = metrics[m].higher_is_better;
-    d.nominal = run.nominal.valid ? run.nominal.metrics[m] : std::numeric_limits<double>::quiet_NaN();
+    d.nominal = run.nominal.valid() ? run.nominal.metrics[m] : std::numeric_limits<double>::quiet_NaN();
     for (const auto* s : valid) d.values.push_back(s->evaluation.metrics[m]);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     d.mean = d.standard_deviation = d.minimum = d.maximum = d.worst_value = nan;
@@ -378,7 +380,7 @@ Result<ToleranceSummary> summarise_tolerance_run(const ToleranceRun& run) {
       d.percentiles.assign(std::size(tolerance_percentile_levels), nan);
     }
     for (const auto& c : run.corners) {
-      if (!corners_complete || !c.evaluation.valid) continue;
+      if (!corners_complete || !c.evaluation.valid()) continue;
       const double v = c.evaluation.metrics[m];
       const bool worse = !d.corners_evaluated || (d.higher_is_better ? v < d.worst_corner_value : v > d.worst_corner_value);
       if (worse) {
@@ -521,9 +523,9 @@ std::string tolerance_samples_csv(const ToleranceRun& run, const ToleranceSummar
     for (std::size_t k = 0; k < summary.parameters.size(); ++k) {
       csv += strprintf(",%.10g", s.deviation_si[k] / default_unit_factor(*find_design_parameter(summary.parameters[k])));
     }
-    csv += s.evaluation.valid ? ",1" : ",0";
-    for (std::size_t m = 0; m < study_metrics().size(); ++m) csv += s.evaluation.valid ? strprintf(",%.10g", s.evaluation.metrics[m]) : ",";
-    csv += "," + (s.evaluation.valid || s.evaluation.rules.empty() ? std::string() : s.evaluation.rules.front()) + "\n";
+    csv += s.evaluation.valid() ? ",1" : ",0";
+    for (std::size_t m = 0; m < study_metrics().size(); ++m) csv += s.evaluation.valid() ? strprintf(",%.10g", s.evaluation.metrics[m]) : ",";
+    csv += "," + s.evaluation.rule() + "\n";
   }
   return csv;
 }

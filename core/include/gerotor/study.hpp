@@ -27,7 +27,7 @@ inline constexpr const char* merge = "merge";
 /// An invalid variant whose file names no rule (what reports count it under).
 inline constexpr const char* invalid = "invalid";
 /// Not a rule of the design: what the rule column and rule lists of the study files say for a variant
-/// a cancel left unevaluated.
+/// a cancel left unevaluated (read back as EvaluationState::cancelled).
 inline constexpr const char* not_evaluated = "not_evaluated";
 }  // namespace rule
 
@@ -43,12 +43,33 @@ const std::vector<StudyMetric>& study_metrics();
 int find_study_metric(const std::string& name);
 std::string study_metric_names();
 
+/// Where one variant of a study stands.
+enum class EvaluationState {
+  not_evaluated,  ///< not (yet) evaluated
+  valid,          ///< evaluated: metrics hold every study metric
+  invalid,        ///< breaks the rules listed
+  cancelled,      ///< left unevaluated by a cancel (Ctrl-C)
+};
+/// "not_evaluated", "valid", "invalid", "cancelled".
+const char* to_string(EvaluationState state);
+
 /// One evaluated variant.
 struct Evaluation {
-  bool valid = false;
-  std::vector<std::string> rules;  ///< every violated rule when invalid ("not_evaluated" after a cancel)
+  EvaluationState state = EvaluationState::not_evaluated;
+  std::vector<std::string> rules;  ///< every violated rule when invalid (empty otherwise)
   std::string message;             ///< the first violated rule's message
-  std::vector<double> metrics;     ///< in study_metrics() order (empty when invalid)
+  std::vector<double> metrics;     ///< in study_metrics() order (empty unless valid)
+
+  [[nodiscard]] bool valid() const { return state == EvaluationState::valid; }
+  /// Neither valid nor invalid: never reached, or stopped by a cancel.
+  [[nodiscard]] bool unevaluated() const { return state == EvaluationState::not_evaluated || state == EvaluationState::cancelled; }
+  /// What the study files' rule column says: the first violated rule when invalid ("" if none is named),
+  /// rule::not_evaluated when unevaluated, "" when valid.
+  [[nodiscard]] std::string rule() const;
+
+  static Evaluation valid_with(std::vector<double> metrics);
+  static Evaluation invalid_with(std::vector<std::string> rules, std::string message);
+  static Evaluation left_by_cancel();
 };
 
 struct StudyOptions {
@@ -66,7 +87,7 @@ inline constexpr int max_study_threads = 256;
 /// Variant i is `base` with parameters[p] set to values_si[i·P + p] (dp after the others); count =
 /// values_si.size()/P. `shared_geometry` (optional) tells whether one geometry served every variant.
 /// Fails only when a shared geometry cannot be built from the base (its rules are returned); each
-/// invalid variant is reported as such, never dropped; after a cancel the rest are "not_evaluated".
+/// invalid variant is reported as such, never dropped; after a cancel the rest are cancelled.
 Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std::vector<std::string>& parameters,
                                                   const std::vector<double>& values_si, const StudyOptions& options,
                                                   bool* shared_geometry = nullptr);

@@ -33,7 +33,7 @@ struct SweepAxis {
 Result<SweepAxis> parse_sweep_axis(const std::string& text);
 
 using SweepMetric = StudyMetric;
-/// Metrics every sweep point reports, in order.
+/// Metrics every sweep point reports, in order (the study metrics table).
 inline const std::vector<SweepMetric>& sweep_metrics() { return study_metrics(); }
 
 namespace rule {
@@ -45,13 +45,9 @@ inline constexpr const char* sweep_metric = "sweep_metric";
 inline constexpr const char* sweep_file = "sweep_file";
 }  // namespace rule
 
-struct SweepPoint {
+/// One grid point: its axis values and its evaluation (state, rules, message, metrics; see Evaluation).
+struct SweepPoint : Evaluation {
   std::vector<double> axis_values;  ///< in the axis units
-  bool valid = false;
-  std::string rule;                 ///< first violated rule when invalid ("not_evaluated" after a cancel)
-  std::vector<std::string> rules;   ///< every violated rule when invalid
-  std::string message;
-  std::vector<double> metrics;      ///< in sweep_metrics() order (empty when invalid)
 };
 
 struct SweepOptions {

@@ -89,7 +89,7 @@ struct MetricDistribution {
 struct ToleranceSummary {
   std::vector<std::string> parameters;  ///< toleranced, in design order
   std::size_t samples = 0, valid_samples = 0;
-  std::size_t not_evaluated = 0;  ///< left after a cancel (not counted as invalid)
+  std::size_t not_evaluated = 0;  ///< left unevaluated by a cancel (not counted as invalid)
   std::vector<std::pair<std::string, std::size_t>> invalid_by_rule;
   std::size_t corners = 0, valid_corners = 0;
   /// Corners left by a cancel: then the corner study is incomplete and no worst corner is given.
