@@ -137,8 +137,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   for (const auto& p : sweep_parameters()) {
     parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
   }
-  std::string metric_help;
-  for (const auto& m : sweep_metrics()) metric_help += strprintf("\n  %-20s %s [%s]", m.name, m.description, m.unit);
+  const std::string metric_help = study_metric_help();
   auto* sweep = app.add_subcommand("sweep", "Evaluate a design over one or two parameter axes (in parallel) and write "
                                             "CSV/JSON and an SVG heat map or line plot.");
   auto* sweep_design = sweep->add_option("design", sweep_path, "design file (JSON); default: the embedded example");
@@ -375,9 +374,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         }
         axes.push_back(std::move(axis).value());
       }
-      const auto& metrics = sweep_metrics();
-      const auto metric = std::find_if(metrics.begin(), metrics.end(), [&](const SweepMetric& m) { return sweep_metric == m.name; });
-      if (metric == metrics.end()) {
+      const int metric_index = find_study_metric(sweep_metric);
+      if (metric_index < 0) {
         err << "error: argument: --metric: unknown metric '" << sweep_metric << "'; see 'gerotor sweep --help'\n";
         return exit_invalid;
       }
@@ -421,6 +419,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         return exit_invalid;
       }
       SweepResult s = std::move(result).value();
+      const auto column = static_cast<std::size_t>(metric_index);
+      const StudyMetric* metric = &study_metrics()[column];
       s.metric = metric->name;
       if (!sweep_csv.empty()) write_text_file(sweep_csv, sweep_to_csv(s));
       if (!sweep_json.empty()) write_text_file(sweep_json, sweep_to_json(s));
@@ -430,7 +430,6 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         write_text_file(sweep_svg, sweep_to_svg(s, metric->name, title).value());
       }
       // Summary: counts, the metric's range and where, the invalid points with their rules.
-      const auto column = static_cast<std::size_t>(metric - metrics.begin());
       std::size_t valid = 0;
       const SweepPoint* best = nullptr;
       const SweepPoint* worst = nullptr;

@@ -347,6 +347,12 @@ bool parse_shard_option(const ExplorationCommands& c, Shard& shard, std::ostream
 
 }  // namespace
 
+std::string study_metric_help() {
+  std::string help;
+  for (const auto& m : study_metrics()) help += strprintf("\n  %-20s %s [%s]", m.name, m.description, m.unit);
+  return help;
+}
+
 std::optional<int> parse_threads_argument(const std::string& text, std::ostream& err) {
   const bool digits = !text.empty() && text.size() <= 9 && std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
   if (digits) {
@@ -397,8 +403,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   for (const auto& p : design_parameters()) {
     if (p.changes_geometry && std::string(p.name) != "H") parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
   }
-  std::string metric_help;
-  for (const auto& m : study_metrics()) metric_help += strprintf("\n  %-20s %s [%s]", m.name, m.description, m.unit);
+  const std::string metric_help = study_metric_help();
   const std::string threads_help = strprintf("worker threads, 0 to %d (default 0: all cores)", max_study_threads);
   const char* shard_help = "evaluate only shard I of N (I from 0 to N-1), e.g. --shard $SLURM_ARRAY_TASK_ID/16; join the shards' JSON "
                            "files with 'gerotor merge'";

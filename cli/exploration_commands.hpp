@@ -32,6 +32,8 @@ std::optional<int> run_exploration_commands(ExplorationCommands& commands, std::
 // Argument checks every study command shares (sweep, map, tolerance, optimize, merge). Each prints one
 // "error: argument: …" line per problem to err (exit code 2 for the caller).
 
+/// The --metric help of sweep and map: one line per metric of the study metrics table (name, description, unit).
+std::string study_metric_help();
 /// `--threads`: a whole number from 0 (all cores) to max_study_threads; nullopt (and the message) otherwise.
 std::optional<int> parse_threads_argument(const std::string& text, std::ostream& err);
 /// False when one of these (path) options was given an empty value, e.g. `--csv ""`.

@@ -11,7 +11,6 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "controller.hpp"
@@ -133,8 +132,9 @@ MapView::MapView(Controller* controller, QWidget* parent) : QWidget(parent), con
   auto* layout = new QVBoxLayout(this);
   auto* controls = new QHBoxLayout();
   metric_box_ = new QComboBox(this);
-  for (const char* name : {"eta_vol", "eta_total", "eta_hm", "real_flow", "leak_inter_profile", "leak_inter_face", "shaft_power"}) {
-    metric_box_->addItem(QString::fromUtf8(name));
+  // The metrics that vary over the clearances, as the study metrics table marks them.
+  for (const auto& m : study_metrics()) {
+    if (m.on_clearance_map) metric_box_->addItem(QString::fromUtf8(m.name));
   }
   compute_button_ = new QPushButton(QStringLiteral("Compute map"), this);
   cancel_button_ = new QPushButton(QStringLiteral("Cancel"), this);
@@ -244,12 +244,8 @@ void MapView::compute() {
 std::vector<double> MapView::metricValues() const {
   std::vector<double> values;
   if (!result_) return values;
-  const auto& metrics = sweep_metrics();
-  std::size_t column = 0;
-  const QByteArray name = metric().toUtf8();
-  for (std::size_t i = 0; i < metrics.size(); ++i) {
-    if (std::strcmp(metrics[i].name, name.constData()) == 0) column = i;
-  }
+  const int found = find_study_metric(metric().toStdString());
+  const std::size_t column = found < 0 ? 0 : static_cast<std::size_t>(found);
   // Sweep points are row-major with the last axis (jc) fastest; the canvas wants jc rows, jp fastest.
   const std::size_t nx = result_->axes[0].values.size(), ny = result_->axes[1].values.size();
   values.assign(nx * ny, std::numeric_limits<double>::quiet_NaN());
@@ -264,13 +260,10 @@ std::vector<double> MapView::metricValues() const {
 
 void MapView::showResult() {
   if (!result_) return;
-  const auto& metrics = sweep_metrics();
-  QString unit;
-  for (const auto& m : metrics) {
-    if (metric() == QString::fromUtf8(m.name)) unit = QString::fromUtf8(m.unit);
-  }
+  const int found = find_study_metric(metric().toStdString());
+  const QString unit = found < 0 ? QString() : QString::fromUtf8(study_metrics()[static_cast<std::size_t>(found)].unit);
   canvas_->setMap(result_->axes[0].values, result_->axes[1].values, metricValues(), QStringLiteral("jp (µm)"),
-                  QStringLiteral("jc (µm)"), metric() + (unit == QStringLiteral("1") ? QString() : QStringLiteral(" (") + unit + ")"));
+                  QStringLiteral("jc (µm)"), metric() + (unit.isEmpty() || unit == QStringLiteral("1") ? QString() : QStringLiteral(" (") + unit + ")"));
   const Design& d = controller_->design();
   canvas_->setMarker(d.geometry.profile_clearance_m / units::um, d.geometry.axial_clearance_m / units::um);
 }

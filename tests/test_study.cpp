@@ -1026,6 +1026,43 @@ TEST(Rules, StudyFailuresCarryTheirRuleAndTheLinesNameIt) {
   EXPECT_NE(merged.err.find(std::string(": ") + rule::merge + ": "), std::string::npos) << merged.err;
 }
 
+TEST(Metrics, OneTableGivesTheValuesColumnsAndLabels) {
+  const auto& table = study_metrics();
+  ASSERT_FALSE(table.empty());
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    EXPECT_EQ(find_study_metric(table[i].name), static_cast<int>(i));
+    EXPECT_EQ(study_metric_index(table[i].name), i);
+    ASSERT_NE(table[i].value, nullptr) << table[i].name;
+  }
+  EXPECT_EQ(find_study_metric("no_such_metric"), -1);
+  EXPECT_THROW((void)study_metric_index("no_such_metric"), std::logic_error);
+  // The accessors read the analysis: the same numbers as the pump's own results.
+  const Design d = example_design("aerospace-fuel-pump.json");
+  const auto pump = analyze_pump(d).value();
+  const auto values = study_metric_values({pump.volumetric, pump.mechanical, pump.geometry.summary.displacement_m3_per_rev,
+                                           pump.geometry.summary.flow_irregularity});
+  ASSERT_EQ(values.size(), table.size());
+  EXPECT_EQ(values[metric("eta_total")], pump.mechanical.total_efficiency);
+  EXPECT_EQ(values[metric("displacement")], pump.geometry.summary.displacement_m3_per_rev / units::cm3);
+  EXPECT_EQ(values[metric("real_flow")], pump.volumetric.headline_breakdown().real_flow_m3_s / units::litre_per_min);
+  const Evaluation e = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
+  EXPECT_EQ(e.metrics, values) << "a study evaluates the table";
+  EXPECT_EQ(e.metric("eta_total"), pump.mechanical.total_efficiency);
+  // Column names and labels follow from name and unit (what the CSV, JSON and SVG use).
+  const StudyMetric& flow = table[metric("real_flow")];
+  const StudyMetric& eta = table[metric("eta_vol")];
+  const StudyMetric& disp = table[metric("displacement")];
+  EXPECT_EQ(study_metric_column(flow), "real_flow_L_min");
+  EXPECT_EQ(study_metric_column(eta), "eta_vol");
+  EXPECT_EQ(study_metric_column(disp), "displacement_cm3_per_rev");
+  EXPECT_EQ(study_metric_label(flow), "real_flow [L/min]");
+  EXPECT_EQ(study_metric_label(eta), "eta_vol");
+  std::string header = "jp_um,valid";
+  for (const auto& m : table) header += "," + study_metric_column(m);
+  const SweepResult sweep = run_sweep(d, {parse_sweep_axis("jp=10,20um").value()}, SweepOptions{}).value();
+  EXPECT_EQ(sweep_to_csv(sweep).substr(0, sweep_to_csv(sweep).find('\n')), header + ",rule");
+}
+
 TEST(States, EachVariantHasAStateAndTheFilesKeepTheirWords) {
   const Design d = example_design("aerospace-fuel-pump.json");
   // Valid, invalid (jc far too large), and cancelled (a cancel before the start leaves all three).
@@ -1035,6 +1072,7 @@ TEST(States, EachVariantHasAStateAndTheFilesKeepTheirWords) {
   EXPECT_EQ(evaluated[0].rule(), "");
   EXPECT_EQ(evaluated[1].state, EvaluationState::invalid);
   EXPECT_EQ(evaluated[1].rule(), rule::clearance_range);
+  EXPECT_TRUE(std::isnan(evaluated[1].metric("eta_vol")));
   const std::atomic<bool> stop{true};
   StudyOptions cancelled;
   cancelled.cancel = &stop;

@@ -49,9 +49,6 @@ std::uint64_t island_seed(std::uint64_t seed, std::size_t island) {
   return splitmix64(state);
 }
 
-
-int metric_index(const char* name) { return find_study_metric(name); }
-
 /// The rules every optimisation's settings follow (checked before a run and when a run file is read).
 Diagnostics check_settings(const OptimizationSettings& s) {
   Diagnostics out;
@@ -162,7 +159,7 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
   for (const char* derived : {"G", "od", "H"}) {
     if (!varies(settings, derived)) names.emplace_back(derived);
   }
-  const int eta_total = metric_index("eta_total"), irregularity = metric_index("irregularity");
+  const std::size_t eta_total = study_metric_index("eta_total"), irregularity = study_metric_index("irregularity");
   MultiObjectiveProblem problem;
   problem.objective_count = 2;
   for (const auto& v : settings.variables) {
@@ -186,7 +183,7 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
       Evaluation e = evaluated ? (*evaluated)[i] : Evaluation::invalid_with({rule::internal_error}, "");
       violation[i] = violation_of(e, designs[i], settings);
       if (e.valid()) {
-        objectives[i] = {-e.metrics[static_cast<std::size_t>(eta_total)], e.metrics[static_cast<std::size_t>(irregularity)]};
+        objectives[i] = {-e.metrics[eta_total], e.metrics[irregularity]};
         // Every feasible design seen, thinned to at most max_history points (every stride-th kept).
         if (violation[i] <= 0 && history_seen++ % history_stride == 0) {
           run.feasible_history.emplace_back(-objectives[i][0], objectives[i][1]);
@@ -417,8 +414,7 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
   if (!result.front.empty()) {
     auto checked = evaluate_variants(base, names, values, study);
     if (!checked) return checked.diagnostics();
-    const auto eta = static_cast<std::size_t>(find_study_metric("eta_total"));
-    const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
+    const std::size_t eta = study_metric_index("eta_total"), irr = study_metric_index("irregularity");
     for (std::size_t i = 0; i < result.front.size(); ++i) {
       ParetoMember& m = result.front[i];
       if ((*checked)[i].valid()) m.metrics_checked = (*checked)[i].metrics;
@@ -444,9 +440,8 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
       m.design.description = strprintf("Optimised by gerotor optimize (NSGA-II, seed %llu): total efficiency %.2f %%, flow irregularity %.2f %%, "
                                        "displacement %.4f cm3/rev, outer diameter %.3f mm.",
                                        static_cast<unsigned long long>(run.settings.seed),
-                                       100 * metrics[static_cast<std::size_t>(find_study_metric("eta_total"))],
-                                       100 * metrics[static_cast<std::size_t>(find_study_metric("irregularity"))],
-                                       metrics[static_cast<std::size_t>(find_study_metric("displacement"))],
+                                       100 * metrics[study_metric_index("eta_total")], 100 * metrics[study_metric_index("irregularity")],
+                                       metrics[study_metric_index("displacement")],
                                        m.design.geometry.outer_diameter_m / units::mm);
     }
   }
@@ -459,8 +454,7 @@ std::string pareto_csv(const OptimizationRun& run, const ParetoResult& pareto) {
   csv += ",H_mm,G_mm,od_mm";
   for (const auto& m : study_metrics()) csv += std::string(",") + m.name;
   csv += ",eta_total_checked,irregularity_checked,picked\n";
-  const auto eta = static_cast<std::size_t>(find_study_metric("eta_total"));
-  const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
+  const std::size_t eta = study_metric_index("eta_total"), irr = study_metric_index("irregularity");
   for (std::size_t i = 0; i < pareto.front.size(); ++i) {
     const ParetoMember& m = pareto.front[i];
     csv += std::to_string(i + 1);
@@ -481,8 +475,7 @@ std::string pareto_csv(const OptimizationRun& run, const ParetoResult& pareto) {
 std::string pareto_svg(const OptimizationRun& run, const ParetoResult& pareto, const std::string& title) {
   std::vector<std::pair<double, double>> background, front;
   for (const auto& [eta, irr] : run.feasible_history) background.emplace_back(100 * irr, 100 * eta);
-  const auto eta = static_cast<std::size_t>(find_study_metric("eta_total"));
-  const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
+  const std::size_t eta = study_metric_index("eta_total"), irr = study_metric_index("irregularity");
   for (const auto& m : pareto.front) {
     if (!m.metrics.empty()) front.emplace_back(100 * m.metrics[irr], 100 * m.metrics[eta]);
   }
@@ -518,10 +511,8 @@ std::string optimization_report(const OptimizationRun& run, const ParetoResult& 
     text += strprintf("Checked at the design's resolution: largest difference over the front %.2g in eta_total, %.2g in irregularity\n",
                       pareto.largest_eta_total_error, pareto.largest_irregularity_error);
   }
-  const auto eta = static_cast<std::size_t>(find_study_metric("eta_total"));
-  const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
-  const auto vol = static_cast<std::size_t>(find_study_metric("eta_vol"));
-  const auto disp = static_cast<std::size_t>(find_study_metric("displacement"));
+  const std::size_t eta = study_metric_index("eta_total"), irr = study_metric_index("irregularity");
+  const std::size_t vol = study_metric_index("eta_vol"), disp = study_metric_index("displacement");
   text += strprintf("\n  %-4s", "#");
   for (const auto& v : s.variables) text += strprintf(" %12s", (v.parameter + (v.unit.empty() ? "" : " [" + v.unit + "]")).c_str());
   text += strprintf(" %9s %9s %10s %9s %10s %10s\n", "H [mm]", "od [mm]", "D [cm3]", "eta_vol", "eta_total", "irregular.");

@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <numbers>
 #include <optional>
+#include <stdexcept>
 #include <system_error>
 #include <thread>
 
@@ -21,17 +23,6 @@
 namespace gerotor {
 namespace {
 
-std::vector<double> metrics_of(const VolumetricResult& v, const MechanicalResult& m, double displacement, double irregularity) {
-  const auto& h = v.headline_breakdown();
-  const double lpm = units::litre_per_min;
-  return {h.volumetric_efficiency,       v.paper.volumetric_efficiency, v.refined.volumetric_efficiency,
-          h.real_flow_m3_s / lpm,        v.theoretical_flow_real_ports_m3_s / lpm, h.inter_profile_m3_s / lpm,
-          h.inter_face_m3_s / lpm,       displacement / units::cm3,     irregularity,
-          m.paper_mechanical_efficiency, m.hydromechanical_efficiency_paper_viscous,
-          m.hydromechanical_efficiency_refined_viscous, m.total_efficiency, m.shaft_power_W,
-          m.mean_shaft_pressure_torque_Nm * 1e3};
-}
-
 void fail(Evaluation& e, const Diagnostics& problems) {
   std::vector<std::string> rules;
   for (const auto& p : problems) {
@@ -43,22 +34,39 @@ void fail(Evaluation& e, const Diagnostics& problems) {
 }  // namespace
 
 const std::vector<StudyMetric>& study_metrics() {
+  constexpr double lpm = units::litre_per_min;
+  // name, unit, description, higher is better, on the GUI's clearance map, value in the unit.
   static const std::vector<StudyMetric> metrics = {
-      {"eta_vol", "1", "volumetric efficiency, headline leakage model", true},
-      {"eta_vol_paper", "1", "volumetric efficiency, paper model", true},
-      {"eta_vol_refined", "1", "volumetric efficiency, refined model", true},
-      {"real_flow", "L/min", "real flow Q_r, headline model", true},
-      {"theoretical_flow", "L/min", "theoretical flow with the real ports", true},
-      {"leak_inter_profile", "L/min", "inter-profile leakage, headline model", false},
-      {"leak_inter_face", "L/min", "inter-face leakage, headline model", false},
-      {"displacement", "cm3/rev", "displacement per shaft revolution", true},
-      {"irregularity", "1", "flow irregularity with ideal ports", false},
-      {"eta_mec_paper", "1", "mechanical efficiency as the paper defines it", true},
-      {"eta_hm_paper_viscous", "1", "hydromechanical efficiency, energy-consistent, paper viscous model", true},
-      {"eta_hm", "1", "hydromechanical efficiency, energy-consistent, refined viscous model", true},
-      {"eta_total", "1", "total efficiency eta_vol x eta_hm", true},
-      {"shaft_power", "W", "shaft power (pressure + refined viscous)", false},
-      {"shaft_torque", "N.mm", "mean pressure torque at the shaft", false},
+      {"eta_vol", "1", "volumetric efficiency, headline leakage model", true, true,
+       [](const MetricSource& s) { return s.volumetric.headline_breakdown().volumetric_efficiency; }},
+      {"eta_vol_paper", "1", "volumetric efficiency, paper model", true, false,
+       [](const MetricSource& s) { return s.volumetric.paper.volumetric_efficiency; }},
+      {"eta_vol_refined", "1", "volumetric efficiency, refined model", true, false,
+       [](const MetricSource& s) { return s.volumetric.refined.volumetric_efficiency; }},
+      {"real_flow", "L/min", "real flow Q_r, headline model", true, true,
+       [](const MetricSource& s) { return s.volumetric.headline_breakdown().real_flow_m3_s / lpm; }},
+      {"theoretical_flow", "L/min", "theoretical flow with the real ports", true, false,
+       [](const MetricSource& s) { return s.volumetric.theoretical_flow_real_ports_m3_s / lpm; }},
+      {"leak_inter_profile", "L/min", "inter-profile leakage, headline model", false, true,
+       [](const MetricSource& s) { return s.volumetric.headline_breakdown().inter_profile_m3_s / lpm; }},
+      {"leak_inter_face", "L/min", "inter-face leakage, headline model", false, true,
+       [](const MetricSource& s) { return s.volumetric.headline_breakdown().inter_face_m3_s / lpm; }},
+      {"displacement", "cm3/rev", "displacement per shaft revolution", true, false,
+       [](const MetricSource& s) { return s.displacement_m3_per_rev / units::cm3; }},
+      {"irregularity", "1", "flow irregularity with ideal ports", false, false,
+       [](const MetricSource& s) { return s.flow_irregularity; }},
+      {"eta_mec_paper", "1", "mechanical efficiency as the paper defines it", true, false,
+       [](const MetricSource& s) { return s.mechanical.paper_mechanical_efficiency; }},
+      {"eta_hm_paper_viscous", "1", "hydromechanical efficiency, energy-consistent, paper viscous model", true, false,
+       [](const MetricSource& s) { return s.mechanical.hydromechanical_efficiency_paper_viscous; }},
+      {"eta_hm", "1", "hydromechanical efficiency, energy-consistent, refined viscous model", true, true,
+       [](const MetricSource& s) { return s.mechanical.hydromechanical_efficiency_refined_viscous; }},
+      {"eta_total", "1", "total efficiency eta_vol x eta_hm", true, true,
+       [](const MetricSource& s) { return s.mechanical.total_efficiency; }},
+      {"shaft_power", "W", "shaft power (pressure + refined viscous)", false, true,
+       [](const MetricSource& s) { return s.mechanical.shaft_power_W; }},
+      {"shaft_torque", "N.mm", "mean pressure torque at the shaft", false, false,
+       [](const MetricSource& s) { return s.mechanical.mean_shaft_pressure_torque_Nm * 1e3; }},
   };
   return metrics;
 }
@@ -71,10 +79,36 @@ int find_study_metric(const std::string& name) {
   return -1;
 }
 
+std::size_t study_metric_index(const std::string& name) {
+  const int index = find_study_metric(name);
+  if (index < 0) throw std::logic_error("'" + name + "' is not in the study metrics table");
+  return static_cast<std::size_t>(index);
+}
+
 std::string study_metric_names() {
   std::string names;
   for (const auto& m : study_metrics()) names += (names.empty() ? "" : ", ") + std::string(m.name);
   return names;
+}
+
+std::vector<double> study_metric_values(const MetricSource& source) {
+  std::vector<double> values;
+  values.reserve(study_metrics().size());
+  for (const auto& m : study_metrics()) values.push_back(m.value(source));
+  return values;
+}
+
+std::string study_metric_column(const StudyMetric& metric) {
+  const std::string unit = metric.unit;
+  if (unit == "1") return metric.name;
+  if (unit == "L/min") return std::string(metric.name) + "_L_min";
+  std::string column = std::string(metric.name) + "_";
+  for (char c : unit) column += c == '/' ? std::string("_per_") : std::string(1, c);  // "cm3/rev" → "cm3_per_rev"
+  return column;
+}
+
+std::string study_metric_label(const StudyMetric& metric) {
+  return std::string(metric.name) + (std::string(metric.unit) == "1" ? "" : " [" + std::string(metric.unit) + "]");
 }
 
 const char* to_string(EvaluationState state) {
@@ -90,6 +124,11 @@ const char* to_string(EvaluationState state) {
 std::string Evaluation::rule() const {
   if (unevaluated()) return rule::not_evaluated;
   return state == EvaluationState::invalid && !rules.empty() ? rules.front() : std::string();
+}
+
+double Evaluation::metric(const std::string& name) const {
+  const std::size_t index = study_metric_index(name);
+  return valid() && index < metrics.size() ? metrics[index] : std::numeric_limits<double>::quiet_NaN();
 }
 
 Evaluation Evaluation::valid_with(std::vector<double> metrics) {
@@ -217,13 +256,13 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
         if (!problems.empty()) return fail(result, problems);
         const VolumetricResult v = evaluate_volumetric(*flow, d.geometry, d.operating, d.leakage, false);
         const MechanicalResult m = evaluate_mechanical(*faces, d.geometry, d.operating, v, displacement, false);
-        result = Evaluation::valid_with(metrics_of(v, m, displacement, irregularity));
+        result = Evaluation::valid_with(study_metric_values({v, m, displacement, irregularity}));
         return;
       }
       auto pump = analyze_pump(d);
       if (!pump) return fail(result, pump.diagnostics());
-      result = Evaluation::valid_with(metrics_of(pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
-                                                 pump->geometry.summary.flow_irregularity));
+      result = Evaluation::valid_with(study_metric_values({pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
+                                                           pump->geometry.summary.flow_irregularity}));
     } catch (const std::exception& error) {  // never lose the study to one variant
       fail(result, {{rule::internal_error, error.what()}});
     }

@@ -134,19 +134,11 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   return sweep;
 }
 
-/// A unit as it may stand in a column name: "L/min" → "L_min", "cm3/rev" → "cm3_per_rev".
-std::string column_unit(const std::string& unit) {
-  if (unit == "L/min") return "L_min";
-  std::string out;
-  for (char c : unit) out += c == '/' ? std::string("_per_") : std::string(1, c);
-  return out;
-}
-
 std::string sweep_to_csv(const SweepResult& sweep) {
   std::string csv;
   for (const auto& axis : sweep.axes) csv += axis.parameter + (axis.unit.empty() ? "" : "_" + axis.unit) + ",";
   csv += "valid";
-  for (const auto& m : sweep_metrics()) csv += std::string(",") + m.name + (std::string(m.unit) == "1" ? "" : "_" + column_unit(m.unit));
+  for (const auto& m : sweep_metrics()) csv += "," + study_metric_column(m);
   csv += ",rule\n";
   for (const auto& p : sweep.points) {
     for (double v : p.axis_values) csv += strprintf("%.10g,", v);
@@ -209,10 +201,9 @@ Result<std::string> sweep_to_feasibility_svg(const SweepResult& sweep, const std
     values.push_back(p.valid() ? p.metrics[static_cast<std::size_t>(column)] : std::numeric_limits<double>::quiet_NaN());
     rules.push_back(p.rule());
   }
-  const StudyMetric& m = study_metrics()[static_cast<std::size_t>(column)];
   PlotLabels labels;
   labels.title = title;
-  labels.value_label = std::string(m.name) + (std::string(m.unit) == "1" ? "" : " [" + std::string(m.unit) + "]");
+  labels.value_label = study_metric_label(study_metrics()[static_cast<std::size_t>(column)]);
   labels.x_label = sweep.axes[1].parameter + (sweep.axes[1].unit.empty() ? "" : " [" + sweep.axes[1].unit + "]");
   labels.y_label = sweep.axes[0].parameter + (sweep.axes[0].unit.empty() ? "" : " [" + sweep.axes[0].unit + "]");
   return feasibility_map_svg(sweep.axes[1].values, sweep.axes[0].values, values, rules, labels);
@@ -222,20 +213,15 @@ Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& me
   if (sweep.points.size() != sweep.total_points && sweep.total_points != 0) {
     return Result<std::string>::failure(rule::sweep_axis, "a plot of one shard cannot be drawn: merge the shards first");
   }
-  const auto& metrics = sweep_metrics();
-  const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const SweepMetric& m) { return metric == m.name; });
-  if (it == metrics.end()) {
-    std::string names;
-    for (const auto& m : metrics) names += (names.empty() ? "" : ", ") + std::string(m.name);
-    return Result<std::string>::failure(rule::sweep_metric, "unknown metric '" + metric + "' (known: " + names + ")");
-  }
-  const auto column = static_cast<std::size_t>(it - metrics.begin());
+  const int found = find_study_metric(metric);
+  if (found < 0) return Result<std::string>::failure(rule::sweep_metric, "unknown metric '" + metric + "' (known: " + study_metric_names() + ")");
+  const auto column = static_cast<std::size_t>(found);
   std::vector<double> values;
   for (const auto& p : sweep.points) values.push_back(p.valid() ? p.metrics[column] : std::numeric_limits<double>::quiet_NaN());
   auto axis_label = [](const SweepAxis& a) { return a.parameter + (a.unit.empty() ? "" : " [" + a.unit + "]"); };
   PlotLabels labels;
   labels.title = title;
-  labels.value_label = std::string(it->name) + (std::string(it->unit) == "1" ? "" : " [" + std::string(it->unit) + "]");
+  labels.value_label = study_metric_label(study_metrics()[column]);
   if (sweep.axes.size() == 1) {
     labels.x_label = axis_label(sweep.axes[0]);
     labels.y_label = labels.value_label;

@@ -31,17 +31,41 @@ inline constexpr const char* invalid = "invalid";
 inline constexpr const char* not_evaluated = "not_evaluated";
 }  // namespace rule
 
+struct VolumetricResult;
+struct MechanicalResult;
+
+/// What a study metric is read from: the volumetric and mechanical results of one variant and its
+/// geometry's displacement and flow irregularity (SI).
+struct MetricSource {
+  const VolumetricResult& volumetric;
+  const MechanicalResult& mechanical;
+  double displacement_m3_per_rev;
+  double flow_irregularity;
+};
+
+/// One row of the metrics table: every face (CLI help and messages, CSV/JSON column names, SVG labels,
+/// tolerance statistics, optimiser objectives, the GUI's map) follows from it.
 struct StudyMetric {
   const char* name;
-  const char* unit;
+  const char* unit;         ///< display unit, "1" for a fraction or pure number
   const char* description;
-  bool higher_is_better;  ///< for "worst case" and optimisation directions
+  bool higher_is_better;    ///< for "worst case" and optimisation directions
+  bool on_clearance_map;    ///< offered by the GUI's jp x jc map (varies with the clearances)
+  double (*value)(const MetricSource& source);  ///< the metric in its display unit
 };
-/// Metrics every evaluated variant reports, in this order.
+/// The metrics table: every evaluated variant reports these, in this order.
 const std::vector<StudyMetric>& study_metrics();
 /// Index into study_metrics(), or -1.
 int find_study_metric(const std::string& name);
+/// Index into study_metrics() of a metric the code names (throws std::logic_error if it is not in the table).
+std::size_t study_metric_index(const std::string& name);
 std::string study_metric_names();
+/// Every metric of the table, read from one variant's results (study_metrics() order).
+std::vector<double> study_metric_values(const MetricSource& source);
+/// "shaft_power_W", "eta_vol", "real_flow_L_min": the metric's CSV column with its unit ("1" adds none).
+std::string study_metric_column(const StudyMetric& metric);
+/// "real_flow [L/min]", "eta_vol": the metric's label on plots.
+std::string study_metric_label(const StudyMetric& metric);
 
 /// Where one variant of a study stands.
 enum class EvaluationState {
@@ -66,6 +90,8 @@ struct Evaluation {
   /// What the study files' rule column says: the first violated rule when invalid ("" if none is named),
   /// rule::not_evaluated when unevaluated, "" when valid.
   [[nodiscard]] std::string rule() const;
+  /// The named metric (NaN unless valid; throws std::logic_error for a name not in the table).
+  [[nodiscard]] double metric(const std::string& name) const;
 
   static Evaluation valid_with(std::vector<double> metrics);
   static Evaluation invalid_with(std::vector<std::string> rules, std::string message);
