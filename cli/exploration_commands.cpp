@@ -287,12 +287,13 @@ int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c
   if (pareto->front.empty()) {
     // Nothing feasible: say why (what the final population breaks) and fail, so a script notices.
     std::vector<std::pair<std::string, std::size_t>> reasons;
-    std::size_t too_large = 0;
-    for (const auto& member : run.population) {
-      if (member.violation > 0 && member.violation < 10) ++too_large;
-    }
+    const auto count = [&](Feasibility feasibility) {
+      return static_cast<std::size_t>(std::count_if(run.population.begin(), run.population.end(),
+                                                    [&](const Candidate& member) { return member.feasibility == feasibility; }));
+    };
+    const std::size_t too_large = count(Feasibility::too_large);
     if (too_large > 0) reasons.emplace_back(strprintf("outer diameter above %g mm", run.settings.max_outer_diameter_m / units::mm), too_large);
-    const std::size_t invalid = run.population.size() - too_large;
+    const std::size_t invalid = count(Feasibility::invalid);
     if (invalid > 0) reasons.emplace_back("a validity rule broken (see 'gerotor map' over the same bounds)", invalid);
     std::string why;
     for (const auto& [what, n] : reasons) why += strprintf("%s%zu with %s", why.empty() ? "" : "; ", n, what.c_str());

@@ -16,7 +16,7 @@ namespace {
 Individual with_objectives(std::vector<double> f, double violation = 0) {
   Individual ind;
   ind.objectives = std::move(f);
-  ind.violation = violation;
+  ind.violation = Violation::of(violation);
   return ind;
 }
 
@@ -36,7 +36,7 @@ MultiObjectiveProblem zdt(int which) {
   MultiObjectiveProblem p;
   p.lower.assign(30, 0.0);
   p.upper.assign(30, 1.0);
-  p.evaluate = [which](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+  p.evaluate = [which](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<Violation>& v,
                        std::vector<std::vector<double>>&) {
     for (std::size_t i = 0; i < xs.size(); ++i) {
       const auto& x = xs[i];
@@ -45,7 +45,7 @@ MultiObjectiveProblem zdt(int which) {
       const double g = 1 + 9 * sum / static_cast<double>(x.size() - 1);
       const double ratio = x[0] / g;
       f[i] = {x[0], g * (1 - (which == 1 ? std::sqrt(ratio) : ratio * ratio))};
-      v[i] = 0;
+      v[i] = Violation{};
     }
   };
   return p;
@@ -177,12 +177,12 @@ TEST(Nsga2, RespectsConstraintsOnDebsConstrProblem) {
   MultiObjectiveProblem p;
   p.lower = {0.1, 0.0};
   p.upper = {1.0, 5.0};
-  p.evaluate = [](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+  p.evaluate = [](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<Violation>& v,
                        std::vector<std::vector<double>>&) {
     for (std::size_t i = 0; i < xs.size(); ++i) {
       const double x1 = xs[i][0], x2 = xs[i][1];
       f[i] = {x1, (1 + x2) / x1};
-      v[i] = std::max(0.0, 6 - (x2 + 9 * x1)) + std::max(0.0, 1 - (-x2 + 9 * x1));
+      v[i] = Violation::of(std::max(0.0, 6 - (x2 + 9 * x1)) + std::max(0.0, 1 - (-x2 + 9 * x1)));
     }
   };
   Nsga2Settings s;
@@ -207,7 +207,7 @@ TEST(Nsga2, SameSeedSameResultAndBatchesOfThePopulation) {
   auto problem = zdt(1);
   std::size_t calls = 0, largest_batch = 0;
   auto counting = problem;
-  counting.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+  counting.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<Violation>& v,
                           std::vector<std::vector<double>>& d) {
     ++calls;
     largest_batch = std::max(largest_batch, xs.size());
@@ -230,11 +230,11 @@ TEST(Nsga2, CancelStopsAfterTheCurrentGenerationAndNonFiniteObjectivesAreSafe) {
   MultiObjectiveProblem p;
   p.lower = {0, 0};
   p.upper = {1, 1};
-  p.evaluate = [](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+  p.evaluate = [](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<Violation>& v,
                        std::vector<std::vector<double>>&) {
     for (std::size_t i = 0; i < xs.size(); ++i) {
       f[i] = {xs[i][0] < 0.1 ? std::nan("") : xs[i][0], 1 - xs[i][1]};
-      v[i] = xs[i][1] > 0.9 ? std::nan("") : 0;
+      v[i] = xs[i][1] > 0.9 ? Violation{1, std::nan("")} : Violation{};  // a NaN amount: NSGA-II makes it infinite
     }
   };
   Nsga2Settings s;
@@ -263,9 +263,9 @@ TEST(Nsga2, TwoObjectiveFrontMatchesBruteForceAndKeepsData) {
   const auto front = pareto_front(set);
   std::set<std::vector<double>> expected;
   for (const auto& a : set) {
-    if (a.violation > 0) continue;
+    if (!a.violation.feasible()) continue;
     bool dominated = false;
-    for (const auto& b : set) dominated = dominated || (b.violation <= 0 && dominates(b.objectives, a.objectives));
+    for (const auto& b : set) dominated = dominated || (b.violation.feasible() && dominates(b.objectives, a.objectives));
     if (!dominated) expected.insert(a.objectives);
   }
   std::set<std::vector<double>> found;
@@ -283,7 +283,7 @@ TEST(Nsga2, ACancelDuringTheLastGenerationIsReportedAndTheLastWholePopulationKep
   std::size_t calls = 0;
   MultiObjectiveProblem p = zdt(1);
   auto inner = p.evaluate;
-  p.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<double>& v,
+  p.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& f, std::vector<Violation>& v,
                    std::vector<std::vector<double>>& d) {
     inner(xs, f, v, d);
     if (++calls == 3) cancel = true;  // during the evaluation of generation 2's offspring, the last one

@@ -1124,5 +1124,51 @@ TEST(States, EachVariantHasAStateAndTheFilesKeepTheirWords) {
   EXPECT_EQ(summarise_tolerance_run(back).value().not_evaluated, 1u);
 }
 
+TEST(Optimization, FeasibilityIsAValueAndTheRunFileKeepsItsNumber) {
+  // Invalid designs are behind valid ones that are too large, however large: levels, not magnitudes.
+  Candidate too_large, invalid, feasible;
+  too_large.feasibility = Feasibility::too_large;
+  too_large.violation_amount = 25;  // 26 times the largest diameter: once read as "invalid" (>= 10)
+  invalid.feasibility = Feasibility::invalid;
+  invalid.violation_amount = 1;
+  EXPECT_TRUE(feasible.violation().feasible());
+  EXPECT_FALSE(too_large.violation().feasible());
+  EXPECT_TRUE(too_large.violation() < invalid.violation());
+  Individual a, b;
+  a.objectives = b.objectives = {0, 0};
+  a.violation = too_large.violation();
+  b.violation = invalid.violation();
+  EXPECT_TRUE(constrained_dominates(a, b));
+  EXPECT_FALSE(constrained_dominates(b, a));
+  EXPECT_STREQ(to_string(Feasibility::too_large), "too_large");
+  // A run: every member's state survives the run file, whose "violation" is 0, the excess, or 10 + rules.
+  const Design base = example_design("aerospace-fuel-pump.json");
+  OptimizationSettings s = small_settings();
+  s.max_outer_diameter_m = 0.9 * base.geometry.outer_diameter_m;  // some too large
+  const OptimizationRun run = run_optimization(base, s).value();
+  const std::string json = optimization_run_to_json(run);
+  const OptimizationRun back = optimization_run_from_json(json).value();
+  ASSERT_EQ(back.population.size(), run.population.size());
+  const auto file = nlohmann::json::parse(json);
+  const auto too_large_members = std::count_if(run.population.begin(), run.population.end(),
+                                               [](const Candidate& c) { return c.feasibility == Feasibility::too_large; });
+  EXPECT_GT(too_large_members, 0) << "the test needs a design that is too large";
+  for (std::size_t i = 0; i < run.population.size(); ++i) {
+    const Candidate& c = run.population[i];
+    EXPECT_EQ(back.population[i].feasibility, c.feasibility);
+    EXPECT_EQ(back.population[i].violation_amount, c.violation_amount);
+    const double written = file["population"][i]["violation"].get<double>();
+    switch (c.feasibility) {
+      case Feasibility::feasible: EXPECT_EQ(written, 0.0); break;
+      case Feasibility::too_large:
+        EXPECT_EQ(written, c.violation_amount);
+        EXPECT_GT(written, 0.0);
+        break;
+      case Feasibility::invalid: EXPECT_EQ(written, 10.0 + c.violation_amount); break;
+    }
+  }
+  EXPECT_EQ(optimization_run_to_json(back), json);
+}
+
 }  // namespace
 }  // namespace gerotor

@@ -87,7 +87,7 @@ void evaluate(const MultiObjectiveProblem& problem, std::vector<Individual>& ind
   std::vector<std::vector<double>> x;
   for (std::size_t i = first; i < individuals.size(); ++i) x.push_back(individuals[i].x);
   std::vector<std::vector<double>> objectives(x.size());
-  std::vector<double> violation(x.size(), 0.0);
+  std::vector<Violation> violation(x.size());
   std::vector<std::vector<double>> data(x.size());
   problem.evaluate(x, objectives, violation, data);
   for (std::size_t i = 0; i < x.size(); ++i) {
@@ -100,7 +100,9 @@ void evaluate(const MultiObjectiveProblem& problem, std::vector<Individual>& ind
     for (double& f : ind.objectives) {
       if (std::isnan(f)) f = infinity;
     }
-    if (!(ind.violation >= 0)) ind.violation = infinity;
+    // A negative or NaN amount is no measure: infinitely far. An amount at level 0 is not feasible.
+    if (!(ind.violation.amount >= 0)) ind.violation.amount = infinity;
+    if (ind.violation.feasible() && ind.violation.amount != 0) ind.violation.level = 1;
   }
 }
 
@@ -122,8 +124,13 @@ bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
   return strictly;
 }
 
+Violation Violation::of(double amount) {
+  if (amount == 0) return Violation{};
+  return Violation{1, amount > 0 ? amount : infinity};
+}
+
 bool constrained_dominates(const Individual& a, const Individual& b) {
-  const bool a_feasible = a.violation <= 0, b_feasible = b.violation <= 0;
+  const bool a_feasible = a.violation.feasible(), b_feasible = b.violation.feasible();
   if (a_feasible && !b_feasible) return true;
   if (!a_feasible && b_feasible) return false;
   if (!a_feasible) return a.violation < b.violation;
@@ -257,7 +264,7 @@ Nsga2Result run_nsga2(const MultiObjectiveProblem& problem, const Nsga2Settings&
 std::vector<Individual> pareto_front(const std::vector<Individual>& individuals) {
   std::vector<Individual> feasible;
   for (const auto& ind : individuals) {
-    if (ind.violation <= 0) feasible.push_back(ind);
+    if (ind.violation.feasible()) feasible.push_back(ind);
   }
   std::vector<Individual> front;
   if (!feasible.empty() && std::all_of(feasible.begin(), feasible.end(), [](const Individual& i) { return i.objectives.size() == 2; })) {

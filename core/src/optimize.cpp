@@ -35,12 +35,47 @@ double outer_root_radius(const RotorGeometry& g) {
                                                       : g.lobe_centre_radius_m + 2 * g.eccentricity_m - g.lobe_radius_m;
 }
 
-/// Constraint violation: 0 when feasible; the relative excess of the outer diameter for a valid design
-/// that is too large; 10 + the number of broken rules for an invalid one (always behind valid ones; a
-/// variant a cancel left unevaluated counts one rule).
-double violation_of(const Evaluation& e, const Design& d, const OptimizationSettings& s) {
-  if (!e.valid()) return 10.0 + (e.unevaluated() ? 1.0 : static_cast<double>(e.rules.size()));
-  return std::max(0.0, d.geometry.outer_diameter_m / s.max_outer_diameter_m - 1.0);
+/// NSGA-II's violation levels of the gerotor problem: a valid design that is too large is always
+/// ahead of an invalid one.
+constexpr unsigned too_large_level = 1, invalid_level = 2;
+
+/// Where a candidate stands: invalid by the number of broken rules (one for a candidate a cancel left
+/// unevaluated); too large by the relative excess of its outer diameter; otherwise feasible.
+void judge(Candidate& c, const Evaluation& e, const Design& d, const OptimizationSettings& s) {
+  const double excess = std::max(0.0, d.geometry.outer_diameter_m / s.max_outer_diameter_m - 1.0);
+  c.feasibility = !e.valid() ? Feasibility::invalid : excess > 0 ? Feasibility::too_large : Feasibility::feasible;
+  c.violation_amount = !e.valid() ? (e.unevaluated() ? 1.0 : static_cast<double>(e.rules.size())) : excess > 0 ? excess : 0.0;
+}
+
+/// The candidate's feasibility from NSGA-II's violation (the inverse of Candidate::violation()).
+void set_feasibility(Candidate& c, const Violation& v) {
+  c.feasibility = v.feasible() ? Feasibility::feasible : v.level == too_large_level ? Feasibility::too_large : Feasibility::invalid;
+  c.violation_amount = v.amount;
+}
+
+// The run file keeps one number per candidate, "violation" (format unchanged): 0 when feasible, the
+// relative excess when too large, 10 + the number of broken rules when invalid. Only these two
+// functions translate between it and the candidate's feasibility.
+double file_violation(const Candidate& c) {
+  switch (c.feasibility) {
+    case Feasibility::feasible: return 0.0;
+    case Feasibility::too_large: return c.violation_amount;
+    case Feasibility::invalid: break;
+  }
+  return 10.0 + c.violation_amount;
+}
+
+void set_feasibility_from_file(Candidate& c, double violation) {
+  if (violation <= 0) {
+    c.feasibility = Feasibility::feasible;
+    c.violation_amount = 0;
+  } else if (violation < 10) {
+    c.feasibility = Feasibility::too_large;
+    c.violation_amount = violation;
+  } else {
+    c.feasibility = Feasibility::invalid;
+    c.violation_amount = violation - 10;
+  }
 }
 
 std::uint64_t island_seed(std::uint64_t seed, std::size_t island) {
@@ -85,6 +120,24 @@ Diagnostics check_settings(const OptimizationSettings& s) {
 }
 
 }  // namespace
+
+const char* to_string(Feasibility feasibility) {
+  switch (feasibility) {
+    case Feasibility::feasible: return "feasible";
+    case Feasibility::too_large: return "too_large";
+    case Feasibility::invalid: break;
+  }
+  return "invalid";
+}
+
+Violation Candidate::violation() const {
+  switch (feasibility) {
+    case Feasibility::feasible: return Violation{};
+    case Feasibility::too_large: return Violation::at(too_large_level, violation_amount);
+    case Feasibility::invalid: break;
+  }
+  return Violation::at(invalid_level, violation_amount);
+}
 
 Result<OptimizationVariable> parse_optimization_variable(const std::string& text) {
   auto parsed = parse_parameter_text(text, rule::optimization_variable, "NAME=LOW:HIGH[UNIT]");
@@ -168,7 +221,7 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
   }
   std::size_t history_stride = 1, history_seen = 0;
   problem.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& objectives,
-                         std::vector<double>& violation, std::vector<std::vector<double>>& data) {
+                         std::vector<Violation>& violation, std::vector<std::vector<double>>& data) {
     std::vector<Design> designs;
     std::vector<double> values;
     for (const auto& x : xs) {
@@ -181,11 +234,13 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
     auto evaluated = evaluate_variants(base, names, values, study);
     for (std::size_t i = 0; i < xs.size(); ++i) {
       Evaluation e = evaluated ? (*evaluated)[i] : Evaluation::invalid_with({rule::internal_error}, "");
-      violation[i] = violation_of(e, designs[i], settings);
+      Candidate judged;
+      judge(judged, e, designs[i], settings);
+      violation[i] = judged.violation();
       if (e.valid()) {
         objectives[i] = {-e.metrics[eta_total], e.metrics[irregularity]};
         // Every feasible design seen, thinned to at most max_history points (every stride-th kept).
-        if (violation[i] <= 0 && history_seen++ % history_stride == 0) {
+        if (judged.feasible() && history_seen++ % history_stride == 0) {
           run.feasible_history.emplace_back(-objectives[i][0], objectives[i][1]);
           if (run.feasible_history.size() >= 2 * max_optimization_history) {
             std::vector<std::pair<double, double>> thinned;
@@ -211,7 +266,7 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
     Candidate c;
     c.x = ind.x;
     c.objectives = ind.objectives;
-    c.violation = ind.violation;
+    set_feasibility(c, ind.violation);
     c.metrics = ind.data;
     run.population.push_back(std::move(c));
   }
@@ -254,7 +309,7 @@ std::string optimization_run_to_json(const OptimizationRun& run) {
     j["x_si"] = c.x;
     auto finite_or_null = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); };
     j["objectives"] = {finite_or_null(c.objectives[0]), finite_or_null(c.objectives[1])};
-    j["violation"] = finite_or_null(c.violation);
+    j["violation"] = finite_or_null(file_violation(c));
     j["metrics"] = c.metrics;
     population.push_back(j);
   }
@@ -311,7 +366,7 @@ Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
       c.x = j.at("x_si").get<std::vector<double>>();
       if (c.x.size() != run.settings.variables.size()) return bad("a population member has the wrong number of variables");
       c.objectives = {number_or_inf(j.at("objectives").at(0)), number_or_inf(j.at("objectives").at(1))};
-      c.violation = number_or_inf(j.at("violation"));
+      set_feasibility_from_file(c, number_or_inf(j.at("violation")));
       c.metrics = j.at("metrics").get<std::vector<double>>();
       if (!c.metrics.empty() && c.metrics.size() != study_metrics().size()) return bad("a population member has the wrong number of metrics");
       for (std::size_t k = 0; k < c.x.size(); ++k) {
@@ -319,7 +374,7 @@ Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
           return bad("a population member lies outside its variable's bounds");
         }
       }
-      if (c.violation <= 0 && (c.metrics.empty() || !std::isfinite(c.objectives[0]) || !std::isfinite(c.objectives[1]))) {
+      if (c.feasible() && (c.metrics.empty() || !std::isfinite(c.objectives[0]) || !std::isfinite(c.objectives[1]))) {
         return bad("a feasible population member has no metrics or objectives");
       }
       for (double v : c.metrics) {
@@ -387,7 +442,7 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
     Individual ind;
     ind.x = run.population[i].x;
     ind.objectives = run.population[i].objectives;
-    ind.violation = run.population[i].violation;
+    ind.violation = run.population[i].violation();
     ind.crowding = static_cast<double>(i);  // carries the index through pareto_front
     individuals.push_back(std::move(ind));
   }
@@ -500,7 +555,7 @@ std::string optimization_report(const OptimizationRun& run, const ParetoResult& 
   }
   text += "\nObjectives: maximise eta_total (eta_vol x eta_hm), minimise the flow irregularity (ideal ports)\n";
   std::size_t feasible = 0;
-  for (const auto& c : run.population) feasible += c.violation <= 0 ? 1 : 0;
+  for (const auto& c : run.population) feasible += c.feasible() ? 1 : 0;
   text += strprintf("Final population: %zu designs, %zu feasible; Pareto front: %zu designs\n", run.population.size(), feasible,
                     pareto.front.size());
   if (pareto.not_rechecked > 0) {

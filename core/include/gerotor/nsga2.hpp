@@ -1,7 +1,8 @@
 // NSGA-II (Deb, Pratap, Agarwal, Meyarivan, IEEE TEC 6(2), 2002): elitist multi-objective evolution
 // with fast non-dominated sorting, crowding distance, binary tournaments, simulated binary crossover
 // (SBX) and polynomial mutation, both bounded (Deb & Agrawal 1995; Deb & Goyal 1996), and Deb's
-// constrained domination (feasible beats infeasible; of two infeasible, the smaller violation wins).
+// constrained domination (feasible beats infeasible; of two infeasible, the smaller violation wins,
+// compared level first, then amount).
 // Generic: the gerotor problem is in optimize.hpp. Deterministic for a seed; the population is
 // evaluated in batches, so the caller may evaluate in parallel without changing the result.
 #pragma once
@@ -13,14 +14,33 @@
 
 namespace gerotor {
 
+/// How far an individual is from feasible, as a value: feasible (level 0), or infeasible at a level
+/// (an individual of a higher level is always behind one of a lower level: e.g. 1 = a bound exceeded,
+/// 2 = the design cannot be evaluated) by an amount within that level.
+struct Violation {
+  unsigned level = 0;  ///< 0: feasible
+  double amount = 0;   ///< how far within the level (0 when feasible)
+
+  [[nodiscard]] bool feasible() const { return level == 0; }
+  /// Feasible when `amount` is 0, else infeasible at level 1 by `amount` (a negative or NaN amount: by infinity).
+  static Violation of(double amount);
+  /// Infeasible at `level` (≥ 1) by `amount`.
+  static Violation at(unsigned level, double amount) { return Violation{level, amount}; }
+  /// Smaller: feasible first, then the lower level, then the smaller amount.
+  friend bool operator<(const Violation& a, const Violation& b) {
+    return a.level != b.level ? a.level < b.level : a.amount < b.amount;
+  }
+  friend bool operator==(const Violation&, const Violation&) = default;
+};
+
 struct MultiObjectiveProblem {
   std::vector<double> lower, upper;  ///< bounds of the decision variables
   std::size_t objective_count = 2;   ///< all minimised
-  /// Evaluates a batch: objectives[i] (objective_count values) and violation[i] (0 when feasible,
-  /// > 0 the amount of constraint violation) for x[i], and optionally data[i] (anything the caller
-  /// wants carried with the individual, e.g. its other metrics). Called once per generation.
+  /// Evaluates a batch: objectives[i] (objective_count values) and violation[i] (feasible, or how far
+  /// from it) for x[i], and optionally data[i] (anything the caller wants carried with the individual,
+  /// e.g. its other metrics). Called once per generation.
   std::function<void(const std::vector<std::vector<double>>& x, std::vector<std::vector<double>>& objectives,
-                     std::vector<double>& violation, std::vector<std::vector<double>>& data)>
+                     std::vector<Violation>& violation, std::vector<std::vector<double>>& data)>
       evaluate;
 };
 
@@ -40,7 +60,7 @@ struct Nsga2Settings {
 struct Individual {
   std::vector<double> x;
   std::vector<double> objectives;
-  double violation = 0;
+  Violation violation;
   std::size_t rank = 0;     ///< 0: the first non-dominated front
   double crowding = 0;      ///< crowding distance within its front (inf at the ends)
   std::vector<double> data; ///< what the evaluator attached

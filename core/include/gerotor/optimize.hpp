@@ -55,12 +55,28 @@ inline constexpr const char* optimization_settings = "optimization_settings";
 inline constexpr const char* optimization_file = "optimization_file";
 }  // namespace rule
 
+/// Where a candidate stands against the optimisation's constraints.
+enum class Feasibility {
+  feasible,   ///< valid and inside the largest outer diameter
+  too_large,  ///< valid, but its outer diameter exceeds the largest allowed
+  invalid,    ///< breaks validity rules (or could not be evaluated): always behind every valid design
+};
+/// "feasible", "too_large", "invalid".
+const char* to_string(Feasibility feasibility);
+
 /// One design of the final population.
 struct Candidate {
   std::vector<double> x;         ///< variable values, SI
   std::vector<double> objectives;///< −η_total, irregularity
-  double violation = 0;
+  Feasibility feasibility = Feasibility::feasible;
+  /// How far from feasible: too_large, the relative excess of the outer diameter (od/max − 1);
+  /// invalid, the number of rules broken (a candidate a cancel left unevaluated counts one); 0 when feasible.
+  double violation_amount = 0;
   std::vector<double> metrics;   ///< study metrics (empty when invalid)
+
+  [[nodiscard]] bool feasible() const { return feasibility == Feasibility::feasible; }
+  /// For NSGA-II's constrained domination: level 1 too large, level 2 invalid.
+  [[nodiscard]] Violation violation() const;
 };
 
 struct OptimizationRun {
