@@ -152,16 +152,16 @@ int finish_map(const SweepResult& s, const ExplorationCommands& c, std::ostream&
   const SweepPoint* best = nullptr;
   const SweepPoint* worst = nullptr;
   for (const auto& p : s.points) {
-    if (p.valid) {
+    if (p.valid()) {
       ++valid;
       const double v = p.metrics[static_cast<std::size_t>(column)];
       if (best == nullptr || v > best->metrics[static_cast<std::size_t>(column)]) best = &p;
       if (worst == nullptr || v < worst->metrics[static_cast<std::size_t>(column)]) worst = &p;
       continue;
     }
-    auto it = std::find_if(rules.begin(), rules.end(), [&](const auto& r) { return r.first == p.rule; });
+    auto it = std::find_if(rules.begin(), rules.end(), [&](const auto& r) { return r.first == p.rule(); });
     if (it == rules.end()) {
-      rules.emplace_back(p.rule, 1);
+      rules.emplace_back(p.rule(), 1);
     } else {
       ++it->second;
     }
@@ -184,10 +184,10 @@ int finish_map(const SweepResult& s, const ExplorationCommands& c, std::ostream&
     for (std::size_t iy = 0; iy < ny; ++iy) {
       for (std::size_t ix = 0; ix < nx; ++ix) {
         const SweepPoint& p = s.points[iy * nx + ix];
-        if (p.valid || std::find(bounding.begin(), bounding.end(), p.rule) != bounding.end()) continue;
-        const bool next_to_valid = (ix > 0 && s.points[iy * nx + ix - 1].valid) || (ix + 1 < nx && s.points[iy * nx + ix + 1].valid) ||
-                                   (iy > 0 && s.points[(iy - 1) * nx + ix].valid) || (iy + 1 < ny && s.points[(iy + 1) * nx + ix].valid);
-        if (next_to_valid) bounding.push_back(p.rule);
+        if (p.valid() || std::find(bounding.begin(), bounding.end(), p.rule()) != bounding.end()) continue;
+        const bool next_to_valid = (ix > 0 && s.points[iy * nx + ix - 1].valid()) || (ix + 1 < nx && s.points[iy * nx + ix + 1].valid()) ||
+                                   (iy > 0 && s.points[(iy - 1) * nx + ix].valid()) || (iy + 1 < ny && s.points[(iy + 1) * nx + ix].valid());
+        if (next_to_valid) bounding.push_back(p.rule());
       }
     }
   }
@@ -287,12 +287,13 @@ int finish_optimization(const OptimizationRun& run, const ExplorationCommands& c
   if (pareto->front.empty()) {
     // Nothing feasible: say why (what the final population breaks) and fail, so a script notices.
     std::vector<std::pair<std::string, std::size_t>> reasons;
-    std::size_t too_large = 0;
-    for (const auto& member : run.population) {
-      if (member.violation > 0 && member.violation < 10) ++too_large;
-    }
+    const auto count = [&](Feasibility feasibility) {
+      return static_cast<std::size_t>(std::count_if(run.population.begin(), run.population.end(),
+                                                    [&](const Candidate& member) { return member.feasibility == feasibility; }));
+    };
+    const std::size_t too_large = count(Feasibility::too_large);
     if (too_large > 0) reasons.emplace_back(strprintf("outer diameter above %g mm", run.settings.max_outer_diameter_m / units::mm), too_large);
-    const std::size_t invalid = run.population.size() - too_large;
+    const std::size_t invalid = count(Feasibility::invalid);
     if (invalid > 0) reasons.emplace_back("a validity rule broken (see 'gerotor map' over the same bounds)", invalid);
     std::string why;
     for (const auto& [what, n] : reasons) why += strprintf("%s%zu with %s", why.empty() ? "" : "; ", n, what.c_str());
@@ -347,6 +348,12 @@ bool parse_shard_option(const ExplorationCommands& c, Shard& shard, std::ostream
 
 }  // namespace
 
+std::string study_metric_help() {
+  std::string help;
+  for (const auto& m : study_metrics()) help += strprintf("\n  %-20s %s [%s]", m.name, m.description, m.unit);
+  return help;
+}
+
 std::optional<int> parse_threads_argument(const std::string& text, std::ostream& err) {
   const bool digits = !text.empty() && text.size() <= 9 && std::all_of(text.begin(), text.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
   if (digits) {
@@ -377,8 +384,10 @@ bool refuse_clashing_paths(const std::vector<NamedPath>& inputs, const std::vect
 }
 
 void print_study_failure(std::ostream& err, const std::string& label, const Diagnostics& diagnostics) {
-  static const char* const argument_rules[] = {"sweep_axis", "shard", "study_parameter", "tolerance_samples", "optimization_variable",
-                                               "optimization_target", "optimization_settings", "sweep_metric"};
+  static const char* const argument_rules[] = {rule::sweep_axis,          rule::shard,
+                                               rule::study_parameter,     rule::tolerance_samples,
+                                               rule::optimization_variable, rule::optimization_target,
+                                               rule::optimization_settings, rule::sweep_metric};
   for (const Diagnostic& d : diagnostics) {
     const bool argument = std::any_of(std::begin(argument_rules), std::end(argument_rules), [&](const char* r) { return d.rule == r; });
     if (argument) {
@@ -395,8 +404,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   for (const auto& p : design_parameters()) {
     if (p.changes_geometry && std::string(p.name) != "H") parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
   }
-  std::string metric_help;
-  for (const auto& m : study_metrics()) metric_help += strprintf("\n  %-20s %s [%s]", m.name, m.description, m.unit);
+  const std::string metric_help = study_metric_help();
   const std::string threads_help = strprintf("worker threads, 0 to %d (default 0: all cores)", max_study_threads);
   const char* shard_help = "evaluate only shard I of N (I from 0 to N-1), e.g. --shard $SLURM_ARRAY_TASK_ID/16; join the shards' JSON "
                            "files with 'gerotor merge'";

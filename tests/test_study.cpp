@@ -20,12 +20,16 @@
 
 #include "commands.hpp"
 #include "gerotor/analysis.hpp"
+#include "gerotor/data_import.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/pump.hpp"
 #include "gerotor/optimize.hpp"
 #include "gerotor/parameters.hpp"
+#include "gerotor/ports.hpp"
 #include "gerotor/sweep.hpp"
 #include "gerotor/tolerance.hpp"
+#include "gerotor/units.hpp"
+#include "gerotor/validation.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
@@ -58,7 +62,7 @@ TEST(ExplorationResolution, MetricsStayCloseToTheDefaultResolution) {
     coarse.resolution = exploration_resolution(d.geometry);
     const auto fine = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
     const auto fast = evaluate_variants(coarse, {}, {}, StudyOptions{}).value().front();
-    ASSERT_TRUE(fine.valid && fast.valid) << d.name;
+    ASSERT_TRUE(fine.valid() && fast.valid()) << d.name;
     EXPECT_NEAR(fast.metrics[metric("displacement")] / fine.metrics[metric("displacement")], 1.0, 1e-9) << d.name;
     EXPECT_NEAR(fast.metrics[metric("eta_vol")], fine.metrics[metric("eta_vol")], 2e-4) << d.name;
     EXPECT_NEAR(fast.metrics[metric("eta_total")], fine.metrics[metric("eta_total")], 5e-4) << d.name;
@@ -117,7 +121,7 @@ TEST(Study, ExplorationResolutionFollowsEachVariantsOwnToothCount) {
   z8.geometry.eccentricity_m = 1.1e-3;
   z8.resolution = exploration_resolution(z8.geometry);
   const auto direct = evaluate_variants(z8, {}, {}, StudyOptions{}).value().front();
-  ASSERT_TRUE(varied.valid && direct.valid);
+  ASSERT_TRUE(varied.valid() && direct.valid());
   EXPECT_EQ(varied.metrics, direct.metrics);
   EXPECT_NE(exploration_resolution(z8.geometry).angular_step_rad, exploration_resolution(base.geometry).angular_step_rad);
 }
@@ -144,7 +148,7 @@ TEST(Shards, HostileSweepFilesAreRefused) {
 TEST(Study, EveryBrokenRuleIsKeptAndTheFirstComesFirst) {
   Design d = example_design("aerospace-fuel-pump.json");
   const auto evaluated = evaluate_variants(d, {"e", "bore"}, {3e-3, 40e-3}, StudyOptions{}).value();
-  ASSERT_FALSE(evaluated[0].valid);
+  ASSERT_FALSE(evaluated[0].valid());
   EXPECT_GE(evaluated[0].rules.size(), 2u);
   EXPECT_TRUE(evaluated[0].metrics.empty());
   EXPECT_FALSE(evaluate_variants(d, {"nonsense"}, {1.0}, StudyOptions{}).ok());
@@ -212,13 +216,13 @@ TEST(Tolerance, StatisticsOfAHandMadeRun) {
   run.design_json = design_to_json(d);
   run.total_samples = 5;
   const std::size_t m = study_metrics().size();
-  run.nominal = {true, {}, "", std::vector<double>(m, 2.0)};
+  run.nominal = Evaluation::valid_with(std::vector<double>(m, 2.0));
   for (int i = 0; i < 4; ++i) {
-    Evaluation e{true, {}, "", std::vector<double>(m, 1.0)};
+    Evaluation e = Evaluation::valid_with(std::vector<double>(m, 1.0));
     e.metrics[metric("displacement")] = i + 1.0;
     run.samples.push_back({static_cast<std::size_t>(i), {0.1 * (i + 1), 0.4 - 0.1 * i}, e});
   }
-  run.samples.push_back({4, {0, 0}, Evaluation{false, {"inner_undercut"}, "too deep", {}}});
+  run.samples.push_back({4, {0, 0}, Evaluation::invalid_with({"inner_undercut"}, "too deep")});
   const auto s = summarise_tolerance_run(run).value();
   EXPECT_EQ(s.valid_samples, 4u);
   ASSERT_EQ(s.invalid_by_rule.size(), 1u);
@@ -575,14 +579,14 @@ TEST(Study, SharedGeometryAcceptsAValidDesignWithASmallR2) {
   ASSERT_TRUE(analyze_pump(d).ok()) << "the design is valid for 'gerotor check'";
   const auto speed = evaluate_variants(d, {"speed"}, {1000 * units::rpm}, StudyOptions{});
   ASSERT_TRUE(speed.ok()) << format_diagnostics(speed.diagnostics());
-  EXPECT_TRUE(speed->front().valid) << speed->front().message;
+  EXPECT_TRUE(speed->front().valid()) << speed->front().message;
   const auto sweep = run_sweep(d, {parse_sweep_axis("jc=1,2,4um").value()}, {});
   ASSERT_TRUE(sweep.ok()) << format_diagnostics(sweep.diagnostics());
-  for (const auto& p : sweep->points) EXPECT_TRUE(p.valid) << p.rule << ": " << p.message;
+  for (const auto& p : sweep->points) EXPECT_TRUE(p.valid()) << p.rule() << ": " << p.message;
   // The shared geometry gives the same metrics as a full analysis of the design.
   const auto full = analyze_pump(d).value();
   const auto nominal = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
-  ASSERT_TRUE(nominal.valid) << nominal.message;
+  ASSERT_TRUE(nominal.valid()) << nominal.message;
   EXPECT_NEAR(nominal.metrics[metric("eta_vol")], full.volumetric.headline_breakdown().volumetric_efficiency, 1e-12);
   ToleranceOptions options;
   options.samples = 20;
@@ -601,7 +605,7 @@ TEST(Tolerance, CornersCutShortByACancelAreNotClaimed) {
   ToleranceRun run = run_tolerance_study(d, options).value();
   ASSERT_FALSE(run.corners.empty());
   // As a Ctrl-C leaves it: the samples done, the corners (evaluated last) only partly.
-  for (std::size_t i = run.corners.size() / 2; i < run.corners.size(); ++i) run.corners[i].evaluation = Evaluation{false, {"not_evaluated"}, "", {}};
+  for (std::size_t i = run.corners.size() / 2; i < run.corners.size(); ++i) run.corners[i].evaluation = Evaluation::left_by_cancel();
   run.cancelled = true;
   const auto summary = summarise_tolerance_run(run).value();
   const std::string report = tolerance_report(run, summary);
@@ -951,6 +955,219 @@ TEST(ExplorationCli, OutputsThatClashWithAnInputOrEachOtherAreRefusedBeforeAnyth
   EXPECT_FALSE(std::filesystem::exists(out));
   // Distinct outputs still work, and a device may take several.
   EXPECT_EQ(gerotor({"merge", s0, s1, "--json", out, "--svg", "/dev/null", "--csv", "/dev/null"}).exit_code, 0);
+}
+
+
+// ---- issue 12: named metrics, states and rules ----
+
+TEST(Rules, EveryRuleNameIsUniqueAndSnakeCase) {
+  // Every rule:: constant of the core's public headers (the CAD rules are in gerotor_cad's header and
+  // its tests). A new rule belongs here too.
+  const std::vector<std::string> names = {
+      rule::finite_numbers, rule::tooth_count, rule::positive_size, rule::size_range, rule::arc_centre_path_loop,
+      rule::inner_undercut, rule::outer_arcs_overlap, rule::root_circle_range, rule::bore_inside_inner_root,
+      rule::outer_rotor_wall, rule::clearance_range, rule::operating_point, rule::resolution, rule::outer_profile,
+      rule::leakage_settings, rule::keyway, rule::tolerances,                                             // validation.hpp
+      rule::import_too_large, rule::import_syntax, rule::import_empty, rule::import_bad_cell, rule::import_ragged_row,
+      rule::import_duplicate_column, rule::import_unknown_column, rule::import_unit_factor, rule::import_model_curve,  // data_import.hpp
+      rule::file_syntax, rule::file_format, rule::file_version, rule::unknown_key, rule::missing_key, rule::wrong_type,
+      rule::file_too_large, rule::duplicate_key,                                                          // design_io.hpp
+      rule::port_geometry, rule::ports_overlap, rule::port_cross_connection,                              // ports.hpp
+      rule::internal_error,                                                                               // result.hpp
+      rule::shard, rule::study_parameter, rule::merge, rule::invalid, rule::not_evaluated,                // study.hpp
+      rule::sweep_axis, rule::sweep_metric, rule::sweep_file,                                             // sweep.hpp
+      rule::tolerance_samples, rule::tolerance_file,                                                      // tolerance.hpp
+      rule::optimization_variable, rule::optimization_target, rule::optimization_settings, rule::optimization_file,  // optimize.hpp
+  };
+  std::vector<std::string> sorted = names;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(std::adjacent_find(sorted.begin(), sorted.end()), sorted.end()) << "two rules share a name";
+  for (const auto& name : names) {
+    bool snake = !name.empty() && name.front() >= 'a' && name.front() <= 'z' && name.back() != '_';
+    for (std::size_t i = 0; i < name.size(); ++i) {
+      const char c = name[i];
+      snake = snake && ((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || (c == '_' && name[i - 1] != '_'));
+    }
+    EXPECT_TRUE(snake) << "'" << name << "' is not snake_case";
+  }
+}
+
+TEST(Rules, StudyFailuresCarryTheirRuleAndTheLinesNameIt) {
+  auto rule_of = [](const Diagnostics& d) { return d.empty() ? std::string() : d.front().rule; };
+  auto names = [](const Diagnostics& d, const char* rule_name) {
+    return format_diagnostics(d).rfind(std::string(rule_name) + ": ", 0) == 0;  // "rule: message"
+  };
+  const auto axis = parse_sweep_axis("jp=100:10:10um");
+  EXPECT_EQ(rule_of(axis.diagnostics()), rule::sweep_axis);
+  EXPECT_TRUE(names(axis.diagnostics(), rule::sweep_axis)) << format_diagnostics(axis.diagnostics());
+  EXPECT_EQ(rule_of(parse_shard("3/2").diagnostics()), rule::shard);
+  EXPECT_EQ(rule_of(parse_optimization_variable("jp=1:2um").diagnostics()), rule::optimization_variable);
+  const auto file = sweep_from_json("{}");
+  EXPECT_EQ(rule_of(file.diagnostics()), rule::sweep_file);
+  EXPECT_TRUE(names(file.diagnostics(), rule::sweep_file)) << format_diagnostics(file.diagnostics());
+  EXPECT_EQ(rule_of(tolerance_run_from_json("[]").diagnostics()), rule::tolerance_file);
+  EXPECT_EQ(rule_of(optimization_run_from_json("not json").diagnostics()), rule::optimization_file);
+  EXPECT_EQ(rule_of(merge_sweeps({}).diagnostics()), rule::merge);
+  EXPECT_EQ(rule_of(merge_tolerance_runs({}).diagnostics()), rule::merge);
+  EXPECT_EQ(rule_of(merge_optimization_runs({}).diagnostics()), rule::merge);
+  const Design base = example_design("aerospace-fuel-pump.json");
+  EXPECT_EQ(rule_of(evaluate_variants(base, {"no_such_parameter"}, {1.0}, StudyOptions{}).diagnostics()), rule::study_parameter);
+  SweepAxis jp = parse_sweep_axis("jp=10,20um").value();
+  const SweepResult sweep = run_sweep(base, {jp}, SweepOptions{}).value();
+  EXPECT_EQ(rule_of(sweep_to_svg(sweep, "no_such_metric", "t").diagnostics()), rule::sweep_metric);
+  ToleranceOptions too_many;
+  too_many.samples = max_tolerance_samples + 1;
+  EXPECT_EQ(rule_of(run_tolerance_study(base, too_many).diagnostics()), rule::tolerance_samples);
+  // The CLI's lines name the rule: a merge with a shard missing.
+  const std::string s0 = scratch("rule-s0.json");
+  ASSERT_EQ(gerotor({"sweep", "--vary", "jp=10,20,30um", "--shard", "0/2", "--json", s0}).exit_code, 0);
+  const CliRun merged = gerotor({"merge", s0});
+  EXPECT_EQ(merged.exit_code, 2);
+  EXPECT_NE(merged.err.find(std::string(": ") + rule::merge + ": "), std::string::npos) << merged.err;
+}
+
+TEST(Metrics, OneTableGivesTheValuesColumnsAndLabels) {
+  const auto& table = study_metrics();
+  ASSERT_FALSE(table.empty());
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    EXPECT_EQ(find_study_metric(table[i].name), static_cast<int>(i));
+    EXPECT_EQ(study_metric_index(table[i].name), i);
+    ASSERT_NE(table[i].value, nullptr) << table[i].name;
+  }
+  EXPECT_EQ(find_study_metric("no_such_metric"), -1);
+  EXPECT_THROW((void)study_metric_index("no_such_metric"), std::logic_error);
+  // The accessors read the analysis: the same numbers as the pump's own results.
+  const Design d = example_design("aerospace-fuel-pump.json");
+  const auto pump = analyze_pump(d).value();
+  const auto values = study_metric_values({pump.volumetric, pump.mechanical, pump.geometry.summary.displacement_m3_per_rev,
+                                           pump.geometry.summary.flow_irregularity});
+  ASSERT_EQ(values.size(), table.size());
+  EXPECT_EQ(values[metric("eta_total")], pump.mechanical.total_efficiency);
+  EXPECT_EQ(values[metric("displacement")], pump.geometry.summary.displacement_m3_per_rev / units::cm3);
+  EXPECT_EQ(values[metric("real_flow")], pump.volumetric.headline_breakdown().real_flow_m3_s / units::litre_per_min);
+  const Evaluation e = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
+  EXPECT_EQ(e.metrics, values) << "a study evaluates the table";
+  EXPECT_EQ(e.metric("eta_total"), pump.mechanical.total_efficiency);
+  // Column names and labels follow from name and unit (what the CSV, JSON and SVG use).
+  const StudyMetric& flow = table[metric("real_flow")];
+  const StudyMetric& eta = table[metric("eta_vol")];
+  const StudyMetric& disp = table[metric("displacement")];
+  EXPECT_EQ(study_metric_column(flow), "real_flow_L_min");
+  EXPECT_EQ(study_metric_column(eta), "eta_vol");
+  EXPECT_EQ(study_metric_column(disp), "displacement_cm3_per_rev");
+  EXPECT_EQ(study_metric_label(flow), "real_flow [L/min]");
+  EXPECT_EQ(study_metric_label(eta), "eta_vol");
+  std::string header = "jp_um,valid";
+  for (const auto& m : table) header += "," + study_metric_column(m);
+  const SweepResult sweep = run_sweep(d, {parse_sweep_axis("jp=10,20um").value()}, SweepOptions{}).value();
+  EXPECT_EQ(sweep_to_csv(sweep).substr(0, sweep_to_csv(sweep).find('\n')), header + ",rule");
+}
+
+TEST(States, EachVariantHasAStateAndTheFilesKeepTheirWords) {
+  const Design d = example_design("aerospace-fuel-pump.json");
+  // Valid, invalid (jc far too large), and cancelled (a cancel before the start leaves all three).
+  const std::vector<double> jc = {20e-6, 5e-3};
+  const auto evaluated = evaluate_variants(d, {"jc"}, jc, StudyOptions{}).value();
+  EXPECT_EQ(evaluated[0].state, EvaluationState::valid);
+  EXPECT_EQ(evaluated[0].rule(), "");
+  EXPECT_EQ(evaluated[1].state, EvaluationState::invalid);
+  EXPECT_EQ(evaluated[1].rule(), rule::clearance_range);
+  EXPECT_TRUE(std::isnan(evaluated[1].metric("eta_vol")));
+  const std::atomic<bool> stop{true};
+  StudyOptions cancelled;
+  cancelled.cancel = &stop;
+  const auto left = evaluate_variants(d, {"jc"}, jc, cancelled).value();
+  for (const auto& e : left) {
+    EXPECT_EQ(e.state, EvaluationState::cancelled);
+    EXPECT_TRUE(e.rules.empty());
+    EXPECT_EQ(e.rule(), rule::not_evaluated) << "the files' word for it";
+  }
+  EXPECT_EQ(Evaluation{}.state, EvaluationState::not_evaluated);
+  EXPECT_STREQ(to_string(EvaluationState::cancelled), "cancelled");
+  // A cancelled sweep point is written as today (rule and rules "not_evaluated") and read back cancelled.
+  SweepOptions options;
+  options.cancel = &stop;
+  SweepResult sweep = run_sweep(d, {parse_sweep_axis("jc=10,20um").value()}, options).value();
+  EXPECT_TRUE(sweep.cancelled);
+  const std::string json = sweep_to_json(sweep);
+  const auto point = nlohmann::json::parse(json)["points"][0];
+  EXPECT_EQ(point["valid"], false);
+  EXPECT_EQ(point["rule"], "not_evaluated");
+  EXPECT_EQ(point["rules"], nlohmann::json::array({"not_evaluated"}));
+  EXPECT_EQ(point["message"], "");
+  EXPECT_NE(sweep_to_csv(sweep).find(",not_evaluated\n"), std::string::npos);
+  const SweepResult read = sweep_from_json(json).value();
+  EXPECT_EQ(read.points[0].state, EvaluationState::cancelled);
+  auto points_of = [](const std::string& text) { return nlohmann::ordered_json::parse(text)["points"].dump(1); };
+  EXPECT_EQ(points_of(sweep_to_json(read)), points_of(json)) << "the points read and written again, byte for byte";
+  // An invalid point keeps its rules through the file; a rule that is not the first of its rules is refused.
+  SweepResult invalid = run_sweep(d, {parse_sweep_axis("jc=20,5000um").value()}, SweepOptions{}).value();
+  ASSERT_EQ(invalid.points[1].state, EvaluationState::invalid);
+  const std::string invalid_json = sweep_to_json(invalid);
+  EXPECT_EQ(points_of(sweep_to_json(sweep_from_json(invalid_json).value())), points_of(invalid_json));
+  auto edited = nlohmann::json::parse(invalid_json);
+  edited["points"][1]["rule"] = "inner_undercut";
+  EXPECT_EQ(sweep_from_json(edited.dump()).diagnostics().front().rule, rule::sweep_file);
+  // Tolerance run files alike: a cancelled sample reads back cancelled and is written as before.
+  ToleranceOptions t;
+  t.samples = 4;
+  t.exploration_resolution = true;
+  t.corners = false;
+  ToleranceRun run = run_tolerance_study(d, t).value();
+  run.samples.back().evaluation = Evaluation::left_by_cancel();
+  run.cancelled = true;
+  const std::string run_json = tolerance_run_to_json(run);
+  EXPECT_NE(run_json.find("\"rules\": [\n    \"not_evaluated\"\n   ]"), std::string::npos) << run_json.substr(0, 2000);
+  const ToleranceRun back = tolerance_run_from_json(run_json).value();
+  EXPECT_EQ(back.samples.back().evaluation.state, EvaluationState::cancelled);
+  EXPECT_EQ(tolerance_run_to_json(back), run_json);
+  EXPECT_EQ(summarise_tolerance_run(back).value().not_evaluated, 1u);
+}
+
+TEST(Optimization, FeasibilityIsAValueAndTheRunFileKeepsItsNumber) {
+  // Invalid designs are behind valid ones that are too large, however large: levels, not magnitudes.
+  Candidate too_large, invalid, feasible;
+  too_large.feasibility = Feasibility::too_large;
+  too_large.violation_amount = 25;  // 26 times the largest diameter: once read as "invalid" (>= 10)
+  invalid.feasibility = Feasibility::invalid;
+  invalid.violation_amount = 1;
+  EXPECT_TRUE(feasible.violation().feasible());
+  EXPECT_FALSE(too_large.violation().feasible());
+  EXPECT_TRUE(too_large.violation() < invalid.violation());
+  Individual a, b;
+  a.objectives = b.objectives = {0, 0};
+  a.violation = too_large.violation();
+  b.violation = invalid.violation();
+  EXPECT_TRUE(constrained_dominates(a, b));
+  EXPECT_FALSE(constrained_dominates(b, a));
+  EXPECT_STREQ(to_string(Feasibility::too_large), "too_large");
+  // A run: every member's state survives the run file, whose "violation" is 0, the excess, or 10 + rules.
+  const Design base = example_design("aerospace-fuel-pump.json");
+  OptimizationSettings s = small_settings();
+  s.max_outer_diameter_m = 0.9 * base.geometry.outer_diameter_m;  // some too large
+  const OptimizationRun run = run_optimization(base, s).value();
+  const std::string json = optimization_run_to_json(run);
+  const OptimizationRun back = optimization_run_from_json(json).value();
+  ASSERT_EQ(back.population.size(), run.population.size());
+  const auto file = nlohmann::json::parse(json);
+  const auto too_large_members = std::count_if(run.population.begin(), run.population.end(),
+                                               [](const Candidate& c) { return c.feasibility == Feasibility::too_large; });
+  EXPECT_GT(too_large_members, 0) << "the test needs a design that is too large";
+  for (std::size_t i = 0; i < run.population.size(); ++i) {
+    const Candidate& c = run.population[i];
+    EXPECT_EQ(back.population[i].feasibility, c.feasibility);
+    EXPECT_EQ(back.population[i].violation_amount, c.violation_amount);
+    const double written = file["population"][i]["violation"].get<double>();
+    switch (c.feasibility) {
+      case Feasibility::feasible: EXPECT_EQ(written, 0.0); break;
+      case Feasibility::too_large:
+        EXPECT_EQ(written, c.violation_amount);
+        EXPECT_GT(written, 0.0);
+        break;
+      case Feasibility::invalid: EXPECT_EQ(written, 10.0 + c.violation_amount); break;
+    }
+  }
+  EXPECT_EQ(optimization_run_to_json(back), json);
 }
 
 }  // namespace

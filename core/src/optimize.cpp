@@ -35,11 +35,47 @@ double outer_root_radius(const RotorGeometry& g) {
                                                       : g.lobe_centre_radius_m + 2 * g.eccentricity_m - g.lobe_radius_m;
 }
 
-/// Constraint violation: 0 when feasible; the relative excess of the outer diameter for a valid design
-/// that is too large; 10 + the number of broken rules for an invalid one (always behind valid ones).
-double violation_of(const Evaluation& e, const Design& d, const OptimizationSettings& s) {
-  if (!e.valid) return 10.0 + static_cast<double>(e.rules.size());
-  return std::max(0.0, d.geometry.outer_diameter_m / s.max_outer_diameter_m - 1.0);
+/// NSGA-II's violation levels of the gerotor problem: a valid design that is too large is always
+/// ahead of an invalid one.
+constexpr unsigned too_large_level = 1, invalid_level = 2;
+
+/// Where a candidate stands: invalid by the number of broken rules (one for a candidate a cancel left
+/// unevaluated); too large by the relative excess of its outer diameter; otherwise feasible.
+void judge(Candidate& c, const Evaluation& e, const Design& d, const OptimizationSettings& s) {
+  const double excess = std::max(0.0, d.geometry.outer_diameter_m / s.max_outer_diameter_m - 1.0);
+  c.feasibility = !e.valid() ? Feasibility::invalid : excess > 0 ? Feasibility::too_large : Feasibility::feasible;
+  c.violation_amount = !e.valid() ? (e.unevaluated() ? 1.0 : static_cast<double>(e.rules.size())) : excess > 0 ? excess : 0.0;
+}
+
+/// The candidate's feasibility from NSGA-II's violation (the inverse of Candidate::violation()).
+void set_feasibility(Candidate& c, const Violation& v) {
+  c.feasibility = v.feasible() ? Feasibility::feasible : v.level == too_large_level ? Feasibility::too_large : Feasibility::invalid;
+  c.violation_amount = v.amount;
+}
+
+// The run file keeps one number per candidate, "violation" (format unchanged): 0 when feasible, the
+// relative excess when too large, 10 + the number of broken rules when invalid. Only these two
+// functions translate between it and the candidate's feasibility.
+double file_violation(const Candidate& c) {
+  switch (c.feasibility) {
+    case Feasibility::feasible: return 0.0;
+    case Feasibility::too_large: return c.violation_amount;
+    case Feasibility::invalid: break;
+  }
+  return 10.0 + c.violation_amount;
+}
+
+void set_feasibility_from_file(Candidate& c, double violation) {
+  if (violation <= 0) {
+    c.feasibility = Feasibility::feasible;
+    c.violation_amount = 0;
+  } else if (violation < 10) {
+    c.feasibility = Feasibility::too_large;
+    c.violation_amount = violation;
+  } else {
+    c.feasibility = Feasibility::invalid;
+    c.violation_amount = violation - 10;
+  }
 }
 
 std::uint64_t island_seed(std::uint64_t seed, std::size_t island) {
@@ -48,53 +84,69 @@ std::uint64_t island_seed(std::uint64_t seed, std::size_t island) {
   return splitmix64(state);
 }
 
-int metric_index(const char* name) { return find_study_metric(name); }
-
 /// The rules every optimisation's settings follow (checked before a run and when a run file is read).
 Diagnostics check_settings(const OptimizationSettings& s) {
   Diagnostics out;
-  if (s.variables.empty()) out.push_back({"optimization_variable", "give at least one variable with its bounds (--vary NAME=LOW:HIGH)"});
+  if (s.variables.empty()) out.push_back({rule::optimization_variable, "give at least one variable with its bounds (--vary NAME=LOW:HIGH)"});
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
     const OptimizationVariable& v = s.variables[i];
     const DesignParameter* p = find_design_parameter(v.parameter);
     if (p == nullptr || !p->changes_geometry || v.parameter == "H") {
-      out.push_back({"optimization_variable", "'" + v.parameter + "' cannot be a variable (geometry parameters but H: R2, e, S, G, Z, od, bore, extra_land)"});
+      out.push_back({rule::optimization_variable, "'" + v.parameter + "' cannot be a variable (geometry parameters but H: R2, e, S, G, Z, od, bore, extra_land)"});
     }
     if (!(v.lower_si < v.upper_si) || !std::isfinite(v.lower_si) || !std::isfinite(v.upper_si) || !(v.unit_factor > 0) ||
         !std::isfinite(v.unit_factor)) {
-      out.push_back({"optimization_variable", strprintf("bounds of %s [%g, %g] (SI) must be finite with lower < upper", v.parameter.c_str(),
+      out.push_back({rule::optimization_variable, strprintf("bounds of %s [%g, %g] (SI) must be finite with lower < upper", v.parameter.c_str(),
                                                         v.lower_si, v.upper_si)});
     }
     for (std::size_t j = 0; j < i; ++j) {
-      if (s.variables[j].parameter == v.parameter) out.push_back({"optimization_variable", "'" + v.parameter + "' is given twice"});
+      if (s.variables[j].parameter == v.parameter) out.push_back({rule::optimization_variable, "'" + v.parameter + "' is given twice"});
     }
   }
   if (!(s.target_displacement_m3 > 0) || !std::isfinite(s.target_displacement_m3)) {
-    out.push_back({"optimization_target", strprintf("target displacement %g cm3/rev must be positive", s.target_displacement_m3 / units::cm3)});
+    out.push_back({rule::optimization_target, strprintf("target displacement %g cm3/rev must be positive", s.target_displacement_m3 / units::cm3)});
   }
   if (!(s.max_outer_diameter_m > 0) || !std::isfinite(s.max_outer_diameter_m)) {
-    out.push_back({"optimization_target", strprintf("largest outer diameter %g mm must be positive", s.max_outer_diameter_m / units::mm)});
+    out.push_back({rule::optimization_target, strprintf("largest outer diameter %g mm must be positive", s.max_outer_diameter_m / units::mm)});
   }
   if (s.population < 4 || s.population > max_optimization_population || s.population % 2 != 0 || s.generations > max_optimization_generations) {
-    out.push_back({"optimization_settings", strprintf("population %zu must be even, 4 to %zu, and generations %zu at most %zu", s.population,
+    out.push_back({rule::optimization_settings, strprintf("population %zu must be even, 4 to %zu, and generations %zu at most %zu", s.population,
                                                       max_optimization_population, s.generations, max_optimization_generations)});
   }
   if (s.shard.count == 0 || s.shard.count > 100000 || s.shard.index >= s.shard.count) {
-    out.push_back({"shard", strprintf("island %zu/%zu does not exist (0 <= I < N <= 100000)", s.shard.index, s.shard.count)});
+    out.push_back({rule::shard, strprintf("island %zu/%zu does not exist (0 <= I < N <= 100000)", s.shard.index, s.shard.count)});
   }
   return out;
 }
 
 }  // namespace
 
+const char* to_string(Feasibility feasibility) {
+  switch (feasibility) {
+    case Feasibility::feasible: return "feasible";
+    case Feasibility::too_large: return "too_large";
+    case Feasibility::invalid: break;
+  }
+  return "invalid";
+}
+
+Violation Candidate::violation() const {
+  switch (feasibility) {
+    case Feasibility::feasible: return Violation{};
+    case Feasibility::too_large: return Violation::at(too_large_level, violation_amount);
+    case Feasibility::invalid: break;
+  }
+  return Violation::at(invalid_level, violation_amount);
+}
+
 Result<OptimizationVariable> parse_optimization_variable(const std::string& text) {
-  auto parsed = parse_parameter_text(text, "optimization_variable", "NAME=LOW:HIGH[UNIT]");
+  auto parsed = parse_parameter_text(text, rule::optimization_variable, "NAME=LOW:HIGH[UNIT]");
   if (!parsed) return parsed.diagnostics();
   OptimizationVariable v;
   v.parameter = parsed->parameter->name;
   v.unit = parsed->unit;
   v.unit_factor = parsed->unit_factor;
-  auto fail = [&](const std::string& why) { return Result<OptimizationVariable>::failure("optimization_variable", why); };
+  auto fail = [&](const std::string& why) { return Result<OptimizationVariable>::failure(rule::optimization_variable, why); };
   if (!parsed->parameter->changes_geometry) {
     return fail("'" + v.parameter + "' is not a geometry parameter; the optimiser varies the geometry (R2, e, S, G, Z, od, bore, extra_land)");
   }
@@ -160,7 +212,7 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
   for (const char* derived : {"G", "od", "H"}) {
     if (!varies(settings, derived)) names.emplace_back(derived);
   }
-  const int eta_total = metric_index("eta_total"), irregularity = metric_index("irregularity");
+  const std::size_t eta_total = study_metric_index("eta_total"), irregularity = study_metric_index("irregularity");
   MultiObjectiveProblem problem;
   problem.objective_count = 2;
   for (const auto& v : settings.variables) {
@@ -169,7 +221,7 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
   }
   std::size_t history_stride = 1, history_seen = 0;
   problem.evaluate = [&](const std::vector<std::vector<double>>& xs, std::vector<std::vector<double>>& objectives,
-                         std::vector<double>& violation, std::vector<std::vector<double>>& data) {
+                         std::vector<Violation>& violation, std::vector<std::vector<double>>& data) {
     std::vector<Design> designs;
     std::vector<double> values;
     for (const auto& x : xs) {
@@ -181,12 +233,14 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
     study.exploration_resolution = settings.exploration_resolution;  // each candidate at its own Z's step
     auto evaluated = evaluate_variants(base, names, values, study);
     for (std::size_t i = 0; i < xs.size(); ++i) {
-      Evaluation e = evaluated ? (*evaluated)[i] : Evaluation{false, {"internal_error"}, "", {}};
-      violation[i] = violation_of(e, designs[i], settings);
-      if (e.valid) {
-        objectives[i] = {-e.metrics[static_cast<std::size_t>(eta_total)], e.metrics[static_cast<std::size_t>(irregularity)]};
+      Evaluation e = evaluated ? (*evaluated)[i] : Evaluation::invalid_with({rule::internal_error}, "");
+      Candidate judged;
+      judge(judged, e, designs[i], settings);
+      violation[i] = judged.violation();
+      if (e.valid()) {
+        objectives[i] = {-e.metrics[eta_total], e.metrics[irregularity]};
         // Every feasible design seen, thinned to at most max_history points (every stride-th kept).
-        if (violation[i] <= 0 && history_seen++ % history_stride == 0) {
+        if (judged.feasible() && history_seen++ % history_stride == 0) {
           run.feasible_history.emplace_back(-objectives[i][0], objectives[i][1]);
           if (run.feasible_history.size() >= 2 * max_optimization_history) {
             std::vector<std::pair<double, double>> thinned;
@@ -212,7 +266,7 @@ Result<OptimizationRun> run_optimization(const Design& base_in, const Optimizati
     Candidate c;
     c.x = ind.x;
     c.objectives = ind.objectives;
-    c.violation = ind.violation;
+    set_feasibility(c, ind.violation);
     c.metrics = ind.data;
     run.population.push_back(std::move(c));
   }
@@ -255,7 +309,7 @@ std::string optimization_run_to_json(const OptimizationRun& run) {
     j["x_si"] = c.x;
     auto finite_or_null = [](double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); };
     j["objectives"] = {finite_or_null(c.objectives[0]), finite_or_null(c.objectives[1])};
-    j["violation"] = finite_or_null(c.violation);
+    j["violation"] = finite_or_null(file_violation(c));
     j["metrics"] = c.metrics;
     population.push_back(j);
   }
@@ -267,9 +321,9 @@ std::string optimization_run_to_json(const OptimizationRun& run) {
 }
 
 Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
-  auto bad = [](const std::string& why) { return Result<OptimizationRun>::failure("optimization_file", why); };
+  auto bad = [](const std::string& why) { return Result<OptimizationRun>::failure(rule::optimization_file, why); };
   try {
-    auto parsed = parse_strict_json(text, "optimization_file");  // depth bounded, duplicate keys refused
+    auto parsed = parse_strict_json(text, rule::optimization_file);  // depth bounded, duplicate keys refused
     if (!parsed) return parsed.diagnostics();
     const nlohmann::json root = std::move(parsed).value();
     if (!root.is_object() || root.value("format", "") != "gerotor-studio-optimization-run") {
@@ -312,7 +366,7 @@ Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
       c.x = j.at("x_si").get<std::vector<double>>();
       if (c.x.size() != run.settings.variables.size()) return bad("a population member has the wrong number of variables");
       c.objectives = {number_or_inf(j.at("objectives").at(0)), number_or_inf(j.at("objectives").at(1))};
-      c.violation = number_or_inf(j.at("violation"));
+      set_feasibility_from_file(c, number_or_inf(j.at("violation")));
       c.metrics = j.at("metrics").get<std::vector<double>>();
       if (!c.metrics.empty() && c.metrics.size() != study_metrics().size()) return bad("a population member has the wrong number of metrics");
       for (std::size_t k = 0; k < c.x.size(); ++k) {
@@ -320,7 +374,7 @@ Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
           return bad("a population member lies outside its variable's bounds");
         }
       }
-      if (c.violation <= 0 && (c.metrics.empty() || !std::isfinite(c.objectives[0]) || !std::isfinite(c.objectives[1]))) {
+      if (c.feasible() && (c.metrics.empty() || !std::isfinite(c.objectives[0]) || !std::isfinite(c.objectives[1]))) {
         return bad("a feasible population member has no metrics or objectives");
       }
       for (double v : c.metrics) {
@@ -336,7 +390,7 @@ Result<OptimizationRun> optimization_run_from_json(const std::string& text) {
 }
 
 Result<OptimizationRun> merge_optimization_runs(std::vector<OptimizationRun> islands) {
-  auto bad = [](const std::string& why) { return Result<OptimizationRun>::failure("merge", why); };
+  auto bad = [](const std::string& why) { return Result<OptimizationRun>::failure(rule::merge, why); };
   if (islands.empty()) return bad("nothing to merge");
   std::sort(islands.begin(), islands.end(),
             [](const OptimizationRun& a, const OptimizationRun& b) { return a.settings.shard.index < b.settings.shard.index; });
@@ -388,7 +442,7 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
     Individual ind;
     ind.x = run.population[i].x;
     ind.objectives = run.population[i].objectives;
-    ind.violation = run.population[i].violation;
+    ind.violation = run.population[i].violation();
     ind.crowding = static_cast<double>(i);  // carries the index through pareto_front
     individuals.push_back(std::move(ind));
   }
@@ -415,13 +469,11 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
   if (!result.front.empty()) {
     auto checked = evaluate_variants(base, names, values, study);
     if (!checked) return checked.diagnostics();
-    const auto eta = static_cast<std::size_t>(find_study_metric("eta_total"));
-    const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
+    const std::size_t eta = study_metric_index("eta_total"), irr = study_metric_index("irregularity");
     for (std::size_t i = 0; i < result.front.size(); ++i) {
       ParetoMember& m = result.front[i];
-      if ((*checked)[i].valid) m.metrics_checked = (*checked)[i].metrics;
-      const auto& rules = (*checked)[i].rules;
-      if (!rules.empty() && rules.front() == "not_evaluated") ++result.not_rechecked;
+      if ((*checked)[i].valid()) m.metrics_checked = (*checked)[i].metrics;
+      if ((*checked)[i].unevaluated()) ++result.not_rechecked;
       if (!m.metrics_checked.empty() && !m.metrics.empty()) {
         result.largest_eta_total_error = std::max(result.largest_eta_total_error, std::abs(m.metrics[eta] - m.metrics_checked[eta]));
         result.largest_irregularity_error =
@@ -443,9 +495,8 @@ Result<ParetoResult> pareto_designs(const Design& base, const OptimizationRun& r
       m.design.description = strprintf("Optimised by gerotor optimize (NSGA-II, seed %llu): total efficiency %.2f %%, flow irregularity %.2f %%, "
                                        "displacement %.4f cm3/rev, outer diameter %.3f mm.",
                                        static_cast<unsigned long long>(run.settings.seed),
-                                       100 * metrics[static_cast<std::size_t>(find_study_metric("eta_total"))],
-                                       100 * metrics[static_cast<std::size_t>(find_study_metric("irregularity"))],
-                                       metrics[static_cast<std::size_t>(find_study_metric("displacement"))],
+                                       100 * metrics[study_metric_index("eta_total")], 100 * metrics[study_metric_index("irregularity")],
+                                       metrics[study_metric_index("displacement")],
                                        m.design.geometry.outer_diameter_m / units::mm);
     }
   }
@@ -458,8 +509,7 @@ std::string pareto_csv(const OptimizationRun& run, const ParetoResult& pareto) {
   csv += ",H_mm,G_mm,od_mm";
   for (const auto& m : study_metrics()) csv += std::string(",") + m.name;
   csv += ",eta_total_checked,irregularity_checked,picked\n";
-  const auto eta = static_cast<std::size_t>(find_study_metric("eta_total"));
-  const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
+  const std::size_t eta = study_metric_index("eta_total"), irr = study_metric_index("irregularity");
   for (std::size_t i = 0; i < pareto.front.size(); ++i) {
     const ParetoMember& m = pareto.front[i];
     csv += std::to_string(i + 1);
@@ -480,8 +530,7 @@ std::string pareto_csv(const OptimizationRun& run, const ParetoResult& pareto) {
 std::string pareto_svg(const OptimizationRun& run, const ParetoResult& pareto, const std::string& title) {
   std::vector<std::pair<double, double>> background, front;
   for (const auto& [eta, irr] : run.feasible_history) background.emplace_back(100 * irr, 100 * eta);
-  const auto eta = static_cast<std::size_t>(find_study_metric("eta_total"));
-  const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
+  const std::size_t eta = study_metric_index("eta_total"), irr = study_metric_index("irregularity");
   for (const auto& m : pareto.front) {
     if (!m.metrics.empty()) front.emplace_back(100 * m.metrics[irr], 100 * m.metrics[eta]);
   }
@@ -506,7 +555,7 @@ std::string optimization_report(const OptimizationRun& run, const ParetoResult& 
   }
   text += "\nObjectives: maximise eta_total (eta_vol x eta_hm), minimise the flow irregularity (ideal ports)\n";
   std::size_t feasible = 0;
-  for (const auto& c : run.population) feasible += c.violation <= 0 ? 1 : 0;
+  for (const auto& c : run.population) feasible += c.feasible() ? 1 : 0;
   text += strprintf("Final population: %zu designs, %zu feasible; Pareto front: %zu designs\n", run.population.size(), feasible,
                     pareto.front.size());
   if (pareto.not_rechecked > 0) {
@@ -517,10 +566,8 @@ std::string optimization_report(const OptimizationRun& run, const ParetoResult& 
     text += strprintf("Checked at the design's resolution: largest difference over the front %.2g in eta_total, %.2g in irregularity\n",
                       pareto.largest_eta_total_error, pareto.largest_irregularity_error);
   }
-  const auto eta = static_cast<std::size_t>(find_study_metric("eta_total"));
-  const auto irr = static_cast<std::size_t>(find_study_metric("irregularity"));
-  const auto vol = static_cast<std::size_t>(find_study_metric("eta_vol"));
-  const auto disp = static_cast<std::size_t>(find_study_metric("displacement"));
+  const std::size_t eta = study_metric_index("eta_total"), irr = study_metric_index("irregularity");
+  const std::size_t vol = study_metric_index("eta_vol"), disp = study_metric_index("displacement");
   text += strprintf("\n  %-4s", "#");
   for (const auto& v : s.variables) text += strprintf(" %12s", (v.parameter + (v.unit.empty() ? "" : " [" + v.unit + "]")).c_str());
   text += strprintf(" %9s %9s %10s %9s %10s %10s\n", "H [mm]", "od [mm]", "D [cm3]", "eta_vol", "eta_total", "irregular.");

@@ -19,7 +19,7 @@
 
 namespace gerotor {
 Result<SweepAxis> parse_sweep_axis(const std::string& text) {
-  auto parsed = parse_parameter_text(text, "sweep_axis", "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]");
+  auto parsed = parse_parameter_text(text, rule::sweep_axis, "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]");
   if (!parsed) return parsed.diagnostics();
   SweepAxis axis;
   axis.parameter = parsed->parameter->name;
@@ -36,10 +36,10 @@ Result<SweepAxis> parse_sweep_axis(const std::string& text) {
     double start = 0, stop = 0, step = 0;
     if (c2 == std::string::npos || !number(body.substr(0, c1), start) || !number(body.substr(c1 + 1, c2 - c1 - 1), stop) ||
         !number(body.substr(c2 + 1), step) || !(step > 0) || stop < start) {
-      return Result<SweepAxis>::failure("sweep_axis", "range '" + text + "' must be START:STOP:STEP with STEP > 0 and STOP >= START");
+      return Result<SweepAxis>::failure(rule::sweep_axis, "range '" + text + "' must be START:STOP:STEP with STEP > 0 and STOP >= START");
     }
     const double count = std::floor((stop - start) / step + 1e-9) + 1;
-    if (count > 100000) return Result<SweepAxis>::failure("sweep_axis", "range '" + text + "' has more than 100000 values");
+    if (count > 100000) return Result<SweepAxis>::failure(rule::sweep_axis, "range '" + text + "' has more than 100000 values");
     for (int i = 0; i < static_cast<int>(count); ++i) axis.values.push_back(start + i * step);
   } else {
     std::size_t from = 0;
@@ -47,7 +47,7 @@ Result<SweepAxis> parse_sweep_axis(const std::string& text) {
       const auto comma = body.find(',', from);
       double v = 0;
       if (!number(body.substr(from, comma - from), v)) {
-        return Result<SweepAxis>::failure("sweep_axis", "value list '" + text + "' must be numbers separated by commas");
+        return Result<SweepAxis>::failure(rule::sweep_axis, "value list '" + text + "' must be numbers separated by commas");
       }
       axis.values.push_back(v);
       if (comma == std::string::npos) break;
@@ -58,7 +58,7 @@ Result<SweepAxis> parse_sweep_axis(const std::string& text) {
   }
   if (axis.parameter == "Z") {
     for (double v : axis.values) {
-      if (v != std::round(v)) return Result<SweepAxis>::failure("sweep_axis", strprintf("tooth count Z = %g is not a whole number", v));
+      if (v != std::round(v)) return Result<SweepAxis>::failure(rule::sweep_axis, strprintf("tooth count Z = %g is not a whole number", v));
     }
   }
   return axis;
@@ -71,18 +71,18 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   sweep.shard = options.shard;
   std::size_t total = 1;
   for (const auto& axis : axes) {
-    if (axis.values.empty()) return Result<SweepResult>::failure("sweep_axis", "axis '" + axis.parameter + "' has no values");
+    if (axis.values.empty()) return Result<SweepResult>::failure(rule::sweep_axis, "axis '" + axis.parameter + "' has no values");
     total *= axis.values.size();
     if (total > max_sweep_points) {
-      return Result<SweepResult>::failure("sweep_axis", strprintf("the sweep would have more than %zu points", max_sweep_points));
+      return Result<SweepResult>::failure(rule::sweep_axis, strprintf("the sweep would have more than %zu points", max_sweep_points));
     }
   }
   if (options.shard.count == 0 || options.shard.index >= options.shard.count) {
-    return Result<SweepResult>::failure("shard", strprintf("shard %zu/%zu does not exist (0 <= I < N)", options.shard.index, options.shard.count));
+    return Result<SweepResult>::failure(rule::shard, strprintf("shard %zu/%zu does not exist (0 <= I < N)", options.shard.index, options.shard.count));
   }
   if (options.shard.count > total) {
     // Some shards would hold no point (and could not be merged): refuse every one of them alike.
-    return Result<SweepResult>::failure("shard", strprintf("--shard %zu/%zu: %zu shards of a grid of %zu points would leave shards with no "
+    return Result<SweepResult>::failure(rule::shard, strprintf("--shard %zu/%zu: %zu shards of a grid of %zu points would leave shards with no "
                                                            "point; use at most %zu shards",
                                                            options.shard.index, options.shard.count, options.shard.count, total, total));
   }
@@ -94,7 +94,7 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
       const bool conflict = (axes[a].parameter == "dp" && axes[b].parameter == "outlet_pressure") ||
                             (axes[a].parameter == "outlet_pressure" && axes[b].parameter == "dp");
       if (same || conflict) {
-        return Result<SweepResult>::failure("sweep_axis", "axes '" + axes[a].parameter + "' and '" + axes[b].parameter +
+        return Result<SweepResult>::failure(rule::sweep_axis, "axes '" + axes[a].parameter + "' and '" + axes[b].parameter +
                                                               "' set the same quantity");
       }
     }
@@ -127,36 +127,24 @@ Result<SweepResult> run_sweep(const Design& base, const std::vector<SweepAxis>& 
   for (std::size_t n = 0; n < count; ++n) {
     Evaluation& e = evaluations[n];
     SweepPoint& point = sweep.points[n];
-    point.valid = e.valid;
-    point.metrics = std::move(e.metrics);
-    point.rules = std::move(e.rules);
-    point.rule = point.rules.empty() ? std::string() : point.rules.front();
-    point.message = std::move(e.message);
-    if (point.rule == "not_evaluated") sweep.cancelled = true;
+    static_cast<Evaluation&>(point) = std::move(e);
+    if (point.state == EvaluationState::cancelled) sweep.cancelled = true;
   }
   sweep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_time).count();
   return sweep;
-}
-
-/// A unit as it may stand in a column name: "L/min" → "L_min", "cm3/rev" → "cm3_per_rev".
-std::string column_unit(const std::string& unit) {
-  if (unit == "L/min") return "L_min";
-  std::string out;
-  for (char c : unit) out += c == '/' ? std::string("_per_") : std::string(1, c);
-  return out;
 }
 
 std::string sweep_to_csv(const SweepResult& sweep) {
   std::string csv;
   for (const auto& axis : sweep.axes) csv += axis.parameter + (axis.unit.empty() ? "" : "_" + axis.unit) + ",";
   csv += "valid";
-  for (const auto& m : sweep_metrics()) csv += std::string(",") + m.name + (std::string(m.unit) == "1" ? "" : "_" + column_unit(m.unit));
+  for (const auto& m : sweep_metrics()) csv += "," + study_metric_column(m);
   csv += ",rule\n";
   for (const auto& p : sweep.points) {
     for (double v : p.axis_values) csv += strprintf("%.10g,", v);
-    csv += p.valid ? "1" : "0";
-    for (std::size_t i = 0; i < sweep_metrics().size(); ++i) csv += p.valid ? strprintf(",%.10g", p.metrics[i]) : ",";
-    csv += "," + p.rule + "\n";
+    csv += p.valid() ? "1" : "0";
+    for (std::size_t i = 0; i < sweep_metrics().size(); ++i) csv += p.valid() ? strprintf(",%.10g", p.metrics[i]) : ",";
+    csv += "," + p.rule() + "\n";
   }
   return csv;
 }
@@ -185,12 +173,13 @@ std::string sweep_to_json(const SweepResult& sweep) {
   for (const auto& p : sweep.points) {
     nlohmann::ordered_json point;
     point["axis_values"] = p.axis_values;
-    point["valid"] = p.valid;
-    if (p.valid) {
+    point["valid"] = p.valid();
+    if (p.valid()) {
       point["metrics"] = p.metrics;
     } else {
-      point["rule"] = p.rule;
-      point["rules"] = p.rules;
+      // A point a cancel left: rule and rules say not_evaluated.
+      point["rule"] = p.rule();
+      point["rules"] = p.unevaluated() ? std::vector<std::string>{rule::not_evaluated} : p.rules;
       point["message"] = p.message;
     }
     points.push_back(point);
@@ -201,21 +190,20 @@ std::string sweep_to_json(const SweepResult& sweep) {
 
 Result<std::string> sweep_to_feasibility_svg(const SweepResult& sweep, const std::string& metric, const std::string& title) {
   const int column = find_study_metric(metric);
-  if (column < 0) return Result<std::string>::failure("sweep_metric", "unknown metric '" + metric + "' (known: " + study_metric_names() + ")");
-  if (sweep.axes.size() != 2) return Result<std::string>::failure("sweep_axis", "a feasible-region map needs two axes");
+  if (column < 0) return Result<std::string>::failure(rule::sweep_metric, "unknown metric '" + metric + "' (known: " + study_metric_names() + ")");
+  if (sweep.axes.size() != 2) return Result<std::string>::failure(rule::sweep_axis, "a feasible-region map needs two axes");
   if (sweep.points.size() != sweep.axes[0].values.size() * sweep.axes[1].values.size()) {
-    return Result<std::string>::failure("sweep_axis", "a map of one shard cannot be drawn: merge the shards first");
+    return Result<std::string>::failure(rule::sweep_axis, "a map of one shard cannot be drawn: merge the shards first");
   }
   std::vector<double> values;
   std::vector<std::string> rules;
   for (const auto& p : sweep.points) {
-    values.push_back(p.valid ? p.metrics[static_cast<std::size_t>(column)] : std::numeric_limits<double>::quiet_NaN());
-    rules.push_back(p.valid ? std::string() : p.rule);
+    values.push_back(p.valid() ? p.metrics[static_cast<std::size_t>(column)] : std::numeric_limits<double>::quiet_NaN());
+    rules.push_back(p.rule());
   }
-  const StudyMetric& m = study_metrics()[static_cast<std::size_t>(column)];
   PlotLabels labels;
   labels.title = title;
-  labels.value_label = std::string(m.name) + (std::string(m.unit) == "1" ? "" : " [" + std::string(m.unit) + "]");
+  labels.value_label = study_metric_label(study_metrics()[static_cast<std::size_t>(column)]);
   labels.x_label = sweep.axes[1].parameter + (sweep.axes[1].unit.empty() ? "" : " [" + sweep.axes[1].unit + "]");
   labels.y_label = sweep.axes[0].parameter + (sweep.axes[0].unit.empty() ? "" : " [" + sweep.axes[0].unit + "]");
   return feasibility_map_svg(sweep.axes[1].values, sweep.axes[0].values, values, rules, labels);
@@ -223,22 +211,17 @@ Result<std::string> sweep_to_feasibility_svg(const SweepResult& sweep, const std
 
 Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& metric, const std::string& title) {
   if (sweep.points.size() != sweep.total_points && sweep.total_points != 0) {
-    return Result<std::string>::failure("sweep_axis", "a plot of one shard cannot be drawn: merge the shards first");
+    return Result<std::string>::failure(rule::sweep_axis, "a plot of one shard cannot be drawn: merge the shards first");
   }
-  const auto& metrics = sweep_metrics();
-  const auto it = std::find_if(metrics.begin(), metrics.end(), [&](const SweepMetric& m) { return metric == m.name; });
-  if (it == metrics.end()) {
-    std::string names;
-    for (const auto& m : metrics) names += (names.empty() ? "" : ", ") + std::string(m.name);
-    return Result<std::string>::failure("sweep_metric", "unknown metric '" + metric + "' (known: " + names + ")");
-  }
-  const auto column = static_cast<std::size_t>(it - metrics.begin());
+  const int found = find_study_metric(metric);
+  if (found < 0) return Result<std::string>::failure(rule::sweep_metric, "unknown metric '" + metric + "' (known: " + study_metric_names() + ")");
+  const auto column = static_cast<std::size_t>(found);
   std::vector<double> values;
-  for (const auto& p : sweep.points) values.push_back(p.valid ? p.metrics[column] : std::numeric_limits<double>::quiet_NaN());
+  for (const auto& p : sweep.points) values.push_back(p.valid() ? p.metrics[column] : std::numeric_limits<double>::quiet_NaN());
   auto axis_label = [](const SweepAxis& a) { return a.parameter + (a.unit.empty() ? "" : " [" + a.unit + "]"); };
   PlotLabels labels;
   labels.title = title;
-  labels.value_label = std::string(it->name) + (std::string(it->unit) == "1" ? "" : " [" + std::string(it->unit) + "]");
+  labels.value_label = study_metric_label(study_metrics()[column]);
   if (sweep.axes.size() == 1) {
     labels.x_label = axis_label(sweep.axes[0]);
     labels.y_label = labels.value_label;
@@ -250,7 +233,7 @@ Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& me
     labels.y_label = axis_label(sweep.axes[0]);
     return heat_map_svg(sweep.axes[1].values, sweep.axes[0].values, values, labels);
   }
-  return Result<std::string>::failure("sweep_axis", "an SVG plot needs one or two axes");
+  return Result<std::string>::failure(rule::sweep_axis, "an SVG plot needs one or two axes");
 }
 
 }  // namespace gerotor
@@ -258,9 +241,9 @@ Result<std::string> sweep_to_svg(const SweepResult& sweep, const std::string& me
 namespace gerotor {
 
 Result<SweepResult> sweep_from_json(const std::string& text) {
-  auto bad = [](const std::string& why) { return Result<SweepResult>::failure("sweep_file", why); };
+  auto bad = [](const std::string& why) { return Result<SweepResult>::failure(rule::sweep_file, why); };
   try {
-    auto parsed = parse_strict_json(text, "sweep_file");  // depth bounded, duplicate keys refused
+    auto parsed = parse_strict_json(text, rule::sweep_file);  // depth bounded, duplicate keys refused
     if (!parsed) return parsed.diagnostics();
     const nlohmann::json root = std::move(parsed).value();
     if (!root.is_object() || root.value("format", "") != "gerotor-studio-sweep") return bad("not a gerotor-studio-sweep JSON file");
@@ -289,14 +272,21 @@ Result<SweepResult> sweep_from_json(const std::string& text) {
     for (const auto& p : root.at("points")) {
       SweepPoint point;
       point.axis_values = p.at("axis_values").get<std::vector<double>>();
-      point.valid = p.at("valid").get<bool>();
-      if (point.valid) {
+      if (p.at("valid").get<bool>()) {
+        point.state = EvaluationState::valid;
         point.metrics = p.at("metrics").get<std::vector<double>>();
         if (point.metrics.size() != metric_count) return bad("a point has the wrong number of metrics");
       } else {
-        point.rule = p.at("rule").get<std::string>();
+        const auto rule = p.at("rule").get<std::string>();
         point.rules = p.at("rules").get<std::vector<std::string>>();
         point.message = p.at("message").get<std::string>();
+        // Only a cancel writes not_evaluated; a point's rule is the first of its rules.
+        const bool cancelled = rule == rule::not_evaluated || (!point.rules.empty() && point.rules.front() == rule::not_evaluated);
+        point.state = cancelled ? EvaluationState::cancelled : EvaluationState::invalid;
+        if (cancelled) point.rules.clear();
+        if (!cancelled && rule != (point.rules.empty() ? std::string() : point.rules.front())) {
+          return bad("a point's rule '" + one_line_excerpt(rule) + "' is not the first of its rules");
+        }
       }
       if (point.axis_values.size() != sweep.axes.size()) return bad("a point has the wrong number of axis values");
       sweep.points.push_back(std::move(point));
@@ -334,7 +324,7 @@ Result<SweepResult> sweep_from_json(const std::string& text) {
 }
 
 Result<SweepResult> merge_sweeps(std::vector<SweepResult> shards) {
-  auto bad = [](const std::string& why) { return Result<SweepResult>::failure("merge", why); };
+  auto bad = [](const std::string& why) { return Result<SweepResult>::failure(rule::merge, why); };
   if (shards.empty()) return bad("nothing to merge");
   std::sort(shards.begin(), shards.end(), [](const SweepResult& a, const SweepResult& b) { return a.shard.index < b.shard.index; });
   const SweepResult& first = shards.front();

@@ -17,24 +17,85 @@
 
 namespace gerotor {
 
+namespace rule {
+/// A shard that does not exist or would hold nothing (--shard I/N).
+inline constexpr const char* shard = "shard";
+/// A study parameter that is not in the registry (design_parameters()).
+inline constexpr const char* study_parameter = "study_parameter";
+/// Shards or islands that are not the parts of one study (gerotor merge).
+inline constexpr const char* merge = "merge";
+/// An invalid variant whose file names no rule (what reports count it under).
+inline constexpr const char* invalid = "invalid";
+/// Not a rule of the design: what the rule column and rule lists of the study files say for a variant
+/// a cancel left unevaluated (read back as EvaluationState::cancelled).
+inline constexpr const char* not_evaluated = "not_evaluated";
+}  // namespace rule
+
+struct VolumetricResult;
+struct MechanicalResult;
+
+/// What a study metric is read from: the volumetric and mechanical results of one variant and its
+/// geometry's displacement and flow irregularity (SI).
+struct MetricSource {
+  const VolumetricResult& volumetric;
+  const MechanicalResult& mechanical;
+  double displacement_m3_per_rev;
+  double flow_irregularity;
+};
+
+/// One row of the metrics table: every face (CLI help and messages, CSV/JSON column names, SVG labels,
+/// tolerance statistics, optimiser objectives, the GUI's map) follows from it.
 struct StudyMetric {
   const char* name;
-  const char* unit;
+  const char* unit;         ///< display unit, "1" for a fraction or pure number
   const char* description;
-  bool higher_is_better;  ///< for "worst case" and optimisation directions
+  bool higher_is_better;    ///< for "worst case" and optimisation directions
+  bool on_clearance_map;    ///< offered by the GUI's jp x jc map (varies with the clearances)
+  double (*value)(const MetricSource& source);  ///< the metric in its display unit
 };
-/// Metrics every evaluated variant reports, in this order.
+/// The metrics table: every evaluated variant reports these, in this order.
 const std::vector<StudyMetric>& study_metrics();
 /// Index into study_metrics(), or -1.
 int find_study_metric(const std::string& name);
+/// Index into study_metrics() of a metric the code names (throws std::logic_error if it is not in the table).
+std::size_t study_metric_index(const std::string& name);
 std::string study_metric_names();
+/// Every metric of the table, read from one variant's results (study_metrics() order).
+std::vector<double> study_metric_values(const MetricSource& source);
+/// "shaft_power_W", "eta_vol", "real_flow_L_min": the metric's CSV column with its unit ("1" adds none).
+std::string study_metric_column(const StudyMetric& metric);
+/// "real_flow [L/min]", "eta_vol": the metric's label on plots.
+std::string study_metric_label(const StudyMetric& metric);
+
+/// Where one variant of a study stands.
+enum class EvaluationState {
+  not_evaluated,  ///< not (yet) evaluated
+  valid,          ///< evaluated: metrics hold every study metric
+  invalid,        ///< breaks the rules listed
+  cancelled,      ///< left unevaluated by a cancel (Ctrl-C)
+};
+/// "not_evaluated", "valid", "invalid", "cancelled".
+const char* to_string(EvaluationState state);
 
 /// One evaluated variant.
 struct Evaluation {
-  bool valid = false;
-  std::vector<std::string> rules;  ///< every violated rule when invalid ("not_evaluated" after a cancel)
+  EvaluationState state = EvaluationState::not_evaluated;
+  std::vector<std::string> rules;  ///< every violated rule when invalid (empty otherwise)
   std::string message;             ///< the first violated rule's message
-  std::vector<double> metrics;     ///< in study_metrics() order (empty when invalid)
+  std::vector<double> metrics;     ///< in study_metrics() order (empty unless valid)
+
+  [[nodiscard]] bool valid() const { return state == EvaluationState::valid; }
+  /// Neither valid nor invalid: never reached, or stopped by a cancel.
+  [[nodiscard]] bool unevaluated() const { return state == EvaluationState::not_evaluated || state == EvaluationState::cancelled; }
+  /// What the study files' rule column says: the first violated rule when invalid ("" if none is named),
+  /// rule::not_evaluated when unevaluated, "" when valid.
+  [[nodiscard]] std::string rule() const;
+  /// The named metric (NaN unless valid; throws std::logic_error for a name not in the table).
+  [[nodiscard]] double metric(const std::string& name) const;
+
+  static Evaluation valid_with(std::vector<double> metrics);
+  static Evaluation invalid_with(std::vector<std::string> rules, std::string message);
+  static Evaluation left_by_cancel();
 };
 
 struct StudyOptions {
@@ -52,7 +113,7 @@ inline constexpr int max_study_threads = 256;
 /// Variant i is `base` with parameters[p] set to values_si[i·P + p] (dp after the others); count =
 /// values_si.size()/P. `shared_geometry` (optional) tells whether one geometry served every variant.
 /// Fails only when a shared geometry cannot be built from the base (its rules are returned); each
-/// invalid variant is reported as such, never dropped; after a cancel the rest are "not_evaluated".
+/// invalid variant is reported as such, never dropped; after a cancel the rest are cancelled.
 Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std::vector<std::string>& parameters,
                                                   const std::vector<double>& values_si, const StudyOptions& options,
                                                   bool* shared_geometry = nullptr);

@@ -33,16 +33,21 @@ struct SweepAxis {
 Result<SweepAxis> parse_sweep_axis(const std::string& text);
 
 using SweepMetric = StudyMetric;
-/// Metrics every sweep point reports, in order.
+/// Metrics every sweep point reports, in order (the study metrics table).
 inline const std::vector<SweepMetric>& sweep_metrics() { return study_metrics(); }
 
-struct SweepPoint {
+namespace rule {
+/// A sweep axis that cannot be parsed or used, or a plot the axes cannot give.
+inline constexpr const char* sweep_axis = "sweep_axis";
+/// A metric that is not in the study metrics table.
+inline constexpr const char* sweep_metric = "sweep_metric";
+/// A sweep or map JSON file (a shard to merge) that cannot be read.
+inline constexpr const char* sweep_file = "sweep_file";
+}  // namespace rule
+
+/// One grid point: its axis values and its evaluation (state, rules, message, metrics; see Evaluation).
+struct SweepPoint : Evaluation {
   std::vector<double> axis_values;  ///< in the axis units
-  bool valid = false;
-  std::string rule;                 ///< first violated rule when invalid ("not_evaluated" after a cancel)
-  std::vector<std::string> rules;   ///< every violated rule when invalid
-  std::string message;
-  std::vector<double> metrics;      ///< in sweep_metrics() order (empty when invalid)
 };
 
 struct SweepOptions {
