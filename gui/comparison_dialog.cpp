@@ -48,9 +48,9 @@ const std::vector<QuantityChoice>& quantities() {
       {"real flow over the angle", PlotKind::flow, false, {{"L/min", units::litre_per_min}, {"m³/s", 1}, {"cm³/s", 1e-6}}},
       {"theoretical flow (real ports) over the angle", PlotKind::flow, false,
        {{"L/min", units::litre_per_min}, {"m³/s", 1}, {"cm³/s", 1e-6}}},
-      {"chamber 0 volume over the angle", PlotKind::volumes, false, {{"mm³", units::mm3}, {"cm³", units::cm3}, {"m³", 1}}},
+      {"chamber 1 volume over the angle", PlotKind::volumes, false, {{"mm³", units::mm3}, {"cm³", units::cm3}, {"m³", 1}}},
       {"shaft pressure torque over the angle", PlotKind::torque, false, {{"N·m", 1}, {"N·mm", 1e-3}}},
-      {"chamber 0 inlet overlap over the angle", PlotKind::ports, false, {{"mm²", units::mm2}, {"m²", 1}}},
+      {"chamber 1 inlet overlap over the angle", PlotKind::ports, false, {{"mm²", units::mm2}, {"m²", 1}}},
       {"efficiency map value over jp, jc (µm)", PlotKind::flow, true, {{"fraction (0–1)", 1}, {"%", 0.01}}},
   };
   return list;

@@ -28,7 +28,7 @@ constexpr double deg = units::degree;
 QString PlotsPanel::plotTitle(PlotKind kind) {
   switch (kind) {
     case PlotKind::volumes: return QStringLiteral("Chamber volumes");
-    case PlotKind::ports: return QStringLiteral("Port overlap of chamber 0");
+    case PlotKind::ports: return QStringLiteral("Port overlap of chamber 1");
     case PlotKind::flow: return QStringLiteral("Instantaneous flow");
     case PlotKind::torque: return QStringLiteral("Pressure torques (opposing the rotation)");
   }
@@ -187,7 +187,7 @@ void PlotsPanel::refreshPlot(PlotKind kind) {
   switch (kind) {
     case PlotKind::volumes: {
       QStringList names;
-      for (int k = 0; k < Z; ++k) names << QStringLiteral("V%1").arg(k);
+      for (int k = 0; k < Z; ++k) names << QStringLiteral("V%1").arg(k + 1);  // chambers numbered from 1, as the paper's Table 1
       setSeriesCount(plot, Z, names);
       for (int k = 0; k < Z; ++k) fill(static_cast<std::size_t>(k), [&](std::size_t j) { return rev.volume(j, k) / units::mm3; });
       break;
@@ -278,7 +278,7 @@ void PlotsPanel::refreshTorqueTable() {
   };
   int row = 0;
   for (const ChamberTorque& c : table.chambers) {
-    set(row, 0, QString::number(c.chamber));
+    set(row, 0, QString::number(c.chamber + 1));  // from 1, as the CLI and the paper's Table 1
     set(row, 1, side_name(c));
     set(row, 2, QString::number(c.pressure_Pa / units::bar, 'f', 3));
     set(row, 3, QString::number(c.inner.force_N.x, 'f', 2));

@@ -685,6 +685,10 @@ class GuiTest : public QObject {
     // The torque table follows the angle.
     window_->plotsPanel()->setCurrentWidget(window_->plotsPanel()->torqueTable());
     QVERIFY(window_->plotsPanel()->torqueTable()->item(controller()->design().geometry.tooth_count + 1, 1)->text().contains(QStringLiteral("15.0")));
+    // Chambers are numbered from 1 to Z, as in the CLI's table and the paper's Table 1.
+    const int Z = controller()->design().geometry.tooth_count;
+    QCOMPARE(window_->plotsPanel()->torqueTable()->item(0, 0)->text(), QStringLiteral("1"));
+    QCOMPARE(window_->plotsPanel()->torqueTable()->item(Z - 1, 0)->text(), QString::number(Z));
     // Play advances the angle.
     window_->playAction()->setChecked(true);
     QTest::qWait(300);
