@@ -133,16 +133,13 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   std::string sweep_model;
   std::string sweep_csv, sweep_json, sweep_svg;
   std::string sweep_threads_text = "0";
-  std::string parameter_help;
-  for (const auto& p : sweep_parameters()) {
-    parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
-  }
+  const std::string sweep_parameter_help = parameter_help(sweepable);
   const std::string metric_help = study_metric_help();
   auto* sweep = app.add_subcommand("sweep", "Evaluate a design over one or two parameter axes (in parallel) and write "
                                             "CSV/JSON and an SVG heat map or line plot.");
   auto* sweep_design = sweep->add_option("design", sweep_path, "design file (JSON); default: the embedded example");
   sweep->add_option("--vary", sweep_axes,
-                    "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]; once or twice. Parameters:" + parameter_help)
+                    "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]; once or twice. Parameters:" + sweep_parameter_help)
       ->required()
       ->expected(1, 2);
   sweep->add_option("--metric", sweep_metric, "metric to plot and summarise (default eta_vol):" + metric_help);

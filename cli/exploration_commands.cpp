@@ -400,10 +400,8 @@ void print_study_failure(std::ostream& err, const std::string& label, const Diag
 
 ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   ExplorationCommandsPtr c(new ExplorationCommands);
-  std::string parameter_help;
-  for (const auto& p : design_parameters()) {
-    if (p.changes_geometry && std::string(p.name) != "H") parameter_help += strprintf("\n  %-16s %s [%s]", p.name, p.description, *p.default_unit ? p.default_unit : "-");
-  }
+  const std::string sweep_parameter_help = parameter_help(sweepable);
+  const std::string variable_help = parameter_help(optimisable);
   const std::string metric_help = study_metric_help();
   const std::string threads_help = strprintf("worker threads, 0 to %d (default 0: all cores)", max_study_threads);
   const char* shard_help = "evaluate only shard I of N (I from 0 to N-1), e.g. --shard $SLURM_ARRAY_TASK_ID/16; join the shards' JSON "
@@ -412,8 +410,8 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->map = app.add_subcommand("map", "Feasible-region map over two design parameters: which designs are valid, which rule bounds the "
                                      "region, and a metric inside it (CSV/JSON and SVG).");
   c->map->add_option("design", c->design_path, "design file (JSON); default: the embedded example");
-  c->map->add_option("--vary", c->axes, "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT], exactly twice. Any sweep parameter; "
-                                        "the geometry ones (and H):" + parameter_help)
+  c->map->add_option("--vary", c->axes, "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT], exactly twice. Any sweep "
+                                        "parameter:" + sweep_parameter_help)
       ->required()
       ->expected(2, 2);
   c->map->add_option("--metric", c->metric, "metric coloured inside the valid region (default displacement):" + metric_help);
@@ -444,7 +442,7 @@ ExplorationCommandsPtr add_exploration_commands(CLI::App& app) {
   c->optimize->add_option("design", c->design_path, "base design file (JSON); default: the embedded example");
   c->optimize->add_option("--vary", c->variables, "NAME=LOW:HIGH[UNIT]: a design variable and its bounds, once per variable. The "
                                                   "width H is solved for the displacement; G and od follow the base's root clearance "
-                                                  "and wall unless they vary. Variables:" + parameter_help)
+                                                  "and wall unless they vary. Variables:" + variable_help)
       ->required();
   c->optimize->add_option("--target-displacement", c->target_displacement_cm3, "displacement to meet, cm3/rev (default: the base design's)");
   c->optimize->add_option("--max-od", c->max_od_mm, "largest outer diameter, mm (default: the base design's)");

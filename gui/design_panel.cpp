@@ -66,7 +66,7 @@ DesignPanel::DesignPanel(Controller* controller, QWidget* parent) : QWidget(pare
     const QString unit = p.unit[0] != '\0' ? QStringLiteral(" ") + QString::fromUtf8(p.unit) : QString();
     if (p.kind == ParameterKind::choice) {
       auto* combo = new QComboBox(row);
-      for (const char* choice : p.choices) combo->addItem(QString::fromUtf8(choice));
+      for (const QString& choice : p.choices) combo->addItem(choice);
       connect(combo, &QComboBox::currentIndexChanged, this, [this, i](int index) {
         if (!refreshing_) controller_->setParameter(static_cast<int>(i), index);
       });

@@ -1,10 +1,13 @@
-// The editable parameters of a design as a table the design panel builds its widgets from: label,
-// engineering unit and its SI factor, a spin-box range, and how to read and write the SI value in a
-// Design. Choices (outer rotor kind, leakage model) are parameters with the values 0 and 1.
+// The editable parameters of a design as the design panel shows them: the core's parameter schema
+// (gerotor/parameters.hpp) — key, group, label, display unit, range, accessors — plus only what is
+// purely visual here (panel order of the groups, decimals). Choices (outer rotor kind, leakage model)
+// are parameters with the values 0, 1, ….
 #pragma once
 
 #include <functional>
 #include <vector>
+
+#include <QString>
 
 #include "gerotor/design.hpp"
 
@@ -23,7 +26,7 @@ struct Parameter {
   ParameterKind kind;
   std::function<double(const Design&)> get;   ///< SI value
   std::function<void(Design&, double)> set;   ///< from an SI value
-  std::vector<const char*> choices = {};      ///< for ParameterKind::choice
+  std::vector<QString> choices = {};          ///< for ParameterKind::choice, as shown
 };
 
 /// Every editable parameter, in panel order.

@@ -7,6 +7,7 @@ add_executable(gerotor_tests
   test_chambers.cpp
   test_analysis.cpp
   test_design_io.cpp
+  test_parameters.cpp
   test_file_io.cpp
   test_golden.cpp
   test_data_import.cpp

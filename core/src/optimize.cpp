@@ -91,8 +91,8 @@ Diagnostics check_settings(const OptimizationSettings& s) {
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
     const OptimizationVariable& v = s.variables[i];
     const DesignParameter* p = find_design_parameter(v.parameter);
-    if (p == nullptr || !p->changes_geometry || v.parameter == "H") {
-      out.push_back({rule::optimization_variable, "'" + v.parameter + "' cannot be a variable (geometry parameters but H: R2, e, S, G, Z, od, bore, extra_land)"});
+    if (p == nullptr || !p->can(optimisable)) {
+      out.push_back({rule::optimization_variable, "'" + v.parameter + "' cannot be a variable (these can: " + parameter_names_for(optimisable) + ")"});
     }
     if (!(v.lower_si < v.upper_si) || !std::isfinite(v.lower_si) || !std::isfinite(v.upper_si) || !(v.unit_factor > 0) ||
         !std::isfinite(v.unit_factor)) {
@@ -140,17 +140,17 @@ Violation Candidate::violation() const {
 }
 
 Result<OptimizationVariable> parse_optimization_variable(const std::string& text) {
-  auto parsed = parse_parameter_text(text, rule::optimization_variable, "NAME=LOW:HIGH[UNIT]");
+  auto parsed = parse_parameter_text(text, rule::optimization_variable, "NAME=LOW:HIGH[UNIT]", sweepable);
   if (!parsed) return parsed.diagnostics();
   OptimizationVariable v;
   v.parameter = parsed->parameter->name;
   v.unit = parsed->unit;
   v.unit_factor = parsed->unit_factor;
   auto fail = [&](const std::string& why) { return Result<OptimizationVariable>::failure(rule::optimization_variable, why); };
-  if (!parsed->parameter->changes_geometry) {
-    return fail("'" + v.parameter + "' is not a geometry parameter; the optimiser varies the geometry (R2, e, S, G, Z, od, bore, extra_land)");
-  }
   if (v.parameter == "H") return fail("the width H is solved for the target displacement; it cannot be a variable");
+  if (!parsed->parameter->can(optimisable)) {
+    return fail("'" + v.parameter + "' is not a geometry parameter; the optimiser varies the geometry (" + parameter_names_for(optimisable) + ")");
+  }
   const auto colon = parsed->body.find(':');
   char* end = nullptr;
   double low = 0, high = 0;

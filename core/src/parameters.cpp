@@ -1,27 +1,223 @@
-// The parameter registry shared by sweeps, maps, tolerance studies and the optimiser.
+// The parameter schema (parameters.hpp): the one table of a design's parameters.
 #include "gerotor/parameters.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
-#include "gerotor/units.hpp"
+#include "gerotor/text.hpp"
 
 namespace gerotor {
+namespace {
+
+constexpr double mm = units::mm, um = units::um, deg = units::degree, bar = units::bar;
+
+/// A whole number from an SI value (rounded; non-finite or absurd values give 0, which the rules reject).
+int to_integer(double value) { return std::isfinite(value) && std::abs(value) < 1e9 ? static_cast<int>(std::lround(value)) : 0; }
+
+bool circular_arc(const Design& d) { return d.geometry.outer_kind == OuterRotorKind::circular_arc; }
+bool root_radius_written(const Design& d) { return circular_arc(d) || d.geometry.root_radius_m != 0; }
+bool has_keyway(const Design& d) { return d.geometry.keyway_width_m != 0 || d.geometry.keyway_depth_m != 0; }
+bool always(const Design&) { return true; }
+
+constexpr unsigned sweep_tolerance = sweepable | tolerancable;
+constexpr unsigned every_study = sweepable | tolerancable | optimisable;
+
+// Field accessors of a row, as captureless lambdas (function pointers).
+#define GEROTOR_REAL(field) \
+  .get = [](const Design& d) { return static_cast<double>(d.field); }, .set = [](Design& d, double v) { d.field = v; }
+#define GEROTOR_INTEGER(field) \
+  .get = [](const Design& d) { return static_cast<double>(d.field); }, .set = [](Design& d, double v) { d.field = to_integer(v); }
+
+std::vector<DesignParameter> make_table() {
+  std::vector<DesignParameter> t;
+  // geometry
+  t.push_back({.name = "Z", .description = "tooth count Z of the outer rotor (the inner rotor has Z-1)", .label = "teeth Z (outer)",
+               .group = "Rotors", .section = "geometry", .file_stem = "tooth_count", .quantity = QuantityKind::count,
+               .type = ValueType::integer, .minimum_si = 2, .maximum_si = 40, .changes_geometry = true,
+               .study_uses = sweepable | optimisable, GEROTOR_INTEGER(geometry.tooth_count), .required_in_file = always});
+  t.push_back({.name = "R2", .description = "R2, radius of the circle of the outer lobe-arc centres", .label = "lobe centre radius R2", .group = "Rotors",
+               .section = "geometry", .file_stem = "lobe_centre_radius", .quantity = QuantityKind::length, .type = ValueType::real,
+               .minimum_si = 0.01 * mm, .maximum_si = 1000 * mm, .changes_geometry = true, .study_uses = every_study,
+               GEROTOR_REAL(geometry.lobe_centre_radius_m), .required_in_file = always});
+  t.push_back({.name = "e", .description = "e, distance between the rotor centres", .label = "eccentricity e", .group = "Rotors", .section = "geometry",
+               .file_stem = "eccentricity", .quantity = QuantityKind::length, .type = ValueType::real, .minimum_si = 0,
+               .maximum_si = 500 * mm, .changes_geometry = true, .study_uses = every_study, GEROTOR_REAL(geometry.eccentricity_m),
+               .required_in_file = always});
+  t.push_back({.name = "S", .description = "S, outer lobe-arc radius = generating circle", .label = "lobe radius S", .group = "Rotors", .section = "geometry",
+               .file_stem = "lobe_radius", .quantity = QuantityKind::length, .type = ValueType::real, .minimum_si = 0,
+               .maximum_si = 500 * mm, .changes_geometry = true, .study_uses = every_study, GEROTOR_REAL(geometry.lobe_radius_m),
+               .required_in_file = always});
+  t.push_back({.name = "outer_kind", .description = "outer rotor: circular arcs or the conjugate envelope", .label = "outer rotor",
+               .group = "Rotors", .section = "geometry", .file_stem = "outer_rotor", .quantity = QuantityKind::choice,
+               .type = ValueType::choice, .minimum_si = 0, .maximum_si = 1, .changes_geometry = true, .study_uses = no_study,
+               .get = [](const Design& d) { return d.geometry.outer_kind == OuterRotorKind::conjugate ? 1.0 : 0.0; },
+               .set = [](Design& d, double v) { d.geometry.outer_kind = v > 0.5 ? OuterRotorKind::conjugate : OuterRotorKind::circular_arc; },
+               .required_in_file = always, .choices = {"circular_arc", "conjugate"}});
+  t.push_back({.name = "G", .description = "G, outer root circle (circular-arc outer rotor; kept, unused, for a conjugate one)", .label = "root circle G",
+               .group = "Rotors", .section = "geometry", .file_stem = "root_radius", .quantity = QuantityKind::length,
+               .type = ValueType::real, .minimum_si = 0, .maximum_si = 1000 * mm, .changes_geometry = true,
+               .study_uses = every_study, GEROTOR_REAL(geometry.root_radius_m), .required_in_file = circular_arc,
+               .written_to_file = root_radius_written});
+  t.push_back({.name = "H", .description = "H, axial width of both rotors", .label = "width H", .group = "Rotors", .section = "geometry",
+               .file_stem = "width", .quantity = QuantityKind::length, .type = ValueType::real, .minimum_si = 0,
+               .maximum_si = 1000 * mm, .changes_geometry = true, .study_uses = sweep_tolerance, GEROTOR_REAL(geometry.width_m),
+               .required_in_file = always});
+  t.push_back({.name = "bore", .description = "shaft bore of the inner rotor", .label = "bore diameter", .group = "Rotors", .section = "geometry",
+               .file_stem = "bore_diameter", .quantity = QuantityKind::length, .type = ValueType::real, .minimum_si = 0,
+               .maximum_si = 1000 * mm, .changes_geometry = true, .study_uses = every_study,
+               GEROTOR_REAL(geometry.bore_diameter_m), .required_in_file = always});
+  t.push_back({.name = "od", .description = "outside diameter of the outer rotor", .label = "outer diameter", .group = "Rotors", .section = "geometry",
+               .file_stem = "outer_diameter", .quantity = QuantityKind::length, .type = ValueType::real, .minimum_si = 0,
+               .maximum_si = 5000 * mm, .changes_geometry = true, .study_uses = every_study,
+               GEROTOR_REAL(geometry.outer_diameter_m), .required_in_file = always});
+  t.push_back({.name = "jp", .description = "jp, inter-profile clearance", .label = "profile clearance jp", .group = "Clearances",
+               .section = "geometry", .file_stem = "profile_clearance", .quantity = QuantityKind::clearance, .type = ValueType::real,
+               .minimum_si = 0, .maximum_si = 10000 * um, .changes_geometry = false, .study_uses = sweep_tolerance,
+               GEROTOR_REAL(geometry.profile_clearance_m), .required_in_file = always});
+  t.push_back({.name = "jc", .description = "jc, axial clearance, rotor face to cover", .label = "axial clearance jc", .group = "Clearances",
+               .section = "geometry", .file_stem = "axial_clearance", .quantity = QuantityKind::clearance, .type = ValueType::real,
+               .minimum_si = 0, .maximum_si = 10000 * um, .changes_geometry = false, .study_uses = sweep_tolerance,
+               GEROTOR_REAL(geometry.axial_clearance_m), .required_in_file = always});
+  t.push_back({.name = "od_clearance", .description = "radial clearance of the outer rotor in its housing (0: no film)",
+               .label = "OD clearance", .group = "Clearances", .section = "geometry", .file_stem = "outer_diameter_clearance",
+               .quantity = QuantityKind::clearance, .type = ValueType::real, .minimum_si = 0, .maximum_si = 10000 * um,
+               .changes_geometry = false, .study_uses = sweep_tolerance, GEROTOR_REAL(geometry.outer_diameter_clearance_m)});
+  t.push_back({.name = "keyway_width", .description = "keyway in the inner rotor's bore, on its +x side (CAD only; 0: none; both sizes or neither)", .label = "keyway width",
+               .group = "Rotors", .section = "geometry", .file_stem = "keyway_width", .quantity = QuantityKind::length,
+               .type = ValueType::real, .minimum_si = 0, .maximum_si = 500 * mm, .changes_geometry = false,
+               .study_uses = sweep_tolerance, GEROTOR_REAL(geometry.keyway_width_m), .written_to_file = has_keyway});
+  t.push_back({.name = "keyway_depth", .description = "radial depth of the keyway beyond the bore", .label = "keyway depth",
+               .group = "Rotors", .section = "geometry", .file_stem = "keyway_depth", .quantity = QuantityKind::length,
+               .type = ValueType::real, .minimum_si = 0, .maximum_si = 500 * mm, .changes_geometry = false,
+               .study_uses = sweep_tolerance, GEROTOR_REAL(geometry.keyway_depth_m), .written_to_file = has_keyway});
+  // operating point
+  t.push_back({.name = "inlet_pressure", .description = "inlet pressure (absolute)", .label = "inlet pressure", .group = "Operating point",
+               .section = "operating_point", .file_stem = "inlet_pressure", .quantity = QuantityKind::pressure,
+               .type = ValueType::real, .minimum_si = -1e4 * bar, .maximum_si = 1e4 * bar, .changes_geometry = false,
+               .study_uses = sweep_tolerance, GEROTOR_REAL(operating.inlet_pressure_Pa), .required_in_file = always});
+  t.push_back({.name = "outlet_pressure", .description = "outlet pressure (absolute, at least the inlet's)", .label = "outlet pressure", .group = "Operating point",
+               .section = "operating_point", .file_stem = "outlet_pressure", .quantity = QuantityKind::pressure,
+               .type = ValueType::real, .minimum_si = -1e4 * bar, .maximum_si = 1e4 * bar, .changes_geometry = false,
+               .study_uses = sweep_tolerance, GEROTOR_REAL(operating.outlet_pressure_Pa), .required_in_file = always});
+  t.push_back({.name = "dp", .description = "pressure rise over the inlet (sets the outlet pressure)", .label = "pressure rise",
+               .group = "Operating point", .section = nullptr, .file_stem = nullptr, .quantity = QuantityKind::pressure,
+               .type = ValueType::real, .minimum_si = -2e4 * bar, .maximum_si = 2e4 * bar, .changes_geometry = false,
+               .study_uses = sweep_tolerance,
+               .get = [](const Design& d) { return d.operating.outlet_pressure_Pa - d.operating.inlet_pressure_Pa; },
+               .set = [](Design& d, double v) { d.operating.outlet_pressure_Pa = d.operating.inlet_pressure_Pa + v; }});
+  t.push_back({.name = "speed", .description = "shaft (inner rotor) speed", .label = "shaft speed", .group = "Operating point",
+               .section = "operating_point", .file_stem = "speed", .quantity = QuantityKind::speed, .type = ValueType::real,
+               .minimum_si = -1e6 * units::rpm, .maximum_si = 1e6 * units::rpm, .changes_geometry = false,
+               .study_uses = sweep_tolerance, GEROTOR_REAL(operating.speed_rad_s), .required_in_file = always});
+  t.push_back({.name = "viscosity", .description = "dynamic viscosity", .label = "viscosity μ", .group = "Operating point",
+               .section = "operating_point", .file_stem = "viscosity", .quantity = QuantityKind::viscosity, .type = ValueType::real,
+               .minimum_si = 0, .maximum_si = 1e6 * units::mPa_s, .changes_geometry = false, .study_uses = sweep_tolerance,
+               GEROTOR_REAL(operating.viscosity_Pa_s), .required_in_file = always});
+  t.push_back({.name = "density", .description = "fluid density", .label = "density ρ", .group = "Operating point",
+               .section = "operating_point", .file_stem = "density", .quantity = QuantityKind::density, .type = ValueType::real,
+               .minimum_si = 0, .maximum_si = 1e5, .changes_geometry = false, .study_uses = sweep_tolerance,
+               GEROTOR_REAL(operating.density_kg_m3), .required_in_file = always});
+  // resolution: numerical settings, not design quantities (studies choose their own, docs/exploration.md)
+  t.push_back({.name = "angular_step", .description = "shaft-angle step of the revolution table; divides 360 deg (default 1)", .label = "angular step",
+               .group = "Resolution", .section = "resolution", .file_stem = "angular_step", .quantity = QuantityKind::angle,
+               .type = ValueType::real, .minimum_si = 0.001 * deg, .maximum_si = 90 * deg, .changes_geometry = true,
+               .study_uses = no_study, GEROTOR_REAL(resolution.angular_step_rad)});
+  t.push_back({.name = "samples_per_tooth", .description = "polyline samples per inner tooth for drawings and clipping (default 96)",
+               .label = "profile samples/tooth", .group = "Resolution", .section = "resolution",
+               .file_stem = "profile_samples_per_tooth", .quantity = QuantityKind::count, .type = ValueType::integer,
+               .minimum_si = 1, .maximum_si = 100000, .changes_geometry = true, .study_uses = no_study,
+               GEROTOR_INTEGER(resolution.profile_samples_per_tooth)});
+  t.push_back({.name = "envelope_positions", .description = "conjugate envelope: positions per inner-tooth pitch (default 120)",
+               .label = "envelope positions", .group = "Resolution", .section = "resolution", .file_stem = "envelope_positions",
+               .quantity = QuantityKind::count, .type = ValueType::integer, .minimum_si = 1, .maximum_si = 100000,
+               .changes_geometry = true, .study_uses = no_study, GEROTOR_INTEGER(resolution.envelope_positions)});
+  t.push_back({.name = "envelope_samples", .description = "conjugate envelope: inner-profile samples per tooth (default 512)",
+               .label = "envelope samples/tooth", .group = "Resolution", .section = "resolution",
+               .file_stem = "envelope_samples_per_tooth", .quantity = QuantityKind::count, .type = ValueType::integer,
+               .minimum_si = 1, .maximum_si = 100000, .changes_geometry = true, .study_uses = no_study,
+               GEROTOR_INTEGER(resolution.envelope_samples_per_tooth)});
+  // ports
+  t.push_back({.name = "extra_land", .description = "widens both sealing lands (0: minimal lands)", .label = "extra land",
+               .group = "Ports", .section = "ports", .file_stem = "extra_land", .quantity = QuantityKind::angle,
+               .type = ValueType::real, .minimum_si = -90 * deg, .maximum_si = 90 * deg, .changes_geometry = true,
+               .study_uses = every_study, GEROTOR_REAL(ports.extra_land_rad)});
+  t.push_back({.name = "outlet_open_advance", .description = "the outlet opens earlier by this angle", .label = "outlet open advance",
+               .group = "Ports", .section = "ports", .file_stem = "outlet_open_advance", .quantity = QuantityKind::angle,
+               .type = ValueType::real, .minimum_si = -90 * deg, .maximum_si = 90 * deg, .changes_geometry = true,
+               .study_uses = every_study, GEROTOR_REAL(ports.outlet_open_advance_rad)});
+  t.push_back({.name = "outlet_close_delay", .description = "the outlet closes later by this angle", .label = "outlet close delay",
+               .group = "Ports", .section = "ports", .file_stem = "outlet_close_delay", .quantity = QuantityKind::angle,
+               .type = ValueType::real, .minimum_si = -90 * deg, .maximum_si = 90 * deg, .changes_geometry = true,
+               .study_uses = every_study, GEROTOR_REAL(ports.outlet_close_delay_rad)});
+  t.push_back({.name = "inlet_open_advance", .description = "the inlet opens earlier by this angle", .label = "inlet open advance",
+               .group = "Ports", .section = "ports", .file_stem = "inlet_open_advance", .quantity = QuantityKind::angle,
+               .type = ValueType::real, .minimum_si = -90 * deg, .maximum_si = 90 * deg, .changes_geometry = true,
+               .study_uses = every_study, GEROTOR_REAL(ports.inlet_open_advance_rad)});
+  t.push_back({.name = "inlet_close_delay", .description = "the inlet closes later by this angle", .label = "inlet close delay",
+               .group = "Ports", .section = "ports", .file_stem = "inlet_close_delay", .quantity = QuantityKind::angle,
+               .type = ValueType::real, .minimum_si = -90 * deg, .maximum_si = 90 * deg, .changes_geometry = true,
+               .study_uses = every_study, GEROTOR_REAL(ports.inlet_close_delay_rad)});
+  t.push_back({.name = "port_inner_radius", .description = "port inner radial bound about the inner centre (0: inner root circle)",
+               .label = "port inner radius (0: root)", .group = "Ports", .section = "ports", .file_stem = "inner_radius",
+               .quantity = QuantityKind::length, .type = ValueType::real, .minimum_si = 0, .maximum_si = 1000 * mm,
+               .changes_geometry = true, .study_uses = sweep_tolerance, GEROTOR_REAL(ports.inner_radius_m)});
+  t.push_back({.name = "port_outer_radius", .description = "port outer radial bound about the outer centre (0: outer root circle)",
+               .label = "port outer radius (0: root)", .group = "Ports", .section = "ports", .file_stem = "outer_radius",
+               .quantity = QuantityKind::length, .type = ValueType::real, .minimum_si = 0, .maximum_si = 1000 * mm,
+               .changes_geometry = true, .study_uses = sweep_tolerance, GEROTOR_REAL(ports.outer_radius_m)});
+  // leakage
+  t.push_back({.name = "leakage_model", .description = "leakage model of the headline flow and efficiency",
+               .label = "headline model", .group = "Leakage", .section = "leakage", .file_stem = "model",
+               .quantity = QuantityKind::choice, .type = ValueType::choice, .minimum_si = 0, .maximum_si = 1,
+               .changes_geometry = false, .study_uses = no_study,
+               .get = [](const Design& d) { return d.leakage.model == LeakageModel::refined ? 1.0 : 0.0; },
+               .set = [](Design& d, double v) { d.leakage.model = v > 0.5 ? LeakageModel::refined : LeakageModel::paper; },
+               .choices = {"paper", "refined"}});
+  t.push_back({.name = "cc", .description = "contraction coefficient Cc of the paper's tip-gap model, Eq. 4 (default 0.61)", .label = "contraction coeff. Cc",
+               .group = "Leakage", .section = "leakage", .file_stem = "contraction_coefficient", .quantity = QuantityKind::coefficient,
+               .type = ValueType::real, .minimum_si = 0, .maximum_si = 10, .changes_geometry = false,
+               .study_uses = sweep_tolerance, GEROTOR_REAL(leakage.contraction_coefficient)});
+  t.push_back({.name = "tip_k", .description = "K, share of the tip gap's dynamic head lost (refined model; default 0.9)", .label = "tip inertial loss K",
+               .group = "Leakage", .section = "leakage", .file_stem = "tip_inertial_loss", .quantity = QuantityKind::coefficient,
+               .type = ValueType::real, .minimum_si = 0, .maximum_si = 100, .changes_geometry = false,
+               .study_uses = sweep_tolerance, GEROTOR_REAL(leakage.tip_inertial_loss)});
+  t.push_back({.name = "tip_re", .description = "c of the tip gap's inertial weight Re/(Re + c) (refined model; default 3)",
+               .label = "tip transition Re c", .group = "Leakage", .section = "leakage", .file_stem = "tip_transition_reynolds",
+               .quantity = QuantityKind::coefficient, .type = ValueType::real, .minimum_si = 0, .maximum_si = 10000,
+               .changes_geometry = false, .study_uses = sweep_tolerance, GEROTOR_REAL(leakage.tip_transition_reynolds)});
+  return t;
+}
+
+#undef GEROTOR_REAL
+#undef GEROTOR_INTEGER
+
+}  // namespace
+
+std::string DesignParameter::file_key() const {
+  if (file_stem == nullptr) return {};
+  const std::string key = unit_key();
+  return key.empty() ? std::string(file_stem) : std::string(file_stem) + "_" + key;
+}
+
+std::string DesignParameter::file_path() const {
+  return section == nullptr ? std::string() : std::string(section) + "." + file_key();
+}
 
 const std::vector<DesignParameter>& design_parameters() {
-  static const std::vector<DesignParameter> parameters = {
-      {"jp", "inter-profile clearance", "um", false},   {"jc", "axial clearance", "um", false},
-      {"speed", "shaft speed", "rpm", false},           {"inlet_pressure", "inlet pressure", "bar", false},
-      {"outlet_pressure", "outlet pressure", "bar", false}, {"dp", "pressure rise over the inlet", "bar", false},
-      {"viscosity", "dynamic viscosity", "mPa_s", false}, {"density", "fluid density", "kg_m3", false},
-      {"cc", "contraction coefficient (paper model)", "", false}, {"Z", "tooth count", "", true},
-      {"R2", "lobe centre radius", "mm", true},         {"e", "eccentricity", "mm", true},
-      {"S", "lobe radius", "mm", true},                 {"G", "root circle radius", "mm", true},
-      {"H", "rotor width", "mm", true},                 {"bore", "bore diameter", "mm", true},
-      {"od", "outer diameter", "mm", true},             {"extra_land", "extra sealing land", "deg", true},
-  };
-  return parameters;
+  static const std::vector<DesignParameter> table = make_table();
+  return table;
+}
+
+const std::vector<std::string>& design_file_sections() {
+  static const std::vector<std::string> sections = [] {
+    std::vector<std::string> out;
+    for (const auto& p : design_parameters()) {
+      if (p.section != nullptr && std::find(out.begin(), out.end(), p.section) == out.end()) out.emplace_back(p.section);
+    }
+    return out;
+  }();
+  return sections;
 }
 
 const DesignParameter* find_design_parameter(const std::string& name) {
@@ -30,50 +226,88 @@ const DesignParameter* find_design_parameter(const std::string& name) {
   return it == all.end() ? nullptr : &*it;
 }
 
-std::string design_parameter_names() {
-  std::string names;
-  for (const auto& p : design_parameters()) names += (names.empty() ? "" : ", ") + std::string(p.name);
-  return names;
-}
-
-std::string tolerable_parameter_names() {
-  std::string names;
+std::vector<const DesignParameter*> parameters_for(StudyUse use) {
+  std::vector<const DesignParameter*> out;
   for (const auto& p : design_parameters()) {
-    if (std::string(p.name) != "Z") names += (names.empty() ? "" : ", ") + std::string(p.name);
+    if (p.can(use)) out.push_back(&p);
   }
+  return out;
+}
+
+std::string parameter_names_for(StudyUse use) {
+  std::string names;
+  for (const DesignParameter* p : parameters_for(use)) names += (names.empty() ? "" : ", ") + std::string(p->name);
   return names;
 }
 
-std::vector<UnitFactor> units_like(const std::string& default_unit) {
-  if (default_unit == "um" || default_unit == "mm") return {{"um", units::um}, {"mm", units::mm}, {"m", 1.0}};
-  if (default_unit == "bar") return {{"bar", units::bar}, {"kPa", 1e3}, {"MPa", 1e6}, {"Pa", 1.0}};
-  if (default_unit == "rpm") return {{"rpm", units::rpm}, {"rad_s", 1.0}};
-  if (default_unit == "mPa_s") return {{"mPa_s", units::mPa_s}, {"cP", units::mPa_s}, {"Pa_s", 1.0}};
-  if (default_unit == "deg") return {{"deg", units::degree}, {"rad", 1.0}};
-  if (default_unit == "kg_m3") return {{"kg_m3", 1.0}};
+std::string parameter_help(StudyUse use) {
+  std::string help;
+  for (const DesignParameter* p : parameters_for(use)) {
+    help += strprintf("\n  %-20s %s [%s]", p->name, p->description, *p->unit_key() ? p->unit_key() : "-");
+  }
+  return help;
+}
+
+std::string parameter_table_markdown() {
+  std::string md = "| name | design-file key | unit | meaning | range | studies |\n|---|---|---|---|---|---|\n";
+  for (const auto& p : design_parameters()) {
+    std::string key = "(not stored: sets the outlet pressure)";
+    if (p.section != nullptr) key = strprintf("`%s`", p.file_path().c_str());
+    if (p.section != nullptr) {
+      key += p.required_in_file == always ? "" : p.required_in_file != nullptr ? " (required for circular arcs)" : " (optional)";
+    }
+    std::string range;
+    if (p.type == ValueType::choice) {
+      for (const char* c : p.choices) range += (range.empty() ? "" : ", ") + std::string("`\"") + c + "\"`";
+    } else {
+      const double f = p.unit().si_per_unit;
+      range = strprintf("%g … %g", p.minimum_si / f, p.maximum_si / f);
+    }
+    std::string uses;
+    if (p.can(sweepable)) uses += "sweep";
+    if (p.can(tolerancable)) uses += uses.empty() ? "tolerance" : ", tolerance";
+    if (p.can(optimisable)) uses += uses.empty() ? "optimise" : ", optimise";
+    md += strprintf("| `%s` | %s | %s | %s | %s | %s |\n", p.name, key.c_str(), p.unit().symbol, p.description, range.c_str(),
+                    uses.empty() ? "-" : uses.c_str());
+  }
+  return md;
+}
+
+std::vector<UnitFactor> accepted_units(QuantityKind quantity) {
+  switch (quantity) {
+    case QuantityKind::length: return {{"mm", units::mm}, {"um", units::um}, {"m", 1.0}};
+    case QuantityKind::clearance: return {{"um", units::um}, {"mm", units::mm}, {"m", 1.0}};
+    case QuantityKind::pressure: return {{"bar", units::bar}, {"kPa", 1e3}, {"MPa", 1e6}, {"Pa", 1.0}};
+    case QuantityKind::speed: return {{"rpm", units::rpm}, {"rad_s", 1.0}};
+    case QuantityKind::viscosity: return {{"mPa_s", units::mPa_s}, {"cP", units::mPa_s}, {"Pa_s", 1.0}};
+    case QuantityKind::angle: return {{"deg", units::degree}, {"rad", 1.0}};
+    case QuantityKind::density: return {{"kg_m3", 1.0}};
+    case QuantityKind::torque: return {{"Nmm", units::N_mm}, {"Nm", 1.0}};
+    case QuantityKind::count:
+    case QuantityKind::coefficient:
+    case QuantityKind::choice: break;
+  }
   return {{"", 1.0}};
 }
 
-double default_unit_factor(const DesignParameter& parameter) {
-  for (const auto& u : units_like(parameter.default_unit)) {
-    if (std::string(u.unit) == parameter.default_unit) return u.factor;
-  }
-  return 1.0;
-}
-
-Result<ParameterText> parse_parameter_text(const std::string& text, const char* rule_name, const char* syntax) {
+Result<ParameterText> parse_parameter_text(const std::string& text, const char* rule_name, const char* syntax, StudyUse use) {
   const auto equals = text.find('=');
   if (equals == std::string::npos || equals == 0) {
-    return Result<ParameterText>::failure(rule_name, std::string("expected ") + syntax + ", got '" + text + "'");
+    return Result<ParameterText>::failure(rule_name, std::string("expected ") + syntax + ", got '" + one_line_excerpt(text) + "'");
   }
   ParameterText out;
   const std::string name = text.substr(0, equals);
   out.parameter = find_design_parameter(name);
-  if (out.parameter == nullptr) {
-    return Result<ParameterText>::failure(rule_name, "unknown parameter '" + name + "' (known: " + design_parameter_names() + ")");
+  if (out.parameter == nullptr || !out.parameter->can(use)) {
+    const char* why = out.parameter == nullptr ? "unknown parameter" : "parameter";
+    const char* role = use == sweepable ? "swept" : use == tolerancable ? "toleranced" : "optimised";
+    return Result<ParameterText>::failure(
+        rule_name, strprintf("%s '%s'%s (%s: %s)", why, one_line_excerpt(name).c_str(),
+                             out.parameter == nullptr ? "" : strprintf(" cannot be %s", role).c_str(),
+                             out.parameter == nullptr ? "known" : "these can", parameter_names_for(use).c_str()));
   }
   std::string body = text.substr(equals + 1);
-  const auto accepted = units_like(out.parameter->default_unit);
+  const auto accepted = accepted_units(out.parameter->quantity);
   const UnitFactor* unit = nullptr;
   for (const auto& u : accepted) {
     const std::string unit_name = u.unit;
@@ -92,10 +326,10 @@ Result<ParameterText> parse_parameter_text(const std::string& text, const char* 
   } else if (ends_in_letter(body)) {
     std::string names;
     for (const auto& u : accepted) names += (names.empty() ? "" : ", ") + std::string(*u.unit ? u.unit : "(none)");
-    return Result<ParameterText>::failure(rule_name, "the unit of '" + text + "' does not fit " + name + " (use " + names + ")");
+    return Result<ParameterText>::failure(rule_name, "the unit of '" + one_line_excerpt(text) + "' does not fit " + name +
+                                                         " (use " + names + ")");
   } else {
-    unit = &*std::find_if(accepted.begin(), accepted.end(),
-                          [&](const UnitFactor& u) { return std::string(u.unit) == out.parameter->default_unit; });
+    unit = &accepted.front();  // the display unit
   }
   out.unit = unit->unit;
   out.unit_factor = unit->factor;
@@ -103,27 +337,8 @@ Result<ParameterText> parse_parameter_text(const std::string& text, const char* 
   return out;
 }
 
-void set_design_parameter(Design& d, const std::string& name, double si) {
-  RotorGeometry& g = d.geometry;
-  OperatingPoint& o = d.operating;
-  if (name == "jp") g.profile_clearance_m = si;
-  else if (name == "jc") g.axial_clearance_m = si;
-  else if (name == "speed") o.speed_rad_s = si;
-  else if (name == "inlet_pressure") o.inlet_pressure_Pa = si;
-  else if (name == "outlet_pressure") o.outlet_pressure_Pa = si;
-  else if (name == "dp") o.outlet_pressure_Pa = o.inlet_pressure_Pa + si;
-  else if (name == "viscosity") o.viscosity_Pa_s = si;
-  else if (name == "density") o.density_kg_m3 = si;
-  else if (name == "cc") d.leakage.contraction_coefficient = si;
-  else if (name == "Z") g.tooth_count = std::isfinite(si) && std::abs(si) < 1e6 ? static_cast<int>(std::lround(si)) : 0;
-  else if (name == "R2") g.lobe_centre_radius_m = si;
-  else if (name == "e") g.eccentricity_m = si;
-  else if (name == "S") g.lobe_radius_m = si;
-  else if (name == "G") g.root_radius_m = si;
-  else if (name == "H") g.width_m = si;
-  else if (name == "bore") g.bore_diameter_m = si;
-  else if (name == "od") g.outer_diameter_m = si;
-  else if (name == "extra_land") d.ports.extra_land_rad = si;
+void set_design_parameter(Design& design, const std::string& name, double value_si) {
+  if (const DesignParameter* p = find_design_parameter(name)) p->set(design, value_si);
 }
 
 void set_design_parameters(Design& design, const std::vector<std::string>& names, const double* values_si) {
@@ -134,28 +349,9 @@ void set_design_parameters(Design& design, const std::vector<std::string>& names
   }
 }
 
-double design_parameter_value(const Design& d, const std::string& name) {
-  const RotorGeometry& g = d.geometry;
-  const OperatingPoint& o = d.operating;
-  if (name == "jp") return g.profile_clearance_m;
-  if (name == "jc") return g.axial_clearance_m;
-  if (name == "speed") return o.speed_rad_s;
-  if (name == "inlet_pressure") return o.inlet_pressure_Pa;
-  if (name == "outlet_pressure") return o.outlet_pressure_Pa;
-  if (name == "dp") return o.outlet_pressure_Pa - o.inlet_pressure_Pa;
-  if (name == "viscosity") return o.viscosity_Pa_s;
-  if (name == "density") return o.density_kg_m3;
-  if (name == "cc") return d.leakage.contraction_coefficient;
-  if (name == "Z") return g.tooth_count;
-  if (name == "R2") return g.lobe_centre_radius_m;
-  if (name == "e") return g.eccentricity_m;
-  if (name == "S") return g.lobe_radius_m;
-  if (name == "G") return g.root_radius_m;
-  if (name == "H") return g.width_m;
-  if (name == "bore") return g.bore_diameter_m;
-  if (name == "od") return g.outer_diameter_m;
-  if (name == "extra_land") return d.ports.extra_land_rad;
-  return 0;
+double design_parameter_value(const Design& design, const std::string& name) {
+  const DesignParameter* p = find_design_parameter(name);
+  return p == nullptr ? 0.0 : p->get(design);
 }
 
 }  // namespace gerotor

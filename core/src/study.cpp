@@ -209,7 +209,7 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
   for (const auto& name : parameters) {
     if (find_design_parameter(name) == nullptr) {
       return Result<std::vector<Evaluation>>::failure(rule::study_parameter, "unknown parameter '" + name + "' (known: " +
-                                                                              design_parameter_names() + ")");
+                                                                              parameter_names_for(sweepable) + ")");
     }
   }
   const bool shared = !parameters_change_geometry(parameters);

@@ -19,7 +19,7 @@
 
 namespace gerotor {
 Result<SweepAxis> parse_sweep_axis(const std::string& text) {
-  auto parsed = parse_parameter_text(text, rule::sweep_axis, "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]");
+  auto parsed = parse_parameter_text(text, rule::sweep_axis, "NAME=START:STOP:STEP[UNIT] or NAME=V1,V2,...[UNIT]", sweepable);
   if (!parsed) return parsed.diagnostics();
   SweepAxis axis;
   axis.parameter = parsed->parameter->name;

@@ -73,7 +73,7 @@ std::vector<ToleranceSample> samples_from(const nlohmann::json& list, std::size_
   return samples;
 }
 
-const char* display_unit(const DesignParameter& p) { return *p.default_unit ? p.default_unit : "-"; }
+const char* unit_label(const DesignParameter& p) { return *p.unit_key() ? p.unit_key() : "-"; }
 
 }  // namespace
 
@@ -428,7 +428,7 @@ std::string tolerance_report(const ToleranceRun& run, const ToleranceSummary& su
     const DesignParameter& p = *find_design_parameter(t.parameter);
     const double f = default_unit_factor(p);
     text += strprintf("  %-16s %-34s nominal %-10.6g +- %-8.4g %-6s %s\n", t.parameter.c_str(), p.description,
-                      design_parameter_value(design, t.parameter) / f, t.plus_minus_si / f, display_unit(p), to_string(t.distribution));
+                      design_parameter_value(design, t.parameter) / f, t.plus_minus_si / f, unit_label(p), to_string(t.distribution));
   }
   text += strprintf("Valid samples: %zu of %zu", summary.valid_samples, summary.samples - summary.not_evaluated);
   if (summary.not_evaluated > 0) text += strprintf(" evaluated (%zu not evaluated: cancelled)", summary.not_evaluated);
@@ -513,7 +513,7 @@ std::string tolerance_samples_csv(const ToleranceRun& run, const ToleranceSummar
   std::string csv = "sample";
   for (const auto& name : summary.parameters) {
     const DesignParameter& p = *find_design_parameter(name);
-    csv += "," + name + "_deviation" + (*p.default_unit ? "_" + std::string(p.default_unit) : "");
+    csv += "," + name + "_deviation" + (*p.unit_key() ? "_" + std::string(p.unit_key()) : "");
   }
   csv += ",valid";
   for (const auto& m : study_metrics()) csv += std::string(",") + m.name;

@@ -291,14 +291,14 @@ Diagnostics validate_tolerances(const std::vector<Tolerance>& tolerances) {
   for (std::size_t i = 0; i < tolerances.size(); ++i) {
     const Tolerance& t = tolerances[i];
     const DesignParameter* parameter = find_design_parameter(t.parameter);
-    if (parameter == nullptr || t.parameter == "Z") {
+    if (parameter == nullptr || !parameter->can(tolerancable)) {
       add(out, rule::tolerances, strprintf("tolerances[%zu]: '%s' is not a parameter that can vary continuously (use one of: %s)",
-                                           i, t.parameter.c_str(), tolerable_parameter_names().c_str()));
+                                           i, t.parameter.c_str(), parameter_names_for(tolerancable).c_str()));
       continue;
     }
     if (!std::isfinite(t.plus_minus_si) || t.plus_minus_si < 0) {
       add(out, rule::tolerances, strprintf("tolerance of %s: plus/minus %g %s must be finite and >= 0", t.parameter.c_str(),
-                                           t.plus_minus_si / default_unit_factor(*parameter), parameter->default_unit));
+                                           t.plus_minus_si / default_unit_factor(*parameter), parameter->unit_key()));
     }
     for (std::size_t j = 0; j < i; ++j) {
       const bool pressure_conflict = (t.parameter == "dp" && tolerances[j].parameter == "outlet_pressure") ||

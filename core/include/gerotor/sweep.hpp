@@ -18,9 +18,6 @@ namespace gerotor {
 inline constexpr std::size_t max_sweep_points = 1000000;
 inline constexpr int max_sweep_threads = 256;
 
-using SweepParameter = DesignParameter;
-/// Every parameter a sweep can vary (the study registry).
-inline const std::vector<SweepParameter>& sweep_parameters() { return design_parameters(); }
 
 struct SweepAxis {
   std::string parameter;
