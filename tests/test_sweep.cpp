@@ -1,5 +1,6 @@
 // Sweeps: axis parsing with units, shared-geometry points equal full analyses, invalid points kept
-// and named, thread count does not change results, outputs, and the CLI face.
+// and named, thread count does not change results, outputs, shards that merge into the unsharded
+// sweep and hostile shard files, and the CLI face.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,12 +14,15 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "gerotor/design_io.hpp"
 #include "gerotor/pump.hpp"
 #include "gerotor/sweep.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
 namespace {
+
+using testing::example_design;
 
 TEST(SweepAxis, ParsesRangesListsAndUnits) {
   auto a = parse_sweep_axis("jp=10:100:10um").value();
@@ -196,6 +200,49 @@ TEST(Sweep, OutputsAreComplete) {
   EXPECT_FALSE(sweep_to_svg(sweep, "no_such_metric", "x").ok());
   const std::string line = sweep_to_svg(run_sweep(base, {parse_sweep_axis("jc=10,20,30um").value()}, {}).value(), "real_flow", "t").value();
   EXPECT_NE(line.find("<path d=\"M"), std::string::npos);
+}
+
+TEST(Shards, ShardsOfASweepMergeIntoTheUnshardedSweep) {
+  const Design d = example_design("automotive-lube-pump.json");
+  const std::vector<SweepAxis> axes = {parse_sweep_axis("e=1.6:2.4:0.2mm").value(), parse_sweep_axis("jp=10,30um").value()};
+  SweepOptions options;
+  const SweepResult whole = run_sweep(d, axes, options).value();
+  std::vector<SweepResult> shards;
+  for (std::size_t i : {2u, 0u, 1u}) {  // any order
+    options.shard = {i, 3};
+    shards.push_back(sweep_from_json(sweep_to_json(run_sweep(d, axes, options).value())).value());
+  }
+  EXPECT_FALSE(sweep_to_svg(shards[0], "eta_vol", "one shard").ok()) << "a shard alone cannot be drawn";
+  const SweepResult merged = merge_sweeps(shards).value();
+  EXPECT_EQ(sweep_to_csv(merged), sweep_to_csv(whole));
+  EXPECT_EQ(merged.points.size(), 10u);
+  // Missing, doubled and foreign shards are refused.
+  EXPECT_FALSE(merge_sweeps({shards[0], shards[1]}).ok());
+  EXPECT_FALSE(merge_sweeps({shards[0], shards[1], shards[1]}).ok());
+  SweepResult foreign = shards[0];
+  foreign.design_json = design_to_json(example_design("aerospace-fuel-pump.json"));
+  EXPECT_FALSE(merge_sweeps({foreign, shards[1], shards[2]}).ok());
+  EXPECT_FALSE(sweep_from_json("{\"format\": \"something else\"}").ok());
+  EXPECT_FALSE(sweep_from_json("not json").ok());
+}
+
+TEST(Shards, HostileSweepFilesAreRefused) {
+  const Design d = example_design("automotive-lube-pump.json");
+  SweepOptions options;
+  options.shard = {0, 2};
+  const std::string good = sweep_to_json(run_sweep(d, {parse_sweep_axis("jp=10:40:10um").value()}, options).value());
+  ASSERT_TRUE(sweep_from_json(good).ok());
+  auto tampered = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return sweep_from_json(text);
+  };
+  EXPECT_FALSE(tampered("\"total_points\": 4", "\"total_points\": 8").ok()) << "total not the grid's";
+  EXPECT_FALSE(tampered("\"axis_values\": [\n    20.0", "\"axis_values\": [\n    30.0").ok()) << "a point off its grid position";
+  EXPECT_FALSE(tampered("\"parameter\": \"jp\"", "\"parameter\": \"nonsense\"").ok());
+  EXPECT_FALSE(tampered("\"count\": 2", "\"count\": 0").ok());
 }
 
 TEST(SweepCli, WritesFilesAndSummarises) {
