@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "gerotor/study.hpp"
@@ -142,6 +143,7 @@ std::string line_plot_svg(const std::vector<double>& x, const std::vector<double
   Range xr, vr;
   for (double v : x) xr.add(v);
   for (double v : values) vr.add(v);
+  if (xr.empty()) xr.add(0), xr.add(1);  // no abscissa: ticks over [0, 1], not ±inf
   if (vr.empty()) vr.add(0), vr.add(1);
   std::string svg = frame(labels, left + plot_width + 40);
   svg += ticks(xr, vr);
@@ -293,8 +295,10 @@ std::string histograms_svg(const std::vector<HistogramPanel>& panels, const std:
                        x0 + static_cast<double>(b) * bw, y0 + panel_h - h, bw, h);
     }
     auto at = [&](double v) { return x0 + (v - r.low) / r.span() * panel_w; };
-    svg += strprintf("<line x1=\"%.2f\" y1=\"%.1f\" x2=\"%.2f\" y2=\"%.1f\" stroke=\"#c00\" stroke-width=\"2\"/>\n", at(panel.nominal), y0,
-                     at(panel.nominal), y0 + panel_h);
+    if (std::isfinite(panel.nominal)) {  // an invalid nominal design has no value to mark
+      svg += strprintf("<line x1=\"%.2f\" y1=\"%.1f\" x2=\"%.2f\" y2=\"%.1f\" stroke=\"#c00\" stroke-width=\"2\"/>\n", at(panel.nominal),
+                       y0, at(panel.nominal), y0 + panel_h);
+    }
     for (double m : {panel.low_marker, panel.high_marker}) {
       if (std::isfinite(m)) {
         svg += strprintf("<line x1=\"%.2f\" y1=\"%.1f\" x2=\"%.2f\" y2=\"%.1f\" stroke=\"#333\" stroke-dasharray=\"4 3\"/>\n", at(m), y0,
@@ -330,14 +334,20 @@ std::string scatter_svg(const std::vector<std::pair<double, double>>& background
   for (const auto& [px, py] : background) {
     if (std::isfinite(px) && std::isfinite(py)) svg += strprintf("<circle cx=\"%.2f\" cy=\"%.2f\" r=\"1.6\" fill=\"#bbb\"/>\n", sx(px), sy(py));
   }
-  std::vector<std::pair<double, double>> line(highlighted);
+  // Points without a finite value are left out, like background ones (and kept out of the sort: NaN
+  // has no order).
+  auto finite = [](const std::pair<double, double>& p) { return std::isfinite(p.first) && std::isfinite(p.second); };
+  std::vector<std::pair<double, double>> line;
+  std::copy_if(highlighted.begin(), highlighted.end(), std::back_inserter(line), finite);
   std::sort(line.begin(), line.end());
   std::string path;
   for (const auto& [px, py] : line) path += strprintf("%s%.2f,%.2f ", path.empty() ? "M" : "L", sx(px), sy(py));
   if (!path.empty()) svg += strprintf("<path d=\"%s\" fill=\"none\" stroke=\"#440154\" stroke-width=\"1.5\"/>\n", path.c_str());
-  for (const auto& [px, py] : highlighted) svg += strprintf("<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3.5\" fill=\"#440154\"/>\n", sx(px), sy(py));
+  for (const auto& p : highlighted) {
+    if (finite(p)) svg += strprintf("<circle cx=\"%.2f\" cy=\"%.2f\" r=\"3.5\" fill=\"#440154\"/>\n", sx(p.first), sy(p.second));
+  }
   for (std::size_t k = 0; k < marked.size(); ++k) {
-    if (marked[k] >= highlighted.size()) continue;
+    if (marked[k] >= highlighted.size() || !finite(highlighted[marked[k]])) continue;
     const auto& [px, py] = highlighted[marked[k]];
     svg += strprintf("<circle cx=\"%.2f\" cy=\"%.2f\" r=\"7\" fill=\"none\" stroke=\"#e8590c\" stroke-width=\"2\"/>"
                      "<text x=\"%.2f\" y=\"%.2f\" %s font-size=\"11\" fill=\"#e8590c\">%zu</text>\n",
