@@ -21,6 +21,7 @@ add_executable(gerotor_tests
   test_tolerance.cpp
   test_optimize.cpp
   test_study_cli.cpp
+  test_svg.cpp
 )
 target_link_libraries(gerotor_tests PRIVATE gerotor_core gerotor_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})
