@@ -21,6 +21,7 @@ add_executable(gerotor_tests
   test_tolerance.cpp
   test_optimize.cpp
   test_study_cli.cpp
+  test_design_identities.cpp
   test_svg.cpp
 )
 target_link_libraries(gerotor_tests PRIVATE gerotor_core gerotor_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json)
