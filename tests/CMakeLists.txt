@@ -23,6 +23,7 @@ add_executable(gerotor_tests
   test_study_cli.cpp
   test_design_identities.cpp
   test_svg.cpp
+  test_parsers.cpp
 )
 target_link_libraries(gerotor_tests PRIVATE gerotor_core gerotor_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})
