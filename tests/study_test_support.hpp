@@ -12,6 +12,8 @@
 
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include "commands.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/study.hpp"
@@ -65,6 +67,15 @@ inline Design small_design() {
   d.name = "Small pump";
   d.tolerances = {{"jc", ToleranceDistribution::uniform, 1 * units::um}, {"speed", ToleranceDistribution::normal, 100 * units::rpm}};
   return d;
+}
+
+/// `text` with its first `from` replaced by `to` (a run file tampered with); a `from` that is not in
+/// the text fails the test.
+inline std::string tampered(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
 }
 
 /// A design file in the scratch folder.

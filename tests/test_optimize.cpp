@@ -123,13 +123,7 @@ TEST(Optimization, HostileRunFilesAreRefused) {
   s.generations = 1;
   const std::string good = optimization_run_to_json(run_optimization(base, s).value());
   ASSERT_TRUE(optimization_run_from_json(good).ok());
-  auto tampered = [&](const std::string& from, const std::string& to) {
-    std::string text = good;
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return optimization_run_from_json(text);
-  };
+  auto tampered = [&](const std::string& from, const std::string& to) { return optimization_run_from_json(testing::tampered(good, from, to)); };
   EXPECT_FALSE(tampered("\"parameter\": \"e\"", "\"parameter\": \"foo\"").ok());
   EXPECT_FALSE(tampered("\"parameter\": \"e\"", "\"parameter\": \"H\"").ok());
   EXPECT_FALSE(tampered("\"unit_factor\": 0.001", "\"unit_factor\": 0").ok());

@@ -17,6 +17,7 @@
 #include "gerotor/design_io.hpp"
 #include "gerotor/pump.hpp"
 #include "gerotor/sweep.hpp"
+#include "study_test_support.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
@@ -232,13 +233,7 @@ TEST(Shards, HostileSweepFilesAreRefused) {
   options.shard = {0, 2};
   const std::string good = sweep_to_json(run_sweep(d, {parse_sweep_axis("jp=10:40:10um").value()}, options).value());
   ASSERT_TRUE(sweep_from_json(good).ok());
-  auto tampered = [&](const std::string& from, const std::string& to) {
-    std::string text = good;
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return sweep_from_json(text);
-  };
+  auto tampered = [&](const std::string& from, const std::string& to) { return sweep_from_json(testing::tampered(good, from, to)); };
   EXPECT_FALSE(tampered("\"total_points\": 4", "\"total_points\": 8").ok()) << "total not the grid's";
   EXPECT_FALSE(tampered("\"axis_values\": [\n    20.0", "\"axis_values\": [\n    30.0").ok()) << "a point off its grid position";
   EXPECT_FALSE(tampered("\"parameter\": \"jp\"", "\"parameter\": \"nonsense\"").ok());

@@ -124,13 +124,7 @@ TEST(Tolerance, TamperedRunFilesAreRefused) {
   options.corners = false;
   const std::string good = tolerance_run_to_json(run_tolerance_study(d, options).value());
   ASSERT_TRUE(tolerance_run_from_json(good).ok());
-  auto tampered = [&](const std::string& from, const std::string& to) {
-    std::string text = good;
-    const auto at = text.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    if (at != std::string::npos) text.replace(at, from.size(), to);
-    return tolerance_run_from_json(text);
-  };
+  auto tampered = [&](const std::string& from, const std::string& to) { return tolerance_run_from_json(testing::tampered(good, from, to)); };
   EXPECT_FALSE(tampered("\"seed\": 1", "\"seed\": 2").ok()) << "deviations are not those of the seed";
   EXPECT_FALSE(tampered("\"total_samples\": 4", "\"total_samples\": 5").ok());
   EXPECT_FALSE(tampered("\"count\": 1", "\"count\": 1000001").ok());
