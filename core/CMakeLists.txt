@@ -7,6 +7,7 @@ add_library(gerotor_core
   src/profile.cpp
   src/flow.cpp
   src/ports.cpp
+  src/port_overlap.cpp
   src/profile_svg.cpp
   src/pump.cpp
   src/result.cpp

@@ -13,6 +13,7 @@ add_executable(gerotor_tests
   test_data_import.cpp
   test_cli.cpp
   test_ports.cpp
+  test_port_overlap.cpp
   test_flow.cpp
   test_sweep.cpp
   test_torque.cpp

@@ -1,0 +1,54 @@
+// Exact overlap of a chamber with a port (docs/flow-models.md §Exact port overlaps).
+//
+// A chamber is bounded by four curves the core knows exactly: the arc of lobe k, the root piece of
+// gap k (the root circle G, or the conjugate root's polyline), the arc of lobe k+1 and the inner
+// profile between the two contacts. A port is the region of polar angle [open, close] about the
+// outer centre c, inside the circle of its outer radius about c and outside the circle of its inner
+// radius about the inner centre. Their common area follows from Green's theorem taken about c,
+//     A = ½∮ (q − c) × dq  over the boundary of chamber ∩ port,
+// which is the part of the chamber's boundary inside the port plus the part of the port's boundary
+// inside the chamber. The port's radial edges pass through c and contribute nothing; its circles
+// only where the radial bounds cut into the chambers (non-default bounds). Every piece has a closed
+// form (arcs, segments; the inner profile by its area primitive F), and the points where the curves
+// cross are found in closed form (line–circle, circle–circle, line/circle–segment) or, on the inner
+// profile, bracketed on a fixed sample grid and refined by the Illinois method to rounding. No
+// polygon and no clipping: the polygon overlaps by Clipper are the independent check in the tests.
+#pragma once
+
+#include <vector>
+
+#include "gerotor/rotor_pair.hpp"
+#include "gerotor/vec2.hpp"
+
+namespace gerotor {
+
+/// A port as a region about the outer centre c (fixed frame).
+struct PortRegion {
+  double open_rad = 0;        ///< first edge: polar angle about c
+  double close_rad = 0;       ///< second edge, open < close ≤ open + 2π (counterclockwise from open)
+  double inner_radius_m = 0;  ///< inner bound: a circle about the inner centre (origin)
+  double outer_radius_m = 0;  ///< outer bound: a circle about the outer centre c
+};
+
+/// Exact chamber–port overlaps for one rotor pair. Holds a sample grid of the inner profile (its own
+/// frame, built once) for bracketing crossings; keeps a pointer to `rotors`, which must outlive it.
+/// Thread-safe for concurrent calls (no mutable state).
+class ExactPortOverlap {
+ public:
+  explicit ExactPortOverlap(const RotorPair& rotors);
+
+  /// Area of chamber k at shaft angle φ inside the port (m²).
+  [[nodiscard]] double overlap_m2(int chamber, double shaft_angle_rad, const PortRegion& port) const;
+
+  /// Area of chamber k at φ by Green's theorem about c over its exact boundary pieces: equals
+  /// RotorPair::chamber_area (which integrates about the inner centre in the inner frame) to rounding.
+  [[nodiscard]] double chamber_area_by_pieces_m2(int chamber, double shaft_angle_rad) const;
+
+ private:
+  const RotorPair* rotors_;
+  double junction_polar_angle_rad_ = 0;  ///< polar angle about c (outer frame) of lobe 0's junction
+  double grid_step_rad_ = 0;             ///< the inner profile sampled every grid_step_rad_ in θ
+  std::vector<Vec2> grid_points_;        ///< P(j·grid_step) in the inner frame, one turn
+};
+
+}  // namespace gerotor
