@@ -228,6 +228,11 @@ Result<PortGeometry> build_ports(const RotorPair& rotors, const PortSettings& se
   return ports;
 }
 
+double connection_threshold_m2(const RotorPair& rotors) {
+  const int Z = rotors.tooth_count();
+  return connection_threshold_fraction * rotors.chamber_area(0, -pi / (Z - 1));  // chamber 0 at its largest
+}
+
 Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports) {
   const int Z = rotors.tooth_count();
   const double step = rotors.resolution().angular_step_rad;
@@ -297,8 +302,7 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   }
 
   // Connections, with a threshold above Clipper's 1 nm rounding; cross-connection is a design error.
-  const double largest = rotors.chamber_area(0, -pi / (Z - 1));  // chamber 0 at its largest
-  const double threshold = 1e-5 * largest;
+  const double threshold = connection_threshold_m2(rotors);
   table.connection.assign(cells, PortSide::none);
   for (std::size_t j = 0; j < count; ++j) {
     for (int k = 0; k < Z; ++k) {
@@ -315,9 +319,9 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
       table.connection[i] = to_inlet ? PortSide::inlet : (to_outlet ? PortSide::outlet : PortSide::none);
     }
   }
-  // Pressure sides: a sealed chamber keeps the pressure of the port it last left. Follow the chamber
-  // through its cycle: cell (j, k) has phase ψ = φ_j + 2πk/(Z−1) of chamber 0's cycle 2πZ/(Z−1);
-  // walk the cells in phase order twice so that the start settles.
+  // Pressure sides (pressure_side()): follow the chamber back through its cycle. Cell (j, k) has phase
+  // ψ = φ_j + 2πk/(Z−1) of chamber 0's cycle 2πZ/(Z−1); in phase order, the cell before a cell is the
+  // chamber one step earlier (cyclically: the cycle repeats).
   table.pressure_side = table.connection;
   const double cycle_length = 2 * pi * Z / (Z - 1);
   std::vector<std::pair<double, std::size_t>> by_phase;
@@ -328,15 +332,12 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
     }
   }
   std::sort(by_phase.begin(), by_phase.end());
-  PortSide last = PortSide::inlet;
-  for (int pass = 0; pass < 2; ++pass) {
-    for (const auto& [phase, i] : by_phase) {
-      if (table.connection[i] != PortSide::none) {
-        last = table.connection[i];
-      } else {
-        table.pressure_side[i] = last;
-      }
-    }
+  for (std::size_t position = 0; position < cells; ++position) {
+    const std::size_t i = by_phase[position].second;
+    if (table.connection[i] != PortSide::none) continue;
+    table.pressure_side[i] = pressure_side(
+        [&](std::size_t back) { return table.connection[by_phase[(position + cells - back % cells) % cells].second]; },
+        cells - 1);
   }
   return table;
 }

@@ -46,25 +46,23 @@ TorqueTable torque_table(const RotorPair& rotors, const PortGeometry& ports, con
   const int Z = rotors.tooth_count();
   const double H = rotors.geometry().width_m;
   const MeshState state = rotors.mesh_state(phi);
-  const double largest = rotors.chamber_area(0, -pi / (Z - 1));
-  const double threshold = 1e-5 * largest;  // as in port_table
+  const double threshold = connection_threshold_m2(rotors);  // as in port_table
   auto open_to = [&](int k, double angle) {
     const auto polygon = rotors.chamber_polygon(k, angle);
     if (intersection_area_m2(polygon, ports.outlet) > threshold) return PortSide::outlet;
     if (intersection_area_m2(polygon, ports.inlet) > threshold) return PortSide::inlet;
     return PortSide::none;
   };
+  // Sealed chambers: the rule of the port table, pressure_side(), walking chamber k back in time (it
+  // stays chamber k) one angular step at a time over a whole cycle.
+  const double step = rotors.resolution().angular_step_rad;
+  const auto steps = static_cast<std::size_t>(std::ceil(2 * pi * Z / (Z - 1) / step));
   for (int k = 0; k < Z; ++k) {
     ChamberTorque c;
     c.chamber = k;
     c.port = open_to(k, phi);
-    PortSide side = c.port;
-    // Sealed: the pressure of the port it last left, as in the port table — walk chamber k back in
-    // time (it stays chamber k) until it was open; none in a whole cycle: the inlet.
-    const double step = rotors.resolution().angular_step_rad;
-    const auto steps = static_cast<int>(std::ceil(2 * pi * Z / (Z - 1) / step));
-    for (int s = 1; side == PortSide::none && s <= steps; ++s) side = open_to(k, phi - s * step);
-    if (side == PortSide::none) side = PortSide::inlet;
+    const PortSide side = pressure_side(
+        [&](std::size_t back) { return back == 0 ? c.port : open_to(k, phi - static_cast<double>(back) * step); }, steps);
     c.assumed_side = c.port == PortSide::none ? side : PortSide::none;
     c.pressure_Pa = side == PortSide::outlet ? op.outlet_pressure_Pa : op.inlet_pressure_Pa;
     const Vec2 a = state.contact_points[static_cast<std::size_t>(k)];

@@ -1,7 +1,8 @@
 // Inlet and outlet kidney ports and their overlap with every chamber over a revolution
 // (docs/flow-models.md §Ports, paper Sect. 3.2). Overlaps come from polygon clipping (Clipper); a
-// chamber is connected to a port while its overlap exceeds a small threshold (1e-5 of the largest
-// chamber area).
+// chamber is connected to a port while its overlap exceeds connection_threshold_m2 (a fraction
+// connection_threshold_fraction of the largest chamber area); a sealed chamber's pressure side follows
+// the one rule pressure_side(), used by the port table and by the torque table alike.
 //
 // Port geometry (fixed frame): between a circle about the inner centre (default: the inner root
 // circle R2−e−S) and a circle about the outer centre (default: the outer root circle), cut by two
@@ -9,6 +10,7 @@
 // the lower half. By default each ray sits where the chamber at its extreme volume just touches it.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -54,6 +56,26 @@ Result<PortGeometry> build_ports(const RotorPair& rotors, const PortSettings& se
 
 enum class PortSide : std::uint8_t { none, inlet, outlet };
 
+/// A chamber counts as connected to a port while its overlap with the port exceeds this fraction of
+/// the largest chamber area: above Clipper's 1 nm rounding, far below any real opening.
+inline constexpr double connection_threshold_fraction = 1e-5;
+/// The overlap (m²) above which a chamber of these rotors counts as connected to a port:
+/// connection_threshold_fraction × the largest chamber area.
+double connection_threshold_m2(const RotorPair& rotors);
+
+/// The one rule for a chamber's pressure side: the port it is open to; sealed (open to neither), the
+/// port it last left; open to neither over a whole cycle, the inlet. `connection_back(s)` is the
+/// chamber's connection s steps back along its own cycle (s = 0: now), asked for s = 0, 1, … up to
+/// `steps_per_cycle` until one is open.
+template <class ConnectionBack>
+PortSide pressure_side(ConnectionBack&& connection_back, std::size_t steps_per_cycle) {
+  for (std::size_t s = 0; s <= steps_per_cycle; ++s) {
+    const PortSide side = connection_back(s);
+    if (side != PortSide::none) return side;
+  }
+  return PortSide::inlet;
+}
+
 /// Overlaps and connections at every angle of the revolution table, [angle j][chamber k].
 struct PortTable {
   int chamber_count = 0;
@@ -61,7 +83,8 @@ struct PortTable {
   std::vector<double> inlet_overlap_m2;
   std::vector<double> outlet_overlap_m2;
   std::vector<PortSide> connection;  ///< the port the chamber is open to, or none (sealed)
-  /// The pressure side of the chamber: its port, or for a sealed chamber the port it last left.
+  /// The pressure side of the chamber (pressure_side()): its port, or for a sealed chamber the port it
+  /// last left.
   std::vector<PortSide> pressure_side;
   [[nodiscard]] std::size_t index(std::size_t angle, int chamber) const {
     return angle * static_cast<std::size_t>(chamber_count) + static_cast<std::size_t>(chamber);
