@@ -40,6 +40,7 @@ if(GEROTOR_BUILD_CAD)
   add_subdirectory(cad)
 endif()
 add_subdirectory(cli)
+add_subdirectory(examples)
 
 if(GEROTOR_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/profile_svg.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/optimize.hpp"
 #include "gerotor/study.hpp"
 #include "gerotor/sweep.hpp"
@@ -76,11 +76,10 @@ BENCHMARK(chamber_polygons_one_angle)->Unit(benchmark::kMicrosecond);
 
 void profile_svg(benchmark::State& state) {
   const gerotor::Design design = load("aerospace-fuel-pump.json");
-  const auto rotors = gerotor::RotorPair::build(design).value();
+  const auto analysis = gerotor::analyze(design).value();
   gerotor::ProfileSvgOptions options;
-  options.volume_scale_max_m3 = 2.3e-7;
   for (auto _ : state) {
-    auto svg = gerotor::render_profile_svg(design, rotors, options);
+    auto svg = gerotor::render_profile_svg(analysis, options);
     benchmark::DoNotOptimize(svg);
   }
 }
@@ -104,7 +103,7 @@ BENCHMARK_CAPTURE(flow_analysis, aerospace_fuel_pump_Z9_arcs, "aerospace-fuel-pu
 void full_pump_analysis(benchmark::State& state, const char* file) {
   const gerotor::Design design = load(file);
   for (auto _ : state) {
-    auto analysis = gerotor::analyze_pump(design);
+    auto analysis = gerotor::analyze(design);
     benchmark::DoNotOptimize(analysis);
   }
 }
@@ -116,7 +115,7 @@ BENCHMARK_CAPTURE(full_pump_analysis, coolant_pump_Z6_conjugate, "conjugate-cool
 void full_pump_analysis_small_lobe(benchmark::State& state) {
   const gerotor::Design design = small_lobe_design();
   for (auto _ : state) {
-    auto analysis = gerotor::analyze_pump(design);
+    auto analysis = gerotor::analyze(design);
     benchmark::DoNotOptimize(analysis);
   }
 }

@@ -14,10 +14,10 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/profile_svg.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/results_io.hpp"
 #include "gerotor/rotor_pair.hpp"
 #include "gerotor/sweep.hpp"
@@ -40,15 +40,14 @@ std::optional<RotorPair> build(const LoadedDesign& loaded, std::ostream& err, in
   return std::move(rotors).value();
 }
 
-std::optional<PumpAnalysis> analyze_loaded(const LoadedDesign& loaded, const RotorPair& rotors, std::ostream& err,
-                                    int& exit_code) {
-  Result<PumpAnalysis> pump = analyze_pump(rotors, loaded.design);
-  if (!pump) {
-    report_diagnostics(err, "invalid design", loaded.label, pump.diagnostics());
+std::optional<Analysis> analyze_loaded(const LoadedDesign& loaded, std::ostream& err, int& exit_code) {
+  Result<Analysis> analysis = analyze(loaded.design);
+  if (!analysis) {
+    report_diagnostics(err, "invalid design", loaded.label, analysis.diagnostics());
     exit_code = exit_invalid;
     return std::nullopt;
   }
-  return std::move(pump).value();
+  return std::move(analysis).value();
 }
 
 /// volumes.csv → volumes-summary.csv; a name without an extension gets ".csv".
@@ -197,18 +196,16 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
     if (analyze->parsed()) {
       auto loaded = load(design_path, err, exit_code);
       if (!loaded) return exit_code;
-      auto rotors = build(*loaded, err, exit_code);
-      if (!rotors) return exit_code;
-      auto pump = analyze_loaded(*loaded, *rotors, err, exit_code);
-      if (!pump) return exit_code;
-      const PumpAnalysis& analysis = *pump;
+      auto analyzed = analyze_loaded(*loaded, err, exit_code);
+      if (!analyzed) return exit_code;
+      const Analysis& analysis = *analyzed;
       if (torque_output) {
         if (!std::isfinite(analyze_angle_deg)) {
           err << "error: argument: --angle must be a finite number of degrees\n";
           return exit_invalid;
         }
         const double reduced = std::fmod(std::fmod(analyze_angle_deg, 360.0) + 360.0, 360.0);
-        const TorqueTable table = torque_table(*rotors, analysis.flow.ports, loaded->design.operating, reduced * units::degree);
+        const TorqueTable table = torque_table(analysis, reduced * units::degree);
         return emit(out, err, json_output ? torque_table_json(table) : torque_table_text(table));
       }
       if (!csv_path.empty()) {
@@ -217,9 +214,9 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
           return exit_invalid;
         }
         write_text_file(csv_path, revolution_to_csv(analysis));
-        write_text_file(summary_path_for(csv_path), summary_to_csv(loaded->design, analysis));
+        write_text_file(summary_path_for(csv_path), summary_to_csv(analysis));
       }
-      std::string text = json_output ? analysis_to_json(loaded->design, analysis) : analysis_report_text(loaded->design, analysis);
+      std::string text = json_output ? analysis_to_json(analysis) : analysis_report_text(analysis);
       if (!csv_path.empty() && !json_output) {
         text += "\nWrote " + csv_path + " and " + summary_path_for(csv_path).string() + "\n";
       }
@@ -228,9 +225,10 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
     if (check->parsed()) {
       auto loaded = load(check_path, err, exit_code);
       if (!loaded) return exit_code;
-      auto rotors = build(*loaded, err, exit_code);
-      if (!rotors) return exit_code;
-      if (!analyze_loaded(*loaded, *rotors, err, exit_code)) return exit_code;  // port rules too
+      if (const Diagnostics problems = gerotor::check(loaded->design); !problems.empty()) {  // the port rules too
+        report_diagnostics(err, "invalid design", loaded->label, problems);
+        return exit_invalid;
+      }
       return emit(out, err,
                   "valid: " + loaded->label + " (" + (loaded->design.name.empty() ? "unnamed" : loaded->design.name) +
                       ", Z = " + std::to_string(loaded->design.geometry.tooth_count) + ", " +
@@ -246,17 +244,11 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       if (!outputs_are_distinct(err, {{"design file", profile_path}}, {{"--svg", svg_path}})) return exit_invalid;
       auto loaded = load(profile_path, err, exit_code);
       if (!loaded) return exit_code;
-      auto rotors = build(*loaded, err, exit_code);
-      if (!rotors) return exit_code;
-      auto pump = analyze_loaded(*loaded, *rotors, err, exit_code);
-      if (!pump) return exit_code;
+      auto analysis = analyze_loaded(*loaded, err, exit_code);
+      if (!analysis) return exit_code;
       ProfileSvgOptions options;
       options.shaft_angle_rad = angle_deg * units::degree;
-      options.volume_scale_min_m3 = pump->geometry.summary.minimum.volume_m3;
-      options.volume_scale_max_m3 = pump->geometry.summary.maximum.volume_m3;
-      options.inlet_port = pump->flow.ports.inlet;
-      options.outlet_port = pump->flow.ports.outlet;
-      write_text_file(svg_path, render_profile_svg(loaded->design, *rotors, options));
+      write_text_file(svg_path, render_profile_svg(*analysis, options));
       return emit(out, err, "Wrote " + svg_path + " (shaft angle " + strprintf("%g", angle_deg) + " deg)\n");
     }
     if (export_command->parsed()) {
@@ -309,9 +301,9 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       if (want_inner) shapes.push_back(solids->inner);
       if (want_outer) shapes.push_back(solids->outer);
       if (want_ports || want_housing) {
-        auto pump = analyze_loaded(*loaded, *rotors, err, exit_code);
-        if (!pump) return exit_code;
-        auto housing = cad::build_housing_parts(*rotors, pump->flow.ports);
+        auto analysis = analyze_loaded(*loaded, err, exit_code);  // the ports: the port rules too
+        if (!analysis) return exit_code;
+        auto housing = cad::build_housing_parts(*analysis);
         if (!housing) {
           for (const Diagnostic& d : housing.diagnostics()) err << "error: " << d.rule << ": " << d.message << '\n';
           return exit_io_error;

@@ -1,6 +1,6 @@
 # gerotor_core: plain C++20 — parameters, validation, profiles, kinematics, chambers, analysis, files.
 add_library(gerotor_core
-  src/analysis.cpp
+  src/geometric_analysis.cpp
   src/data_import.cpp
   src/design_io.cpp
   src/file_io.cpp
@@ -8,7 +8,7 @@ add_library(gerotor_core
   src/flow.cpp
   src/ports.cpp
   src/profile_svg.cpp
-  src/pump.cpp
+  src/analyze.cpp
   src/result.cpp
   src/svg_plot.cpp
   src/nsga2.cpp

@@ -16,7 +16,7 @@
 #include "gerotor/design_io.hpp"
 #include "gerotor/file_io.hpp"
 #include "gerotor/optimize.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/sweep.hpp"
 #include "gerotor/tolerance.hpp"
 #include "gerotor/validation.hpp"
@@ -98,20 +98,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   d.resolution.envelope_positions = 24;
   d.resolution.envelope_samples_per_tooth = 64;
   if (!gerotor::validate(d).empty()) return 0;
-  const auto pump = gerotor::analyze_pump(d);
+  const auto pump = gerotor::analyze(d);
   if (!pump) return 0;
-  const auto& s = pump->geometry.summary;
+  const auto& s = pump->geometry().summary;
   check_finite(s.displacement_m3_per_rev);
   check_finite(s.flow_irregularity);
-  check_finite(pump->volumetric.paper.volumetric_efficiency);
-  check_finite(pump->volumetric.refined.volumetric_efficiency);
-  check_finite(pump->mechanical.total_efficiency);
-  check_finite(pump->mechanical.paper_mechanical_efficiency);
-  check_finite(pump->mechanical.shaft_power_W);
-  check_finite(pump->mechanical.viscous.paper_power_W);
-  check_finite(pump->mechanical.viscous.refined_power_W);
-  for (double t : pump->mechanical.shaft_pressure_torque_Nm_per_angle) check_finite(t);
-  const auto table = gerotor::torque_table(*gerotor::RotorPair::build(d), pump->flow.ports, d.operating, 0.3);
+  check_finite(pump->volumetric().paper.volumetric_efficiency);
+  check_finite(pump->volumetric().refined.volumetric_efficiency);
+  check_finite(pump->mechanical().total_efficiency);
+  check_finite(pump->mechanical().paper_mechanical_efficiency);
+  check_finite(pump->mechanical().shaft_power_W);
+  check_finite(pump->mechanical().viscous.paper_power_W);
+  check_finite(pump->mechanical().viscous.refined_power_W);
+  for (double t : pump->mechanical().shaft_pressure_torque_Nm_per_angle) check_finite(t);
+  const auto table = gerotor::torque_table(*pump, 0.3);
   check_finite(table.shaft_pressure_torque_Nm);
   // Round trip: what we write we read back to the same values.
   const auto again = gerotor::parse_design_json(gerotor::design_to_json(d));

@@ -1,7 +1,7 @@
 // Google Benchmark of gerotor-studio's update path, run under Xvfb:
 //   xvfb-run -a -s "-screen 0 1280x800x24" build/release/gui/gerotor_gui_bench
 // One iteration = one full update of the main window (1280×800) for the default example design:
-// set a parameter through the controller (validate + analyze_pump), then synchronously repaint the
+// set a parameter through the controller (validate + analyze()), then synchronously repaint the
 // whole window (design panel, 2D view, the visible plot, results, 3D view) and flush the events.
 // Each benchmark runs single updates repeatedly and reports their median (and mean, max).
 #include <benchmark/benchmark.h>

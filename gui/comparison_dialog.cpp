@@ -57,17 +57,17 @@ const std::vector<QuantityChoice>& quantities() {
 }
 
 /// Model curve (SI abscissa rad, SI values) of a quantity.
-void model_curve(const PumpAnalysis& a, int quantity, std::vector<double>& x, std::vector<double>& y) {
-  const RevolutionTable& rev = a.geometry.revolution;
+void model_curve(const Analysis& a, int quantity, std::vector<double>& x, std::vector<double>& y) {
+  const RevolutionTable& rev = a.geometry().revolution;
   x = rev.shaft_angle_rad;
   y.resize(x.size());
   for (std::size_t j = 0; j < x.size(); ++j) {
     switch (quantity) {
-      case 0: y[j] = a.volumetric.real_flow_m3_s_per_angle[j]; break;
-      case 1: y[j] = a.volumetric.theoretical_flow_real_ports_m3_s_per_angle[j]; break;
+      case 0: y[j] = a.volumetric().real_flow_m3_s_per_angle[j]; break;
+      case 1: y[j] = a.volumetric().theoretical_flow_real_ports_m3_s_per_angle[j]; break;
       case 2: y[j] = rev.volume(j, 0); break;
-      case 3: y[j] = a.mechanical.shaft_pressure_torque_Nm_per_angle[j]; break;
-      default: y[j] = a.flow.port_table.inlet_overlap_m2[a.flow.port_table.index(j, 0)]; break;
+      case 3: y[j] = a.mechanical().shaft_pressure_torque_Nm_per_angle[j]; break;
+      default: y[j] = a.flow().port_table.inlet_overlap_m2[a.flow().port_table.index(j, 0)]; break;
     }
   }
 }
@@ -213,7 +213,7 @@ QString ComparisonDialog::apply() {
     metrics_->setText(QStringLiteral("<span style='color:#a40000'>%1</span>").arg(message.toHtmlEscaped()));
     return QStringLiteral("error: ") + message;
   };
-  const PumpAnalysis* analysis = controller_->analysis();
+  const Analysis* analysis = controller_->analysis();
   if (analysis == nullptr) return fail(QStringLiteral("the design is invalid: no model to compare with"));
   if (table_->data.columns.empty()) return fail(QStringLiteral("no data loaded"));
   const int q = quantity_->currentIndex();

@@ -62,7 +62,7 @@ Controller::Controller(QObject* parent) : QObject(parent) {
 
 std::size_t Controller::angleIndex() const {
   if (!analysis_) return 0;
-  const auto& angles = analysis_->geometry.revolution.shaft_angle_rad;
+  const auto& angles = analysis_->geometry().revolution.shaft_angle_rad;
   if (angles.size() < 2) return 0;
   const double step = angles[1] - angles[0];
   const auto n = static_cast<long>(angles.size());
@@ -92,7 +92,7 @@ void Controller::applyDesign(const Design& design) {
 
 namespace {
 
-/// Rough cost of analyze_pump relative to the examples (angles × profile samples × teeth, plus the
+/// Rough cost of analyze() relative to the examples (angles × profile samples × teeth, plus the
 /// conjugate envelope): above the threshold (≈ 20 ms) the analysis runs in the worker.
 bool is_expensive(const Design& d) {
   const double angles = 2 * std::numbers::pi / std::max(d.resolution.angular_step_rad, 1e-6);
@@ -105,28 +105,20 @@ bool is_expensive(const Design& d) {
 }
 
 struct AnalysisOutcome {
-  std::optional<RotorPair> rotors;
-  std::optional<PumpAnalysis> analysis;
+  std::optional<Analysis> analysis;
   Diagnostics diagnostics;
 };
 
-/// Builds and analyses a design that passed validate(); never throws.
+/// Analyses a design that passed validate(); never throws.
 AnalysisOutcome analyse(const Design& design) {
   AnalysisOutcome out;
   try {
-    auto rotors = RotorPair::build(design);
-    if (!rotors) {
-      out.diagnostics = rotors.diagnostics();
-      return out;
-    }
-    out.rotors.emplace(std::move(rotors).value());
-    auto pump = analyze_pump(*out.rotors, design);
-    if (!pump) out.diagnostics = pump.diagnostics();
-    else out.analysis.emplace(std::move(pump).value());
+    auto analysis = analyze(design);
+    if (!analysis) out.diagnostics = analysis.diagnostics();
+    else out.analysis.emplace(std::move(analysis).value());
   } catch (const std::exception& error) {
     out.diagnostics = {Diagnostic{rule::internal_error, error.what()}};
   }
-  if (!out.analysis) out.rotors.reset();
   return out;
 }
 
@@ -142,7 +134,6 @@ void Controller::recompute() {
   ++analysis_generation_;
   diagnostics_.clear();
   analysis_.reset();
-  rotors_.reset();
   busy_ = false;
   try {
     Diagnostics rules = validate(design_);
@@ -160,7 +151,6 @@ void Controller::recompute() {
     return;
   }
   AnalysisOutcome out = analyse(design_);
-  rotors_ = std::move(out.rotors);
   analysis_ = std::move(out.analysis);
   diagnostics_ = std::move(out.diagnostics);
   noteGeometry();
@@ -186,7 +176,6 @@ void Controller::startAnalysisWorker() {
       if (worker_.joinable()) worker_.join();
       if (generation == analysis_generation_) {
         busy_ = false;
-        rotors_ = std::move(out->rotors);
         analysis_ = std::move(out->analysis);
         diagnostics_ = std::move(out->diagnostics);
         noteGeometry();

@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "gerotor/design.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/result.hpp"
 #include "gerotor/rotor_pair.hpp"
 
@@ -34,8 +34,9 @@ class Controller : public QObject {
   [[nodiscard]] bool isBusy() const { return busy_; }
   /// Empty when the design is valid; otherwise every violated rule with its values.
   [[nodiscard]] const Diagnostics& diagnostics() const { return diagnostics_; }
-  [[nodiscard]] const PumpAnalysis* analysis() const { return analysis_ ? &*analysis_ : nullptr; }
-  [[nodiscard]] const RotorPair* rotors() const { return rotors_ ? &*rotors_ : nullptr; }
+  /// The latest analysis (it owns its design, rotors and results; copy it to hand it to a worker).
+  [[nodiscard]] const Analysis* analysis() const { return analysis_ ? &*analysis_ : nullptr; }
+  [[nodiscard]] const RotorPair* rotors() const { return analysis_ ? &analysis_->rotors() : nullptr; }
   [[nodiscard]] double shaftAngle() const { return shaft_angle_rad_; }
   [[nodiscard]] QUndoStack* undoStack() { return &undo_stack_; }
   [[nodiscard]] const QString& filePath() const { return file_path_; }
@@ -83,8 +84,7 @@ class Controller : public QObject {
   void noteGeometry();
 
   Design design_;
-  std::optional<RotorPair> rotors_;
-  std::optional<PumpAnalysis> analysis_;
+  std::optional<Analysis> analysis_;
   Diagnostics diagnostics_;
   double shaft_angle_rad_ = 0;
   QUndoStack undo_stack_;

@@ -397,9 +397,8 @@ void MainWindow::exportInteractive(ExportKind kind) {
 }
 
 QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
-  const PumpAnalysis* analysis = controller_->analysis();
+  const Analysis* analysis = controller_->analysis();
   const RotorPair* rotors = controller_->rotors();
-  const Design& design = controller_->design();
   const double angle = controller_->shaftAngle();
   const bool needs_analysis = kind != ExportKind::plot_png && kind != ExportKind::plot_svg && kind != ExportKind::view2d_png &&
                               kind != ExportKind::view2d_svg;
@@ -412,7 +411,7 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
       case ExportKind::dxf: return write_text(path, cad::profiles_dxf(*rotors, angle));
       case ExportKind::svg_profiles: return write_text(path, cad::profiles_svg(*rotors, angle));
       case ExportKind::results_csv: return write_text(path, revolution_to_csv(*analysis));
-      case ExportKind::results_json: return write_text(path, analysis_to_json(design, *analysis));
+      case ExportKind::results_json: return write_text(path, analysis_to_json(*analysis));
       case ExportKind::map_csv: {
         const SweepResult* map = plots_->mapView()->result();
         if (map == nullptr) return QStringLiteral("no efficiency map computed yet");
@@ -445,15 +444,13 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
   export_cancel_ = cancel;
   auto outcome = std::make_shared<QString>();
   auto done = std::make_shared<std::atomic<bool>>(false);
-  const PortGeometry ports = analysis->flow.ports;
+  const Analysis shared = *analysis;  // the worker shares the analysis' rotors and ports
   const std::string temporary = part.toStdString();
-  export_worker_ = std::thread([design, ports, angle, kind, temporary, cancel, outcome, done] {
+  export_worker_ = std::thread([shared, angle, kind, temporary, cancel, outcome, done] {
     try {
-      auto pair = RotorPair::build(design);
-      if (!pair) throw std::runtime_error(format_diagnostics(pair.diagnostics()));
-      auto solids = cad::build_rotor_solids(*pair, angle);
+      auto solids = cad::build_rotor_solids(shared.rotors(), angle);
       if (!solids) throw std::runtime_error(format_diagnostics(solids.diagnostics()));
-      auto housing = cad::build_housing_parts(*pair, ports);
+      auto housing = cad::build_housing_parts(shared);
       if (!housing) throw std::runtime_error(format_diagnostics(housing.diagnostics()));
       const std::vector<TopoDS_Shape> shapes = {solids->inner, solids->outer, housing->port_plate, housing->housing};
       if (!cancel->load()) {

@@ -279,31 +279,29 @@ void OcctView::requestRebuild() {
 
 void OcctView::startWorker() {
   if (worker_.joinable()) worker_.join();
-  const Design design = controller_->design();
-  const PortGeometry ports = controller_->analysis()->flow.ports;
+  const Analysis analysis = *controller_->analysis();  // shares the controller's rotors and ports
   const std::uint64_t generation = controller_->geometryGeneration();
   building_ = true;
   building_generation_ = generation;
-  worker_ = std::thread([this, design, ports, generation] {
+  worker_ = std::thread([this, analysis, generation] {
     lower_this_threads_priority();
     auto parts = std::make_shared<BuiltParts>();
     parts->generation = generation;
     try {
-      auto rotors = RotorPair::build(design);
-      if (!rotors) throw std::runtime_error(format_diagnostics(rotors.diagnostics()));
+      const Design& design = analysis.design();
       const double deflection = display_deflection_mm(design);
       // The housing parts on a second thread while this one builds the rotors; each meshed here, off
       // the UI thread, so that the AIS shapes use the triangulation as it is.
-      auto housing_job = std::async(std::launch::async, [&rotors, &ports, deflection] {
+      auto housing_job = std::async(std::launch::async, [&analysis, deflection] {
         lower_this_threads_priority();
-        auto built = cad::build_housing_parts(*rotors, ports);
+        auto built = cad::build_housing_parts(analysis);
         if (built) {
           BRepMesh_IncrementalMesh plate_mesh(built.value().port_plate, deflection, false, 0.35, false);
           BRepMesh_IncrementalMesh housing_mesh(built.value().housing, deflection, false, 0.35, false);
         }
         return built;
       });
-      auto solids = cad::build_rotor_solids(*rotors, 0.0, display_points_per_tooth);
+      auto solids = cad::build_rotor_solids(analysis.rotors(), 0.0, display_points_per_tooth);
       if (solids) {
         BRepMesh_IncrementalMesh inner_mesh(solids.value().inner, deflection, false, 0.35, false);
         BRepMesh_IncrementalMesh outer_mesh(solids.value().outer, deflection, false, 0.35, false);

@@ -165,7 +165,7 @@ void PlotsPanel::refreshPlot(PlotKind kind) {
   const auto index = static_cast<std::size_t>(kind);
   stale_[index] = false;
   Plot& plot = plots_[index];
-  const PumpAnalysis* analysis = controller_->analysis();
+  const Analysis* analysis = controller_->analysis();
   if (analysis == nullptr) {
     for (QLineSeries* series : plot.series) series->clear();
     plot.crosshair->clear();
@@ -173,7 +173,7 @@ void PlotsPanel::refreshPlot(PlotKind kind) {
     return;
   }
   plot.chart->setTitle(plotTitle(kind));
-  const RevolutionTable& rev = analysis->geometry.revolution;
+  const RevolutionTable& rev = analysis->geometry().revolution;
   const int Z = rev.chamber_count;
   const std::size_t n = rev.angle_count();
   QList<QPointF> points;
@@ -194,7 +194,7 @@ void PlotsPanel::refreshPlot(PlotKind kind) {
     }
     case PlotKind::ports: {
       setSeriesCount(plot, 2, {QStringLiteral("inlet overlap"), QStringLiteral("outlet overlap")});
-      const PortTable& table = analysis->flow.port_table;
+      const PortTable& table = analysis->flow().port_table;
       fill(0, [&](std::size_t j) { return table.inlet_overlap_m2[table.index(j, 0)] / units::mm2; });
       fill(1, [&](std::size_t j) { return table.outlet_overlap_m2[table.index(j, 0)] / units::mm2; });
       plot.series[0]->setPen(QPen(QColor(0, 90, 200), 2));
@@ -203,8 +203,8 @@ void PlotsPanel::refreshPlot(PlotKind kind) {
     }
     case PlotKind::flow: {
       setSeriesCount(plot, 3, {QStringLiteral("ideal ports"), QStringLiteral("theoretical, real ports"),
-                               QStringLiteral("real (") + QString::fromUtf8(to_string(analysis->volumetric.headline)) + ")"});
-      const VolumetricResult& vol = analysis->volumetric;
+                               QStringLiteral("real (") + QString::fromUtf8(to_string(analysis->volumetric().headline)) + ")"});
+      const VolumetricResult& vol = analysis->volumetric();
       fill(0, [&](std::size_t j) { return rev.ideal_flow_m3_s[j] / units::litre_per_min; });
       fill(1, [&](std::size_t j) { return vol.theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min; });
       fill(2, [&](std::size_t j) { return vol.real_flow_m3_s_per_angle[j] / units::litre_per_min; });
@@ -217,7 +217,7 @@ void PlotsPanel::refreshPlot(PlotKind kind) {
     case PlotKind::torque: {
       setSeriesCount(plot, 4, {QStringLiteral("shaft M_i + (Z−1)/Z·M_o"), QStringLiteral("inner rotor M_i"),
                                QStringLiteral("outer rotor M_o"), QStringLiteral("ideal ΔP·D/2π")});
-      const MechanicalResult& mech = analysis->mechanical;
+      const MechanicalResult& mech = analysis->mechanical();
       fill(0, [&](std::size_t j) { return mech.shaft_pressure_torque_Nm_per_angle[j]; });
       fill(1, [&](std::size_t j) { return mech.inner_pressure_torque_Nm_per_angle[j]; });
       fill(2, [&](std::size_t j) { return mech.outer_pressure_torque_Nm_per_angle[j]; });
@@ -247,15 +247,13 @@ void PlotsPanel::ensureFresh(PlotKind kind) {
 }
 
 void PlotsPanel::refreshTorqueTable() {
-  const PumpAnalysis* analysis = controller_->analysis();
-  const RotorPair* rotors = controller_->rotors();
-  if (analysis == nullptr || rotors == nullptr) {
+  const Analysis* analysis = controller_->analysis();
+  if (analysis == nullptr) {
     torque_table_->clear();
     torque_table_->setRowCount(0);
     return;
   }
-  const TorqueTable table =
-      torque_table(*rotors, analysis->flow.ports, controller_->design().operating, controller_->shaftAngle());
+  const TorqueTable table = torque_table(*analysis, controller_->shaftAngle());
   const QStringList headers = {QStringLiteral("chamber"), QStringLiteral("port"), QStringLiteral("p (bar)"),
                                QStringLiteral("F_inner x (N)"), QStringLiteral("F_inner y (N)"), QStringLiteral("M_inner (N·m)"),
                                QStringLiteral("F_outer x (N)"), QStringLiteral("F_outer y (N)"), QStringLiteral("M_outer (N·m)")};
@@ -348,7 +346,7 @@ ResultPanel::ResultPanel(Controller* controller, QWidget* parent) : QTextBrowser
 }
 
 void ResultPanel::refresh() {
-  const PumpAnalysis* a = controller_->analysis();
+  const Analysis* a = controller_->analysis();
   if (a == nullptr && controller_->isBusy()) {
     setHtml(QStringLiteral("<h3>Analysing…</h3><p>The design's resolution makes the analysis slow; it runs in the background.</p>"));
     return;
@@ -363,9 +361,9 @@ void ResultPanel::refresh() {
     return;
   }
   const Design& d = controller_->design();
-  const GeometricSummary& s = a->geometry.summary;
-  const LeakageBreakdown& leak = a->volumetric.headline_breakdown();
-  const MechanicalResult& m = a->mechanical;
+  const GeometricSummary& s = a->geometry().summary;
+  const LeakageBreakdown& leak = a->volumetric().headline_breakdown();
+  const MechanicalResult& m = a->mechanical();
   const auto row = [](const QString& name, double value, const char* unit, int decimals = 4) {
     return QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td>%3</td></tr>")
         .arg(name, QString::number(value, 'f', decimals), QString::fromUtf8(unit));
@@ -378,14 +376,14 @@ void ResultPanel::refresh() {
   html += row(QStringLiteral("irregularity, ideal ports"), s.flow_irregularity * 100, "%", 3);
   html += row(QStringLiteral("inter-profile leakage"), leak.inter_profile_m3_s / units::litre_per_min, "L/min");
   html += row(QStringLiteral("inter-face leakage"), leak.inter_face_m3_s / units::litre_per_min, "L/min");
-  html += row(QStringLiteral("real flow Q_r (") + QString::fromUtf8(to_string(a->volumetric.headline)) + ")",
+  html += row(QStringLiteral("real flow Q_r (") + QString::fromUtf8(to_string(a->volumetric().headline)) + ")",
               leak.real_flow_m3_s / units::litre_per_min, "L/min");
   html += row(QStringLiteral("volumetric efficiency η_vol"), leak.volumetric_efficiency * 100, "%", 3);
   html += row(QStringLiteral("mean shaft pressure torque"), m.mean_shaft_pressure_torque_Nm, "N·m");
   html += row(QStringLiteral("hydromechanical efficiency η_hm"), m.hydromechanical_efficiency_refined_viscous * 100, "%", 3);
   html += row(QStringLiteral("total efficiency η"), m.total_efficiency * 100, "%", 3);
   html += row(QStringLiteral("shaft power"), m.shaft_power_W, "W", 1);
-  html += row(QStringLiteral("trapped volume / rev"), a->flow.trapped_volume_per_rev_m3 / units::mm3, "mm³", 3);
+  html += row(QStringLiteral("trapped volume / rev"), a->flow().trapped_volume_per_rev_m3 / units::mm3, "mm³", 3);
   html += QStringLiteral("</table><p><small>ΔP = %1 bar at %2 rpm, jp = %3 µm, jc = %4 µm</small></p>")
               .arg((d.operating.outlet_pressure_Pa - d.operating.inlet_pressure_Pa) / units::bar, 0, 'g', 5)
               .arg(d.operating.speed_rad_s / units::rpm, 0, 'g', 6)

@@ -69,7 +69,7 @@ void ProfileView::paintEvent(QPaintEvent*) {
   painter.setRenderHint(QPainter::Antialiasing, true);
   const Design& design = controller_->design();
   const RotorPair* rotors = controller_->rotors();
-  const PumpAnalysis* analysis = controller_->analysis();
+  const Analysis* analysis = controller_->analysis();
   if ((rotors == nullptr || analysis == nullptr) && controller_->isBusy()) {
     painter.setPen(QColor(80, 80, 80));
     painter.drawText(rect(), Qt::AlignCenter, QStringLiteral("Analysing the design (fine resolution) in the background…"));
@@ -116,9 +116,9 @@ void ProfileView::paintEvent(QPaintEvent*) {
 
   // Chambers.
   const auto chambers = rotors->chamber_polygons(phi);
-  const double vmin = analysis->geometry.summary.minimum.volume_m3;
-  const double vmax = analysis->geometry.summary.maximum.volume_m3;
-  const PortTable& table = analysis->flow.port_table;
+  const double vmin = analysis->geometry().summary.minimum.volume_m3;
+  const double vmax = analysis->geometry().summary.maximum.volume_m3;
+  const PortTable& table = analysis->flow().port_table;
   const std::size_t j = controller_->angleIndex();
   for (std::size_t k = 0; k < chambers.size(); ++k) {
     QColor fill;
@@ -139,7 +139,7 @@ void ProfileView::paintEvent(QPaintEvent*) {
   }
 
   // Ports (fixed in the plate): hatched outlines over the chambers.
-  const PortGeometry& ports = analysis->flow.ports;
+  const PortGeometry& ports = analysis->flow().ports;
   painter.setBrush(QBrush(QColor(0, 90, 200, 110), Qt::BDiagPattern));
   painter.setPen(QPen(QColor(0, 70, 170), 1.6 * pixel_mm, Qt::DashLine));
   painter.drawPolygon(to_polygon(ports.inlet));
@@ -200,7 +200,7 @@ void ProfileView::paintEvent(QPaintEvent*) {
   const QPointF centre_label = to_pixels(e_mm, 0);
   painter.drawText(centre_label + QPointF(6, -6), QStringLiteral("e = %1 mm").arg(e_mm, 0, 'g', 6));
 
-  const GeometricSummary& summary = analysis->geometry.summary;
+  const GeometricSummary& summary = analysis->geometry().summary;
   const QString legend =
       QStringLiteral("φ = %1°   φ_ext = %2°\nZ = %3, R2 = %4 mm, S = %5 mm, H = %6 mm\nD = %7 cm³/rev")
           .arg(phi / units::degree, 0, 'f', 1)

@@ -265,18 +265,18 @@ class GuiTest : public QObject {
     QVERIFY(window_->resultPanel()->toPlainText().contains(QStringLiteral("Analysing")));
     QVERIFY(wait_for([this] { return !controller()->isBusy(); }, 60000));
     QVERIFY(controller()->isValid());
-    QCOMPARE(controller()->analysis()->geometry.revolution.angle_count(), std::size_t{7200});
+    QCOMPARE(controller()->analysis()->geometry().revolution.angle_count(), std::size_t{7200});
     QCOMPARE(window_->plotsPanel()->seriesPoints(PlotKind::volumes, 0).size(), 7200);
     // A result for a design that changed meanwhile is dropped: go fine, then straight back.
     controller()->undoStack()->undo();
-    QCOMPARE(controller()->analysis()->geometry.revolution.angle_count(), std::size_t{360});
+    QCOMPARE(controller()->analysis()->geometry().revolution.angle_count(), std::size_t{360});
     set_spin(window_->designPanel()->editor("angular_step"), 0.05);
     QVERIFY(controller()->isBusy());
     controller()->undoStack()->undo();
     QVERIFY(!controller()->isBusy());
     QTest::qWait(1500);  // the worker finishes meanwhile
     QVERIFY(!controller()->isBusy());
-    QCOMPARE(controller()->analysis()->geometry.revolution.angle_count(), std::size_t{360});
+    QCOMPARE(controller()->analysis()->geometry().revolution.angle_count(), std::size_t{360});
   }
 
   void saveThenLoadGivesTheSameDesign() {
@@ -822,14 +822,14 @@ class GuiTest : public QObject {
 
   void comparisonOverlaysDataAndReportsErrors() {
     // Synthetic "bench data": the model's real flow + 0.1 L/min, every 10°, angles in degrees.
-    const PumpAnalysis* analysis = controller()->analysis();
+    const Analysis* analysis = controller()->analysis();
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("bench.csv"));
     QFile file(path);
     QVERIFY(file.open(QIODevice::WriteOnly));
     file.write("angle_deg;Q_L_min\n");
     for (int j = 0; j < 360; j += 10) {
-      const double q = analysis->volumetric.real_flow_m3_s_per_angle[static_cast<std::size_t>(j)] / units::litre_per_min + 0.1;
+      const double q = analysis->volumetric().real_flow_m3_s_per_angle[static_cast<std::size_t>(j)] / units::litre_per_min + 0.1;
       file.write(QStringLiteral("%1;%2\n").arg(j).arg(q, 0, 'f', 12).replace(QLatin1Char('.'), QLatin1Char(',')).toUtf8());
     }
     file.close();

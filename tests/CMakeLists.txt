@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(gerotor_tests
   test_validation.cpp
+  test_check.cpp
   test_profile.cpp
   test_chambers.cpp
   test_analysis.cpp
@@ -23,6 +24,9 @@ target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})
 target_compile_definitions(gerotor_tests PRIVATE
   GEROTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   GEROTOR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# Transitional (issue #12): the old header names gerotor/pump.hpp and gerotor/analysis.hpp for
+# test_study.cpp only, while it is split in a parallel branch; remove with tests/compat/.
+set_source_files_properties(test_study.cpp PROPERTIES INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/compat)
 gtest_discover_tests(gerotor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 if(TARGET gerotor_cad)
@@ -98,3 +102,14 @@ if(RSVG_CONVERT)
   set_tests_properties(cli_svg_outputs_render PROPERTIES LABELS cli TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "[78] SVG files rendered")
 endif()
+
+# The compiled example of library use (examples/library_use.cpp) prints the same numbers as
+# `gerotor analyze --json` for the same design: checked key by key by a second program.
+add_executable(library_example_check library_example_check.cpp)
+target_link_libraries(library_example_check PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(library_example_check PRIVATE ${GEROTOR_WARNINGS})
+add_test(NAME library_example_matches_cli
+         COMMAND sh -c "\"$0\" \"$3\" > \"$4.txt\" && \"$1\" analyze \"$3\" --json > \"$4.json\" && \"$2\" \"$4.txt\" \"$4.json\""
+                 $<TARGET_FILE:gerotor_library_use> $<TARGET_FILE:gerotor> $<TARGET_FILE:library_example_check>
+                 ${PROJECT_SOURCE_DIR}/examples/automotive-lube-pump.json ${CMAKE_CURRENT_BINARY_DIR}/library-example)
+set_tests_properties(library_example_matches_cli PROPERTIES LABELS cli)

@@ -12,8 +12,8 @@
 
 #include "gerotor/random.hpp"
 #include "gerotor/design_io.hpp"
-#include "gerotor/analysis.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/geometric_analysis.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/results_io.hpp"
 #include "test_designs.hpp"
 
@@ -169,7 +169,7 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
     const auto reread = parse_design_json(saved);
     ASSERT_TRUE(reread.ok()) << format_diagnostics(reread.diagnostics());
     ASSERT_EQ(design_to_json(*reread), saved) << "design " << i;
-    const auto result = analyze_pump(d);
+    const auto result = analyze(d);
     if (!result) {
       ++invalid;
       ASSERT_FALSE(result.diagnostics().empty());
@@ -184,20 +184,20 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
       continue;
     }
     ++valid;
-    const auto json = nlohmann::json::parse(analysis_to_json(d, *result));
+    const auto json = nlohmann::json::parse(analysis_to_json(*result));
     for (const auto& [key, value] : json["summary"].items()) ASSERT_TRUE(std::isfinite(value.get<double>())) << key << " design " << i;
     for (const auto& row : json["revolution"]["chamber_volume_mm3"]) {
-      for (const auto& v : row) ASSERT_GE(v.get<double>(), -1e-9 * result->geometry.summary.maximum.volume_m3 / units::mm3);
+      for (const auto& v : row) ASSERT_GE(v.get<double>(), -1e-9 * result->geometry().summary.maximum.volume_m3 / units::mm3);
     }
-    const auto& summary = result->geometry.summary;
+    const auto& summary = result->geometry().summary;
     ASSERT_NEAR(summary.displacement_m3_per_rev / summary.displacement_closed_form_m3_per_rev, 1.0, 1e-9);
-    const auto& v = result->volumetric;
+    const auto& v = result->volumetric();
     for (const auto* b : {&v.paper, &v.refined}) {
       ASSERT_GE(b->inter_profile_m3_s, 0.0);
       ASSERT_GE(b->inter_face_m3_s, 0.0);
       ASSERT_LE(b->volumetric_efficiency, 1.0 + 1e-12);
     }
-    const auto& m = result->mechanical;
+    const auto& m = result->mechanical();
     ASSERT_GE(m.hydromechanical_efficiency_refined_viscous, 0.0);
     ASSERT_LE(m.hydromechanical_efficiency_refined_viscous, 1.0);
     ASSERT_LT(m.paper_mechanical_efficiency, 0.5 + 1e-12);
@@ -224,8 +224,8 @@ TEST(Golden, ExampleSummariesMatchTheStoredResults) {
   // change in a figure beyond 1e-9 relative is a change in behaviour and must be explained.
   for (const auto& name : testing::example_file_names()) {
     const Design d = testing::example_design(name);
-    const auto analysis = analyze_pump(d).value();
-    const auto current = nlohmann::json::parse(analysis_to_json(d, analysis))["summary"];
+    const auto analysis = analyze(d).value();
+    const auto current = nlohmann::json::parse(analysis_to_json(analysis))["summary"];
     std::ifstream in(std::string(GEROTOR_GOLDEN_DIR) + "/" + name.substr(0, name.size() - 5) + ".summary.json");
     ASSERT_TRUE(in.good()) << "missing golden file for " << name;
     const auto golden = nlohmann::json::parse(in);

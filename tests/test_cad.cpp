@@ -193,9 +193,9 @@ TEST(Cad, DxfHasTrueArcsSplinesAndClosedContours) {
 
 TEST(Cad, PortPlateAndHousingHaveTheirVolumes) {
   const Design d = testing::example_design("aerospace-fuel-pump.json");
-  const auto rotors = RotorPair::build(d).value();
-  const auto ports = build_ports(rotors, d.ports).value();
-  const auto parts = cad::build_housing_parts(rotors, ports).value();
+  const auto analysis = analyze(d).value();
+  const PortGeometry& ports = analysis.ports();
+  const auto parts = cad::build_housing_parts(analysis).value();
   const double R = parts.housing_outside_radius_mm, t = parts.plate_thickness_mm;
   const double plate = t * (pi * R * R - (ports.inlet_area_m2 + ports.outlet_area_m2) * 1e6);
   EXPECT_NEAR(cad::volume_of(parts.port_plate, 0.002).triangulation_mm3 / plate, 1.0, 2e-3);
@@ -304,11 +304,10 @@ TEST(Cad, TriangleEstimateIsWithinAFactorTwoOfTheMesh) {
   // shape) and count the triangles OCCT made.
   for (const auto& name : testing::example_file_names()) {
     const Design d = testing::example_design(name);
-    const auto rotors = RotorPair::build(d).value();
-    const auto ports = build_ports(rotors, d.ports).value();
+    const auto analysis = analyze(d).value();
     for (double chordal : {0.01, 0.003, 0.001}) {
-      const auto solids = cad::build_rotor_solids(rotors, 0.3).value();
-      const auto parts = cad::build_housing_parts(rotors, ports).value();
+      const auto solids = cad::build_rotor_solids(analysis.rotors(), 0.3).value();
+      const auto parts = cad::build_housing_parts(analysis).value();
       const std::vector<TopoDS_Shape> shapes = {solids.inner, solids.outer, parts.port_plate, parts.housing};
       const auto plan = cad::plan_stl_mesh(shapes, chordal);
       ASSERT_TRUE(plan) << name << ": " << format_diagnostics(plan.diagnostics());

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 #include "gerotor/polygon.hpp"
 #include "gerotor/rotor_pair.hpp"
 #include "small_lobe_design.hpp"

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "gerotor/flow.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "test_designs.hpp"
 
 namespace gerotor {
@@ -143,18 +143,18 @@ TEST_F(Volumetric, BalanceWithRealPortsAndTwoLeakPaths) {
 TEST(VolumetricWide, WiderLandsTrapVolumeAndDeliverLessPerTurn) {
   Design d = testing::example_design("aerospace-fuel-pump.json");
   d.ports.extra_land_rad = 12 * units::degree;
-  const auto v = analyze_pump(d).value().volumetric;
+  const auto v = analyze(d).value().volumetric();
   // Sealed 6° either side of each extreme, where the volume is flat (quadratic): a small loss.
   EXPECT_LT(v.theoretical_flow_real_ports_m3_s, (1 - 2e-3) * v.theoretical_flow_ideal_ports_m3_s);
   EXPECT_GT(v.theoretical_flow_real_ports_m3_s, 0.95 * v.theoretical_flow_ideal_ports_m3_s);
   // The trapped volume is what the real ports miss: ideal − real flow, per revolution.
-  const auto pump = analyze_pump(d).value();
+  const auto pump = analyze(d).value();
   const double missed = (v.theoretical_flow_ideal_ports_m3_s - v.theoretical_flow_real_ports_m3_s) * 2 * pi / d.operating.speed_rad_s;
-  EXPECT_GT(pump.flow.trapped_volume_per_rev_m3, missed);  // both squeezing and expansion count
-  EXPECT_LT(pump.flow.trapped_volume_per_rev_m3, 3 * missed);
+  EXPECT_GT(pump.flow().trapped_volume_per_rev_m3, missed);  // both squeezing and expansion count
+  EXPECT_LT(pump.flow().trapped_volume_per_rev_m3, 3 * missed);
   // Minimal lands trap (almost) nothing.
-  EXPECT_LT(analyze_pump(testing::example_design("aerospace-fuel-pump.json")).value().flow.trapped_volume_per_rev_m3,
-            1e-3 * pump.geometry.summary.displacement_m3_per_rev);
+  EXPECT_LT(analyze(testing::example_design("aerospace-fuel-pump.json")).value().flow().trapped_volume_per_rev_m3,
+            1e-3 * pump.geometry().summary.displacement_m3_per_rev);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 #include "gerotor/polygon.hpp"
 #include "gerotor/ports.hpp"
 #include "small_lobe_design.hpp"

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/sweep.hpp"
 #include "test_designs.hpp"
 
@@ -101,10 +101,10 @@ TEST(Sweep, SharedGeometryPointsEqualFullAnalyses) {
     Design d = base;
     d.geometry.profile_clearance_m = point.axis_values[0] * units::um;
     d.geometry.axial_clearance_m = point.axis_values[1] * units::um;
-    const auto full = analyze_pump(d).value();
+    const auto full = analyze(d).value();
     ASSERT_TRUE(point.valid());
-    EXPECT_NEAR(point.metrics[0], full.volumetric.headline_breakdown().volumetric_efficiency, 1e-12);
-    EXPECT_NEAR(point.metrics[2], full.volumetric.refined.volumetric_efficiency, 1e-12);
+    EXPECT_NEAR(point.metrics[0], full.volumetric().headline_breakdown().volumetric_efficiency, 1e-12);
+    EXPECT_NEAR(point.metrics[2], full.volumetric().refined.volumetric_efficiency, 1e-12);
   }
 }
 

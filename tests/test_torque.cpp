@@ -11,7 +11,7 @@
 
 #include "commands.hpp"
 #include "gerotor/random.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/results_io.hpp"
 #include "gerotor/torque.hpp"
 #include "test_designs.hpp"
@@ -110,10 +110,10 @@ TEST(PressureTorque, MeanShaftTorqueWithIdealPortsIsDeltaPTimesDisplacementOverT
         mean += p * H * -rate / n;
       }
     }
-    const auto analysis = analyze_pump(d).value();
-    EXPECT_NEAR(mean / (dp * analysis.geometry.summary.displacement_m3_per_rev / (2 * pi)), 1.0, 1e-6) << name;
+    const auto analysis = analyze(d).value();
+    EXPECT_NEAR(mean / (dp * analysis.geometry().summary.displacement_m3_per_rev / (2 * pi)), 1.0, 1e-6) << name;
     // The analysis' own mean with the real (minimal-land) ports agrees within the port threshold.
-    EXPECT_NEAR(analysis.mechanical.mean_shaft_pressure_torque_Nm / analysis.mechanical.ideal_shaft_pressure_torque_Nm, 1.0, 5e-4);
+    EXPECT_NEAR(analysis.mechanical().mean_shaft_pressure_torque_Nm / analysis.mechanical().ideal_shaft_pressure_torque_Nm, 1.0, 5e-4);
   }
 }
 
@@ -128,29 +128,78 @@ TEST(PressureTorque, TableAtAnAngleAgreesWithTheRevolutionIncludingSealedChamber
   designs.push_back(late);
   for (const auto& d : designs) {
     const auto rotors = RotorPair::build(d).value();
-    const auto pump = analyze_pump(rotors, d).value();
+    const auto pump = analyze(d).value();
     int sealed_seen = 0;
-    for (std::size_t j = 0; j < pump.flow.port_table.angle_count(); j += 7) {
-      const double phi = pump.flow.port_table.shaft_angle_rad[j];
-      const TorqueTable table = torque_table(rotors, pump.flow.ports, d.operating, phi);
+    for (std::size_t j = 0; j < pump.flow().port_table.angle_count(); j += 7) {
+      const double phi = pump.flow().port_table.shaft_angle_rad[j];
+      const TorqueTable table = torque_table(rotors, pump.flow().ports, d.operating, phi);
       for (const auto& c : table.chambers) sealed_seen += c.port == PortSide::none ? 1 : 0;
-      EXPECT_NEAR(table.shaft_pressure_torque_Nm, pump.mechanical.shaft_pressure_torque_Nm_per_angle[j],
-                  1e-9 * std::abs(pump.mechanical.ideal_shaft_pressure_torque_Nm))
+      EXPECT_NEAR(table.shaft_pressure_torque_Nm, pump.mechanical().shaft_pressure_torque_Nm_per_angle[j],
+                  1e-9 * std::abs(pump.mechanical().ideal_shaft_pressure_torque_Nm))
           << d.name << " at " << phi / units::degree << " deg";
       // Each rotor's own torque per angle (shown by the GUI's torque plot) agrees with the table too.
-      EXPECT_NEAR(table.inner_sum_Nm, pump.mechanical.inner_pressure_torque_Nm_per_angle[j],
-                  1e-9 * std::abs(pump.mechanical.ideal_shaft_pressure_torque_Nm));
-      EXPECT_NEAR(table.outer_sum_Nm, pump.mechanical.outer_pressure_torque_Nm_per_angle[j],
-                  1e-9 * std::abs(pump.mechanical.ideal_shaft_pressure_torque_Nm));
+      EXPECT_NEAR(table.inner_sum_Nm, pump.mechanical().inner_pressure_torque_Nm_per_angle[j],
+                  1e-9 * std::abs(pump.mechanical().ideal_shaft_pressure_torque_Nm));
+      EXPECT_NEAR(table.outer_sum_Nm, pump.mechanical().outer_pressure_torque_Nm_per_angle[j],
+                  1e-9 * std::abs(pump.mechanical().ideal_shaft_pressure_torque_Nm));
     }
     double inner_sum = 0;
-    for (double t : pump.mechanical.inner_pressure_torque_Nm_per_angle) inner_sum += t;
-    EXPECT_NEAR(inner_sum / static_cast<double>(pump.mechanical.inner_pressure_torque_Nm_per_angle.size()),
-                pump.mechanical.mean_inner_pressure_torque_Nm, 1e-12);
+    for (double t : pump.mechanical().inner_pressure_torque_Nm_per_angle) inner_sum += t;
+    EXPECT_NEAR(inner_sum / static_cast<double>(pump.mechanical().inner_pressure_torque_Nm_per_angle.size()),
+                pump.mechanical().mean_inner_pressure_torque_Nm, 1e-12);
     if (&d == &designs.back()) {
       EXPECT_GT(sealed_seen, 0);
     }
   }
+}
+
+TEST(PressureSide, TheTorqueTableAndThePortTableApplyTheOneRuleAlike) {
+  // The torque table clips chambers at its own angle and walks back in time; the port table follows
+  // each chamber through the revolution's cells. Both call pressure_side() with the same connection
+  // threshold: at every angle of the table, every chamber's connection and pressure side agree.
+  std::vector<Design> designs;
+  for (const auto& name : testing::example_file_names()) designs.push_back(testing::example_design(name));
+  Design late = testing::example_design("automotive-lube-pump.json");
+  late.ports.outlet_open_advance_rad = -30 * units::degree;  // sealed chambers after the inlet closes
+  late.ports.extra_land_rad = 6 * units::degree;
+  designs.push_back(late);
+  Design wide = testing::example_design("aerospace-fuel-pump.json");
+  wide.ports.extra_land_rad = 10 * units::degree;  // sealed on both lands
+  designs.push_back(wide);
+  for (const auto& d : designs) {
+    const auto analysis = analyze(d).value();
+    const PortTable& ports = analysis.port_table();
+    const double threshold = connection_threshold_m2(analysis.rotors());
+    EXPECT_EQ(threshold, connection_threshold_fraction * analysis.rotors().chamber_area(0, -pi / (d.geometry.tooth_count - 1)));
+    int sealed_outlet = 0, sealed_inlet = 0;
+    for (std::size_t j = 0; j < ports.angle_count(); j += 3) {
+      const TorqueTable table = torque_table(analysis, ports.shaft_angle_rad[j]);
+      for (const auto& c : table.chambers) {
+        const std::size_t i = ports.index(j, c.chamber);
+        const PortSide side = c.port != PortSide::none ? c.port : c.assumed_side;
+        ASSERT_EQ(c.port, ports.connection[i]) << d.name << " chamber " << c.chamber + 1 << " at " << j;
+        ASSERT_EQ(side, ports.pressure_side[i]) << d.name << " chamber " << c.chamber + 1 << " at " << j;
+        // The connection is the named threshold on the overlaps.
+        EXPECT_EQ(ports.connection[i] == PortSide::inlet, ports.inlet_overlap_m2[i] > threshold);
+        EXPECT_EQ(ports.connection[i] == PortSide::outlet, ports.outlet_overlap_m2[i] > threshold);
+        if (c.port == PortSide::none) (side == PortSide::outlet ? sealed_outlet : sealed_inlet) += 1;
+      }
+    }
+    if (&d == &designs.back()) {
+      EXPECT_GT(sealed_outlet, 0);
+      EXPECT_GT(sealed_inlet, 0);
+    }
+  }
+}
+
+TEST(PressureSide, TheRuleTakesTheLastOpenPortOrElseTheInlet) {
+  const std::vector<PortSide> history = {PortSide::none, PortSide::none, PortSide::outlet, PortSide::inlet};
+  EXPECT_EQ(pressure_side([&](std::size_t s) { return history[s]; }, history.size() - 1), PortSide::outlet);
+  EXPECT_EQ(pressure_side([](std::size_t) { return PortSide::inlet; }, 10), PortSide::inlet);
+  EXPECT_EQ(pressure_side([](std::size_t) { return PortSide::none; }, 10), PortSide::inlet);  // never open
+  std::size_t asked = 0;
+  pressure_side([&](std::size_t s) { asked = s; return PortSide::none; }, 7);
+  EXPECT_EQ(asked, 7U);  // the whole cycle, no more
 }
 
 TEST(ViscousTorque, FacePolarMomentMatchesAnIndependentGridIntegral) {
@@ -176,10 +225,10 @@ TEST(ViscousTorque, FacePolarMomentMatchesAnIndependentGridIntegral) {
       if (inside(polar(r, 2 * pi * (k + 0.5) / nt))) J += r * r * r * dr * (2 * pi / nt);
     }
   }
-  const auto pump = analyze_pump(d).value();
-  EXPECT_NEAR(pump.faces.polar_moment_inner_m4 / J, 1.0, 2e-3);
+  const auto pump = analyze(d).value();
+  EXPECT_NEAR(pump.faces().polar_moment_inner_m4 / J, 1.0, 2e-3);
   // And the refined inner viscous torque is the Couette shear on both faces: 2·μ·ω·J/jc.
-  EXPECT_NEAR(pump.mechanical.viscous.refined_torque_inner_Nm / (2 * d.operating.viscosity_Pa_s * d.operating.speed_rad_s * J / d.geometry.axial_clearance_m),
+  EXPECT_NEAR(pump.mechanical().viscous.refined_torque_inner_Nm / (2 * d.operating.viscosity_Pa_s * d.operating.speed_rad_s * J / d.geometry.axial_clearance_m),
               1.0, 2e-3);
 }
 
@@ -187,12 +236,12 @@ TEST(Efficiency, APumpThatDeliversNothingReportsZeroEfficienciesNotNegativeOnes)
   Design d = testing::example_design("automotive-lube-pump.json");
   d.operating.speed_rad_s = 100 * units::rpm;
   d.operating.viscosity_Pa_s = 1e-3;
-  const auto pump = analyze_pump(d).value();
-  EXPECT_LT(pump.volumetric.paper.real_flow_m3_s, 0.0);  // the leakage exceeds the delivery
-  EXPECT_EQ(pump.volumetric.paper.volumetric_efficiency, 0.0);
-  EXPECT_EQ(pump.mechanical.total_efficiency, 0.0);
-  EXPECT_EQ(pump.mechanical.paper_mechanical_efficiency, 0.0);
-  EXPECT_NE(analysis_report_text(d, pump).find("delivers nothing"), std::string::npos);
+  const auto pump = analyze(d).value();
+  EXPECT_LT(pump.volumetric().paper.real_flow_m3_s, 0.0);  // the leakage exceeds the delivery
+  EXPECT_EQ(pump.volumetric().paper.volumetric_efficiency, 0.0);
+  EXPECT_EQ(pump.mechanical().total_efficiency, 0.0);
+  EXPECT_EQ(pump.mechanical().paper_mechanical_efficiency, 0.0);
+  EXPECT_NE(analysis_report_text(pump).find("delivers nothing"), std::string::npos);
 }
 
 TEST(ViscousTorque, EquivalentRingIsExactForTheCouetteTorqueOnAnAnnulus) {
@@ -226,8 +275,8 @@ TEST(ViscousTorque, ExactPolarMomentsMatchDensePolygons) {
 TEST(ViscousTorque, RealFacesLieBetweenTheirBoundingAnnuli) {  // the faces' J between their annuli
   for (const auto& d : testing::all_test_designs()) {
     auto design = d;
-    const auto analysis = analyze_pump(design).value();
-    const auto& f = analysis.faces;
+    const auto analysis = analyze(design).value();
+    const auto& f = analysis.faces();
     const double r_b = 0.5 * d.geometry.bore_diameter_m;
     const double tip = d.geometry.lobe_centre_radius_m + d.geometry.eccentricity_m - d.geometry.lobe_radius_m;
     const double root = d.geometry.lobe_centre_radius_m - d.geometry.eccentricity_m - d.geometry.lobe_radius_m;
@@ -241,13 +290,13 @@ TEST(ViscousTorque, RealFacesLieBetweenTheirBoundingAnnuli) {  // the faces' J b
 TEST(Efficiency, DefinitionsAndIdentities) {
   for (const auto& name : testing::example_file_names()) {
     const Design d = testing::example_design(name);
-    const auto a = analyze_pump(d).value();
-    const auto& m = a.mechanical;
+    const auto a = analyze(d).value();
+    const auto& m = a.mechanical();
     const double dp = d.operating.outlet_pressure_Pa - d.operating.inlet_pressure_Pa;
-    const double q_r = a.volumetric.headline_breakdown().real_flow_m3_s;
+    const double q_r = a.volumetric().headline_breakdown().real_flow_m3_s;
     EXPECT_LT(m.paper_mechanical_efficiency, 0.5) << "the paper counts W_pt ≈ ΔP·Q_th as a loss";
     EXPECT_NEAR(m.paper_mechanical_efficiency, m.hydraulic_power_W / (m.hydraulic_power_W + m.viscous.paper_power_W + m.pressure_power_W), 1e-15);
-    EXPECT_NEAR(m.pressure_power_W, dp * a.volumetric.theoretical_flow_real_ports_m3_s, 1e-9 * m.pressure_power_W);
+    EXPECT_NEAR(m.pressure_power_W, dp * a.volumetric().theoretical_flow_real_ports_m3_s, 1e-9 * m.pressure_power_W);
     EXPECT_NEAR(m.total_efficiency, q_r * dp / m.shaft_power_W, 1e-9);
     EXPECT_GT(m.hydromechanical_efficiency_refined_viscous, 0.0);
     EXPECT_LE(m.hydromechanical_efficiency_refined_viscous, 1.0);
@@ -256,17 +305,17 @@ TEST(Efficiency, DefinitionsAndIdentities) {
 
 TEST(Efficiency, ViscousTorquesScaleAndZeroPressureRiseGivesZeroNotNaN) {
   Design d = testing::example_design("aerospace-fuel-pump.json");
-  const auto base = analyze_pump(d).value().mechanical;
+  const auto base = analyze(d).value().mechanical();
   d.operating.viscosity_Pa_s *= 2;
   d.geometry.axial_clearance_m *= 2;
-  const auto same = analyze_pump(d).value().mechanical;  // μ/jc unchanged: refined faces unchanged
+  const auto same = analyze(d).value().mechanical();  // μ/jc unchanged: refined faces unchanged
   EXPECT_NEAR(same.viscous.refined_torque_inner_Nm / base.viscous.refined_torque_inner_Nm, 1.0, 1e-12);
   d = testing::example_design("aerospace-fuel-pump.json");
   d.geometry.outer_diameter_clearance_m *= 2;
-  EXPECT_NEAR(analyze_pump(d).value().mechanical.viscous.refined_torque_outer_diameter_Nm / base.viscous.refined_torque_outer_diameter_Nm, 0.5, 1e-12);
+  EXPECT_NEAR(analyze(d).value().mechanical().viscous.refined_torque_outer_diameter_Nm / base.viscous.refined_torque_outer_diameter_Nm, 0.5, 1e-12);
   d = testing::example_design("aerospace-fuel-pump.json");
   d.operating.outlet_pressure_Pa = d.operating.inlet_pressure_Pa;
-  const auto idle = analyze_pump(d).value().mechanical;
+  const auto idle = analyze(d).value().mechanical();
   EXPECT_EQ(idle.paper_mechanical_efficiency, 0.0);
   EXPECT_EQ(idle.hydromechanical_efficiency_refined_viscous, 0.0);
   EXPECT_TRUE(std::isfinite(idle.total_efficiency));

@@ -204,9 +204,11 @@ Result<RotorSolids> build_rotor_solids(const RotorPair& rotors, double shaft_ang
   }
 }
 
-Result<HousingParts> build_housing_parts(const RotorPair& rotors, const PortGeometry& ports) {
+Result<HousingParts> build_housing_parts(const Analysis& analysis) {
   silence_occt();
   try {
+    const RotorPair& rotors = analysis.rotors();
+    const PortGeometry& ports = analysis.ports();
     const RotorGeometry& g = rotors.geometry();
     HousingParts parts;
     const double R_o = 0.5 * g.outer_diameter_m;

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/parameters.hpp"
 #include "gerotor/random.hpp"

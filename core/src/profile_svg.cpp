@@ -33,7 +33,11 @@ std::string circle_path(Vec2 centre, double radius) {
 
 }  // namespace
 
-std::string render_profile_svg(const Design& design, const RotorPair& rotors, const ProfileSvgOptions& options) {
+std::string render_profile_svg(const Analysis& analysis, const ProfileSvgOptions& options) {
+  const Design& design = analysis.design();
+  const RotorPair& rotors = analysis.rotors();
+  const double volume_scale_min_m3 = analysis.geometry().summary.minimum.volume_m3;
+  const double volume_scale_max_m3 = analysis.geometry().summary.maximum.volume_m3;
   const RotorGeometry& g = rotors.geometry();
   const double phi = options.shaft_angle_rad;
   const double outer_radius_mm = 0.5 * g.outer_diameter_m / units::mm;
@@ -57,7 +61,7 @@ std::string render_profile_svg(const Design& design, const RotorPair& rotors, co
                    circle_path(rotors.outer_centre(), 0.5 * g.outer_diameter_m).c_str(),
                    path_of(rotors.outer_outline(phi)).c_str(), 0.15 * unit);
   // Ports in the plate behind the rotors, seen through the chambers.
-  for (const auto& [port, colour] : {std::pair{&options.inlet_port, "#3a86ff"}, std::pair{&options.outlet_port, "#ff5a36"}}) {
+  for (const auto& [port, colour] : {std::pair{&analysis.ports().inlet, "#3a86ff"}, std::pair{&analysis.ports().outlet, "#ff5a36"}}) {
     if (port->size() < 3) continue;
     svg += strprintf("<path d=\"%s\" fill=\"none\" stroke=\"%s\" stroke-width=\"%.4f\" stroke-dasharray=\"%.4f %.4f\"/>\n",
                      path_of(*port).c_str(), colour, 0.35 * unit, 1.2 * unit, 0.5 * unit);
@@ -66,10 +70,10 @@ std::string render_profile_svg(const Design& design, const RotorPair& rotors, co
   const auto polygons = rotors.chamber_polygons(phi);
   std::vector<double> areas;
   rotors.chamber_areas(phi, areas);
-  const double span = options.volume_scale_max_m3 - options.volume_scale_min_m3;
+  const double span = volume_scale_max_m3 - volume_scale_min_m3;
   for (std::size_t k = 0; k < polygons.size(); ++k) {
     const double volume = areas[k] * g.width_m;
-    const double t = span > 0 ? (volume - options.volume_scale_min_m3) / span : 0.5;
+    const double t = span > 0 ? (volume - volume_scale_min_m3) / span : 0.5;
     svg += strprintf("<path d=\"%s\" fill=\"%s\" fill-opacity=\"0.85\" stroke=\"#1d2b38\" stroke-width=\"%.4f\"/>\n",
                      path_of(polygons[k]).c_str(), viridis(t).c_str(), 0.05 * unit);
   }
@@ -123,9 +127,9 @@ std::string render_profile_svg(const Design& design, const RotorPair& rotors, co
                      viridis((i + 0.5) / bands).c_str());
   }
   svg += strprintf("<text x=\"%.4f\" y=\"%.4f\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"%.4f\" fill=\"#111\">%.1f mm3</text>\n",
-                   bar_x - 0.02 * outer_radius_mm, bar_top - 0.6 * font, font, options.volume_scale_max_m3 / units::mm3);
+                   bar_x - 0.02 * outer_radius_mm, bar_top - 0.6 * font, font, volume_scale_max_m3 / units::mm3);
   svg += strprintf("<text x=\"%.4f\" y=\"%.4f\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"%.4f\" fill=\"#111\">%.1f mm3</text>\n",
-                   bar_x - 0.02 * outer_radius_mm, bar_top + bar_height + 1.3 * font, font, options.volume_scale_min_m3 / units::mm3);
+                   bar_x - 0.02 * outer_radius_mm, bar_top + bar_height + 1.3 * font, font, volume_scale_min_m3 / units::mm3);
   svg += strprintf("<text x=\"%.4f\" y=\"%.4f\" font-family=\"DejaVu Sans, sans-serif\" font-size=\"%.4f\" fill=\"#111\" "
                    "transform=\"rotate(-90 %.4f %.4f)\">chamber volume</text>\n",
                    bar_x - 0.6 * font, bar_top + 0.5 * bar_height + 3 * font, font, bar_x - 0.6 * font,

@@ -18,12 +18,13 @@ struct Quantity {
   const char* description;
 };
 
-std::vector<Quantity> summary_quantities(const Design& design, const PumpAnalysis& pump) {
-  const GeometricAnalysis& a = pump.geometry;
+std::vector<Quantity> summary_quantities(const Analysis& analysis) {
+  const Design& design = analysis.design();
+  const GeometricAnalysis& a = analysis.geometry();
   const GeometricFigures& f = a.figures;
   const GeometricSummary& s = a.summary;
-  const VolumetricResult& v = pump.volumetric;
-  const PortGeometry& p = pump.flow.ports;
+  const VolumetricResult& v = analysis.volumetric();
+  const PortGeometry& p = analysis.flow().ports;
   const double speed_rpm = design.operating.speed_rad_s / units::rpm;
   return {
       {"inner_tip_radius_mm", f.inner_tip_radius_m / units::mm, "mm", "inner rotor tip radius R2+e-S"},
@@ -77,7 +78,7 @@ std::vector<Quantity> summary_quantities(const Design& design, const PumpAnalysi
       {"theoretical_flow_real_ports_L_min", v.theoretical_flow_real_ports_m3_s / units::litre_per_min, "L/min",
        "mean theoretical flow with the real ports (Eq. 3)"},
       {"flow_irregularity_real_ports", v.irregularity_real_ports, "1", "(Q_max-Q_min)/Q_mean, real ports, table angles"},
-      {"trapped_volume_cm3_per_rev", pump.flow.trapped_volume_per_rev_m3 / units::cm3, "cm3/rev",
+      {"trapped_volume_cm3_per_rev", analysis.flow().trapped_volume_per_rev_m3 / units::cm3, "cm3/rev",
        "volume change of sealed chambers per revolution (trapped volume)"},
       {"leak_paths", v.mean_leak_paths, "1", "transition contacts between chambers of different pressure, per angle"},
       {"leak_path_equivalent_radius_mm", v.mean_equivalent_radius_m / units::mm, "mm",
@@ -98,45 +99,46 @@ std::vector<Quantity> summary_quantities(const Design& design, const PumpAnalysi
        "refined model: Couette drag across the land at the smallest chamber"},
       {"refined_real_flow_L_min", v.refined.real_flow_m3_s / units::litre_per_min, "L/min", "refined model: Q_r"},
       {"refined_volumetric_efficiency", v.refined.volumetric_efficiency, "1", "refined model: Q_r/Q_th"},
-      {"inner_pressure_torque_Nmm", pump.mechanical.mean_inner_pressure_torque_Nm * 1e3, "N.mm",
+      {"inner_pressure_torque_Nmm", analysis.mechanical().mean_inner_pressure_torque_Nm * 1e3, "N.mm",
        "mean pressure torque on the inner rotor, opposing the rotation"},
-      {"outer_pressure_torque_Nmm", pump.mechanical.mean_outer_pressure_torque_Nm * 1e3, "N.mm",
+      {"outer_pressure_torque_Nmm", analysis.mechanical().mean_outer_pressure_torque_Nm * 1e3, "N.mm",
        "mean pressure torque on the outer rotor, about its centre"},
-      {"shaft_pressure_torque_Nmm", pump.mechanical.mean_shaft_pressure_torque_Nm * 1e3, "N.mm",
+      {"shaft_pressure_torque_Nmm", analysis.mechanical().mean_shaft_pressure_torque_Nm * 1e3, "N.mm",
        "mean pressure torque at the shaft, inner + (Z-1)/Z outer"},
-      {"ideal_shaft_pressure_torque_Nmm", pump.mechanical.ideal_shaft_pressure_torque_Nm * 1e3, "N.mm", "dP*D/(2 pi)"},
-      {"pressure_power_W", pump.mechanical.pressure_power_W, "W", "W_pt (Eq. 15)"},
-      {"hydraulic_power_W", pump.mechanical.hydraulic_power_W, "W", "W_hyd = Q_r dP (Eq. 8)"},
-      {"equivalent_ring_radius_inner_mm", pump.mechanical.viscous.ring_radius_inner_m / units::mm, "mm", "r_er of the inner rotor"},
-      {"equivalent_ring_radius_outer_mm", pump.mechanical.viscous.ring_radius_outer_m / units::mm, "mm", "r_er of the outer rotor"},
-      {"face_area_inner_mm2", pump.mechanical.viscous.face_area_inner_m2 / units::mm2, "mm2", "one face of the inner rotor"},
-      {"face_area_outer_mm2", pump.mechanical.viscous.face_area_outer_m2 / units::mm2, "mm2", "one face of the outer rotor"},
-      {"viscous_gradient_length_mm", pump.mechanical.viscous.gradient_length_m / units::mm, "mm",
+      {"ideal_shaft_pressure_torque_Nmm", analysis.mechanical().ideal_shaft_pressure_torque_Nm * 1e3, "N.mm", "dP*D/(2 pi)"},
+      {"pressure_power_W", analysis.mechanical().pressure_power_W, "W", "W_pt (Eq. 15)"},
+      {"hydraulic_power_W", analysis.mechanical().hydraulic_power_W, "W", "W_hyd = Q_r dP (Eq. 8)"},
+      {"equivalent_ring_radius_inner_mm", analysis.mechanical().viscous.ring_radius_inner_m / units::mm, "mm", "r_er of the inner rotor"},
+      {"equivalent_ring_radius_outer_mm", analysis.mechanical().viscous.ring_radius_outer_m / units::mm, "mm", "r_er of the outer rotor"},
+      {"face_area_inner_mm2", analysis.mechanical().viscous.face_area_inner_m2 / units::mm2, "mm2", "one face of the inner rotor"},
+      {"face_area_outer_mm2", analysis.mechanical().viscous.face_area_outer_m2 / units::mm2, "mm2", "one face of the outer rotor"},
+      {"viscous_gradient_length_mm", analysis.mechanical().viscous.gradient_length_m / units::mm, "mm",
        "L in dp/dx = dP/L (paper viscous model): the mean land length"},
-      {"paper_viscous_torque_inner_Nmm", pump.mechanical.viscous.paper_torque_inner_Nm * 1e3, "N.mm", "Eq. 10, two faces"},
-      {"paper_viscous_torque_outer_Nmm", pump.mechanical.viscous.paper_torque_outer_Nm * 1e3, "N.mm", "Eq. 11, two faces"},
-      {"paper_viscous_power_W", pump.mechanical.viscous.paper_power_W, "W", "W_vt (Eq. 9), equivalent rings"},
-      {"refined_viscous_torque_inner_Nmm", pump.mechanical.viscous.refined_torque_inner_Nm * 1e3, "N.mm",
+      {"paper_viscous_torque_inner_Nmm", analysis.mechanical().viscous.paper_torque_inner_Nm * 1e3, "N.mm", "Eq. 10, two faces"},
+      {"paper_viscous_torque_outer_Nmm", analysis.mechanical().viscous.paper_torque_outer_Nm * 1e3, "N.mm", "Eq. 11, two faces"},
+      {"paper_viscous_power_W", analysis.mechanical().viscous.paper_power_W, "W", "W_vt (Eq. 9), equivalent rings"},
+      {"refined_viscous_torque_inner_Nmm", analysis.mechanical().viscous.refined_torque_inner_Nm * 1e3, "N.mm",
        "exact Couette face integrals, two faces"},
       {"refined_viscous_torque_outer_Nmm",
-       (pump.mechanical.viscous.refined_torque_outer_faces_Nm + pump.mechanical.viscous.refined_torque_outer_diameter_Nm) * 1e3,
+       (analysis.mechanical().viscous.refined_torque_outer_faces_Nm + analysis.mechanical().viscous.refined_torque_outer_diameter_Nm) * 1e3,
        "N.mm", "exact Couette face integrals and the outside-diameter film"},
-      {"refined_viscous_power_W", pump.mechanical.viscous.refined_power_W, "W", "refined W_vt"},
-      {"paper_mechanical_efficiency", pump.mechanical.paper_mechanical_efficiency, "1",
+      {"refined_viscous_power_W", analysis.mechanical().viscous.refined_power_W, "W", "refined W_vt"},
+      {"paper_mechanical_efficiency", analysis.mechanical().paper_mechanical_efficiency, "1",
        "W_hyd/(W_hyd + W_vt + W_pt), as the paper defines it"},
-      {"hydromechanical_efficiency_paper_viscous", pump.mechanical.hydromechanical_efficiency_paper_viscous, "1",
+      {"hydromechanical_efficiency_paper_viscous", analysis.mechanical().hydromechanical_efficiency_paper_viscous, "1",
        "W_pt/(W_pt + W_vt), energy-consistent, paper viscous model"},
-      {"hydromechanical_efficiency", pump.mechanical.hydromechanical_efficiency_refined_viscous, "1",
+      {"hydromechanical_efficiency", analysis.mechanical().hydromechanical_efficiency_refined_viscous, "1",
        "W_pt/(W_pt + W_vt), energy-consistent, refined viscous model"},
-      {"total_efficiency", pump.mechanical.total_efficiency, "1", "eta_vol (headline) x eta_hm"},
-      {"shaft_power_W", pump.mechanical.shaft_power_W, "W", "W_pt + W_vt (refined)"},
+      {"total_efficiency", analysis.mechanical().total_efficiency, "1", "eta_vol (headline) x eta_hm"},
+      {"shaft_power_W", analysis.mechanical().shaft_power_W, "W", "W_pt + W_vt (refined)"},
   };
 }
 
 }  // namespace
 
-std::string analysis_to_json(const Design& design, const PumpAnalysis& pump) {
-  const GeometricAnalysis& a = pump.geometry;
+std::string analysis_to_json(const Analysis& analysis) {
+  const Design& design = analysis.design();
+  const GeometricAnalysis& a = analysis.geometry();
   nlohmann::ordered_json root;
   root["format"] = analysis_format;
   root["version"] = analysis_format_version;
@@ -145,7 +147,7 @@ std::string analysis_to_json(const Design& design, const PumpAnalysis& pump) {
   root["outer_rotor"] = to_string(design.geometry.outer_kind);
   root["tooth_count"] = design.geometry.tooth_count;
   nlohmann::ordered_json summary = nlohmann::ordered_json::object();
-  for (const Quantity& q : summary_quantities(design, pump)) summary[q.key] = q.value;
+  for (const Quantity& q : summary_quantities(analysis)) summary[q.key] = q.value;
   root["summary"] = summary;
   root["headline_leakage_model"] = to_string(design.leakage.model);
   const RevolutionTable& t = a.revolution;
@@ -155,7 +157,7 @@ std::string analysis_to_json(const Design& design, const PumpAnalysis& pump) {
   std::vector<std::vector<double>> volumes;
   std::vector<double> flows, theoretical, real;
   std::vector<std::vector<double>> inlet, outlet;
-  const PortTable& ports = pump.flow.port_table;
+  const PortTable& ports = analysis.flow().port_table;
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     angles.push_back(t.shaft_angle_rad[j] / units::degree);
     std::vector<double> row, row_in, row_out;
@@ -168,8 +170,8 @@ std::string analysis_to_json(const Design& design, const PumpAnalysis& pump) {
     inlet.push_back(std::move(row_in));
     outlet.push_back(std::move(row_out));
     flows.push_back(t.ideal_flow_m3_s[j] / units::litre_per_min);
-    theoretical.push_back(pump.volumetric.theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min);
-    real.push_back(pump.volumetric.real_flow_m3_s_per_angle[j] / units::litre_per_min);
+    theoretical.push_back(analysis.volumetric().theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min);
+    real.push_back(analysis.volumetric().real_flow_m3_s_per_angle[j] / units::litre_per_min);
   }
   revolution["shaft_angle_deg"] = angles;
   revolution["chamber_volume_mm3"] = volumes;
@@ -179,15 +181,15 @@ std::string analysis_to_json(const Design& design, const PumpAnalysis& pump) {
   revolution["chamber_inlet_overlap_mm2"] = inlet;
   revolution["chamber_outlet_overlap_mm2"] = outlet;
   std::vector<double> shaft_torque;
-  for (double t_Nm : pump.mechanical.shaft_pressure_torque_Nm_per_angle) shaft_torque.push_back(t_Nm * 1e3);
+  for (double t_Nm : analysis.mechanical().shaft_pressure_torque_Nm_per_angle) shaft_torque.push_back(t_Nm * 1e3);
   revolution["shaft_pressure_torque_Nmm"] = shaft_torque;
   root["revolution"] = revolution;
   return root.dump(2) + "\n";
 }
 
-std::string revolution_to_csv(const PumpAnalysis& pump) {
-  const RevolutionTable& t = pump.geometry.revolution;
-  const PortTable& ports = pump.flow.port_table;
+std::string revolution_to_csv(const Analysis& analysis) {
+  const RevolutionTable& t = analysis.geometry().revolution;
+  const PortTable& ports = analysis.flow().port_table;
   std::string csv = "shaft_angle_deg";
   for (int k = 0; k < t.chamber_count; ++k) csv += strprintf(",chamber_%d_volume_mm3", k + 1);
   csv += ",total_volume_mm3,ideal_flow_L_min,theoretical_flow_L_min,real_flow_L_min";
@@ -201,8 +203,8 @@ std::string revolution_to_csv(const PumpAnalysis& pump) {
       total += t.volume(j, k);
     }
     csv += strprintf(",%.10g,%.10g,%.10g,%.10g", total / units::mm3, t.ideal_flow_m3_s[j] / units::litre_per_min,
-                     pump.volumetric.theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min,
-                     pump.volumetric.real_flow_m3_s_per_angle[j] / units::litre_per_min);
+                     analysis.volumetric().theoretical_flow_real_ports_m3_s_per_angle[j] / units::litre_per_min,
+                     analysis.volumetric().real_flow_m3_s_per_angle[j] / units::litre_per_min);
     for (int k = 0; k < t.chamber_count; ++k) {
       csv += strprintf(",%.10g,%.10g", ports.inlet_overlap_m2[ports.index(j, k)] / units::mm2,
                        ports.outlet_overlap_m2[ports.index(j, k)] / units::mm2);
@@ -212,16 +214,17 @@ std::string revolution_to_csv(const PumpAnalysis& pump) {
   return csv;
 }
 
-std::string summary_to_csv(const Design& design, const PumpAnalysis& pump) {
+std::string summary_to_csv(const Analysis& analysis) {
   std::string csv = "quantity,value,unit\n";
-  for (const Quantity& q : summary_quantities(design, pump)) csv += strprintf("%s,%.12g,%s\n", q.key, q.value, q.unit);
+  for (const Quantity& q : summary_quantities(analysis)) csv += strprintf("%s,%.12g,%s\n", q.key, q.value, q.unit);
   return csv;
 }
 
-std::string analysis_report_text(const Design& design, const PumpAnalysis& pump) {
-  const GeometricAnalysis& a = pump.geometry;
-  const VolumetricResult& v = pump.volumetric;
-  const PortGeometry& p = pump.flow.ports;
+std::string analysis_report_text(const Analysis& analysis) {
+  const Design& design = analysis.design();
+  const GeometricAnalysis& a = analysis.geometry();
+  const VolumetricResult& v = analysis.volumetric();
+  const PortGeometry& p = analysis.flow().ports;
   const RotorGeometry& g = design.geometry;
   const OperatingPoint& o = design.operating;
   const GeometricFigures& f = a.figures;
@@ -280,7 +283,7 @@ std::string analysis_report_text(const Design& design, const PumpAnalysis& pump)
   r += strprintf("  theoretical flow, real ports   %10.4f L/min, irregularity %.4f %%\n",
                  v.theoretical_flow_real_ports_m3_s / units::litre_per_min, 100 * v.irregularity_real_ports);
   const double displacement = a.summary.displacement_m3_per_rev;
-  const double trapped = pump.flow.trapped_volume_per_rev_m3;
+  const double trapped = analysis.flow().trapped_volume_per_rev_m3;
   if (trapped > 0.01 * displacement) {
     r += strprintf("  WARNING: sealed chambers change volume by %.3g cm3 per revolution (%.1f %% of the displacement):\n"
                    "           trapped volume - expect pressure peaks and cavitation; narrow the lands or move the edges\n",
@@ -309,7 +312,7 @@ std::string analysis_report_text(const Design& design, const PumpAnalysis& pump)
     r += "  WARNING: the leakage exceeds the theoretical flow (negative Q_r): this pump delivers nothing at this point;\n"
          "           its volumetric efficiency is reported as 0.\n";
   }
-  const MechanicalResult& m = pump.mechanical;
+  const MechanicalResult& m = analysis.mechanical();
   r += "\nTorques and mechanical efficiency (torques oppose the rotation; means over the revolution)\n";
   r += strprintf("  pressure torque inner / outer   %9.3f / %.3f N.mm, at the shaft %.3f N.mm (ideal dP*D/2pi %.3f)\n",
                  m.mean_inner_pressure_torque_Nm * 1e3, m.mean_outer_pressure_torque_Nm * 1e3,

@@ -12,10 +12,10 @@
 #include <system_error>
 #include <thread>
 
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 #include "gerotor/flow.hpp"
 #include "gerotor/parameters.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/text.hpp"
 #include "gerotor/torque.hpp"
 #include "gerotor/validation.hpp"
@@ -259,10 +259,10 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
         result = Evaluation::valid_with(study_metric_values({v, m, displacement, irregularity}));
         return;
       }
-      auto pump = analyze_pump(d);
+      auto pump = analyze(d);
       if (!pump) return fail(result, pump.diagnostics());
-      result = Evaluation::valid_with(study_metric_values({pump->volumetric, pump->mechanical, pump->geometry.summary.displacement_m3_per_rev,
-                                                           pump->geometry.summary.flow_irregularity}));
+      result = Evaluation::valid_with(study_metric_values({pump->volumetric(), pump->mechanical(), pump->geometry().summary.displacement_m3_per_rev,
+                                                           pump->geometry().summary.flow_irregularity}));
     } catch (const std::exception& error) {  // never lose the study to one variant
       fail(result, {{rule::internal_error, error.what()}});
     }

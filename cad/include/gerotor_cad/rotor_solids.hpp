@@ -17,7 +17,7 @@
 
 #include <TopoDS_Shape.hxx>
 
-#include "gerotor/ports.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/result.hpp"
 #include "gerotor/rotor_pair.hpp"
 
@@ -50,7 +50,7 @@ struct RotorSolids {
   int inner_spline_poles = 0;
 };
 
-/// Builds both rotor solids at a shaft angle. `points_per_tooth` interpolation points of the inner
+/// Builds both rotor solids at a shaft angle (the rotors of an Analysis: analysis.rotors()). `points_per_tooth` interpolation points of the inner
 /// profile (adaptive spacing); fails with rule "cad" if OpenCASCADE cannot make a face or solid.
 Result<RotorSolids> build_rotor_solids(const RotorPair& rotors, double shaft_angle_rad, int points_per_tooth = 64);
 
@@ -64,7 +64,8 @@ struct HousingParts {
   double plate_thickness_mm = 0;
   double housing_outside_radius_mm = 0;
 };
-Result<HousingParts> build_housing_parts(const RotorPair& rotors, const PortGeometry& ports);
+/// The port plate takes the analysis' ports, the housing its rotors' outside diameter and clearance.
+Result<HousingParts> build_housing_parts(const Analysis& analysis);
 
 /// Writes the shapes to one IGES file (millimetres). Throws CadError or FileError.
 void write_iges(const std::filesystem::path& path, const std::vector<TopoDS_Shape>& shapes);

@@ -19,7 +19,7 @@
 
 #include <vector>
 
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 #include "gerotor/design.hpp"
 #include "gerotor/ports.hpp"
 #include "gerotor/result.hpp"

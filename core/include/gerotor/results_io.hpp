@@ -4,9 +4,7 @@
 
 #include <string>
 
-#include "gerotor/analysis.hpp"
-#include "gerotor/design.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 
 namespace gerotor {
 
@@ -14,15 +12,15 @@ inline constexpr const char* analysis_format = "gerotor-studio-analysis";
 inline constexpr int analysis_format_version = 1;
 
 /// Summary and per-angle table as JSON (format "gerotor-studio-analysis", version 1).
-std::string analysis_to_json(const Design& design, const PumpAnalysis& analysis);
+std::string analysis_to_json(const Analysis& analysis);
 /// Per-angle table: shaft_angle_deg, chamber_k_volume_mm3, total_volume_mm3, ideal_flow_L_min,
 /// theoretical_flow_L_min (real ports), real_flow_L_min (headline model), chamber_k_inlet_mm2,
 /// chamber_k_outlet_mm2 (port overlaps).
-std::string revolution_to_csv(const PumpAnalysis& analysis);
+std::string revolution_to_csv(const Analysis& analysis);
 /// Summary as rows "quantity,value,unit".
-std::string summary_to_csv(const Design& design, const PumpAnalysis& analysis);
+std::string summary_to_csv(const Analysis& analysis);
 /// The readable report of `gerotor analyze`.
-std::string analysis_report_text(const Design& design, const PumpAnalysis& analysis);
+std::string analysis_report_text(const Analysis& analysis);
 /// The per-chamber torque table at one angle (like the paper's Table 1), as text and as JSON.
 std::string torque_table_text(const TorqueTable& table);
 std::string torque_table_json(const TorqueTable& table);

@@ -1,6 +1,6 @@
 // Revolution table, extremes (refined by root finding on the contact-point rate formula), displacement
 // and ideal-porting flow ripple.
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 
 #include <algorithm>
 #include <array>

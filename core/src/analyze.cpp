@@ -1,0 +1,55 @@
+// The entry points: check() and analyze().
+#include "gerotor/analyze.hpp"
+
+namespace gerotor {
+
+struct Analysis::State {
+  Design design;
+  RotorPair rotors;
+  GeometricAnalysis geometry;
+  FlowGeometry flow;
+  VolumetricResult volumetric;
+  FaceGeometry faces;
+  MechanicalResult mechanical;
+};
+
+const Design& Analysis::design() const { return state_->design; }
+const RotorPair& Analysis::rotors() const { return state_->rotors; }
+std::shared_ptr<const RotorPair> Analysis::shared_rotors() const { return {state_, &state_->rotors}; }
+const GeometricAnalysis& Analysis::geometry() const { return state_->geometry; }
+const FlowGeometry& Analysis::flow() const { return state_->flow; }
+const VolumetricResult& Analysis::volumetric() const { return state_->volumetric; }
+const FaceGeometry& Analysis::faces() const { return state_->faces; }
+const MechanicalResult& Analysis::mechanical() const { return state_->mechanical; }
+
+Diagnostics check(const Design& design) {
+  auto rotors = RotorPair::build(design);  // validate(): every design rule; then outer_profile
+  if (!rotors) return rotors.diagnostics();
+  auto ports = build_ports(*rotors, design.ports);  // port_geometry, ports_overlap
+  if (!ports) return ports.diagnostics();
+  auto table = port_table(*rotors, *ports);  // port_cross_connection
+  if (!table) return table.diagnostics();
+  return {};
+}
+
+Result<Analysis> analyze(const Design& design) {
+  auto rotors = RotorPair::build(design);
+  if (!rotors) return rotors.diagnostics();
+  GeometricAnalysis geometry = analyze_geometry(*rotors, design.operating);
+  auto flow = build_flow_geometry(*rotors, design.ports, geometry.revolution);
+  if (!flow) return flow.diagnostics();
+  VolumetricResult volumetric = evaluate_volumetric(*flow, design.geometry, design.operating, design.leakage);
+  FaceGeometry faces = build_face_geometry(*rotors, *flow);
+  MechanicalResult mechanical = evaluate_mechanical(faces, design.geometry, design.operating, volumetric,
+                                                    geometry.summary.displacement_m3_per_rev);
+  auto state = std::make_shared<const Analysis::State>(Analysis::State{design, std::move(rotors).value(), std::move(geometry),
+                                                   std::move(flow).value(), std::move(volumetric), std::move(faces),
+                                                   std::move(mechanical)});
+  return Analysis(std::move(state));
+}
+
+TorqueTable torque_table(const Analysis& analysis, double shaft_angle_rad) {
+  return torque_table(analysis.rotors(), analysis.ports(), analysis.design().operating, shaft_angle_rad);
+}
+
+}  // namespace gerotor
