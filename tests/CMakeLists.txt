@@ -24,6 +24,8 @@ target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})
 target_compile_definitions(gerotor_tests PRIVATE
   GEROTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   GEROTOR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# The library's private headers (core/src/gerotor/, e.g. random.hpp), which the tests use as well.
+target_include_directories(gerotor_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 # Transitional (issue #12): the old header names gerotor/pump.hpp and gerotor/analysis.hpp for
 # test_study.cpp only, while it is split in a parallel branch; remove with tests/compat/.
 set_source_files_properties(test_study.cpp PROPERTIES INCLUDE_DIRECTORIES ${CMAKE_CURRENT_SOURCE_DIR}/compat)
