@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(gerotor_tests
   test_validation.cpp
+  test_check.cpp
   test_profile.cpp
   test_chambers.cpp
   test_analysis.cpp
@@ -32,11 +33,14 @@ target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})
 target_compile_definitions(gerotor_tests PRIVATE
   GEROTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   GEROTOR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+# The library's private headers (core/src/gerotor/, e.g. random.hpp), which the tests use as well.
+target_include_directories(gerotor_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 gtest_discover_tests(gerotor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 if(TARGET gerotor_cad)
   add_executable(gerotor_cad_tests test_cad.cpp)
   target_link_libraries(gerotor_cad_tests PRIVATE gerotor_cad GTest::gtest_main)
+  target_include_directories(gerotor_cad_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)  # private headers (random.hpp)
   target_compile_definitions(gerotor_cad_tests PRIVATE GEROTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
   gtest_discover_tests(gerotor_cad_tests PROPERTIES LABELS cad DISCOVERY_TIMEOUT 60)
   add_test(NAME cli_export_step COMMAND gerotor export --step ${CMAKE_CURRENT_BINARY_DIR}/export-test.step --angle 10)
@@ -107,3 +111,14 @@ if(RSVG_CONVERT)
   set_tests_properties(cli_svg_outputs_render PROPERTIES LABELS cli TIMEOUT 300
                        PASS_REGULAR_EXPRESSION "[78] SVG files rendered")
 endif()
+
+# The compiled example of library use (examples/library_use.cpp) prints the same numbers as
+# `gerotor analyze --json` for the same design: checked key by key by a second program.
+add_executable(library_example_check library_example_check.cpp)
+target_link_libraries(library_example_check PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(library_example_check PRIVATE ${GEROTOR_WARNINGS})
+add_test(NAME library_example_matches_cli
+         COMMAND sh -c "\"$0\" \"$3\" > \"$4.txt\" && \"$1\" analyze \"$3\" --json > \"$4.json\" && \"$2\" \"$4.txt\" \"$4.json\""
+                 $<TARGET_FILE:gerotor_library_use> $<TARGET_FILE:gerotor> $<TARGET_FILE:library_example_check>
+                 ${PROJECT_SOURCE_DIR}/examples/automotive-lube-pump.json ${CMAKE_CURRENT_BINARY_DIR}/library-example)
+set_tests_properties(library_example_matches_cli PROPERTIES LABELS cli)

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 #include "gerotor/design_io.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/random.hpp"
 #include "gerotor/torque.hpp"
 #include "test_designs.hpp"
@@ -182,14 +182,14 @@ TEST_P(DesignIdentities, MeanIdealFlowIsDisplacementTimesSpeed) {
 }
 
 TEST_P(DesignIdentities, PortTableFlowIsTheShrinkageOfTheChambersOpenToTheOutlet) {
-  const auto analysed = analyze_pump(*rotors, design);
+  const auto analysed = analyze(design);
   ASSERT_TRUE(analysed.ok()) << format_diagnostics(analysed.diagnostics());
-  const PumpAnalysis& pump = *analysed;
-  const PortTable& table = pump.flow.port_table;
-  const VolumetricResult& v = pump.volumetric;
+  const Analysis& pump = *analysed;
+  const PortTable& table = pump.flow().port_table;
+  const VolumetricResult& v = pump.volumetric();
   const double omega = design.operating.speed_rad_s, H = design.geometry.width_m;
-  const double dn = pump.geometry.summary.mean_theoretical_flow_m3_s;
-  ASSERT_EQ(table.shaft_angle_rad, pump.geometry.revolution.shaft_angle_rad);
+  const double dn = pump.geometry().summary.mean_theoretical_flow_m3_s;
+  ASSERT_EQ(table.shaft_angle_rad, pump.geometry().revolution.shaft_angle_rad);
   ASSERT_EQ(v.theoretical_flow_real_ports_m3_s_per_angle.size(), table.angle_count());
   double real_sum = 0, delivered_sum = 0;
   for (std::size_t j = 0; j < table.angle_count(); ++j) {
@@ -258,16 +258,16 @@ TEST_P(DesignIdentities, PressureTorquesDoTheVirtualWorkOfAnyChamberPressures) {
 }
 
 TEST_P(DesignIdentities, TorqueTablesAgreeWithTheRevolutionAndThePressureSides) {
-  const auto analysed = analyze_pump(*rotors, design);
+  const auto analysed = analyze(design);
   ASSERT_TRUE(analysed.ok()) << format_diagnostics(analysed.diagnostics());
-  const PumpAnalysis& pump = *analysed;
-  const MechanicalResult& m = pump.mechanical;
+  const Analysis& pump = *analysed;
+  const MechanicalResult& m = pump.mechanical();
   const OperatingPoint& op = design.operating;
   const double dp = op.outlet_pressure_Pa - op.inlet_pressure_Pa, H = design.geometry.width_m;
-  const double D = pump.geometry.summary.displacement_m3_per_rev;
+  const double D = pump.geometry().summary.displacement_m3_per_rev;
   EXPECT_NEAR(m.ideal_shaft_pressure_torque_Nm, dp * D / (2 * pi), 1e-12 * dp * D);
   const double scale = std::abs(m.ideal_shaft_pressure_torque_Nm);
-  const PortTable& ports = pump.flow.port_table;
+  const PortTable& ports = pump.flow().port_table;
   double mean = 0;
   for (std::size_t j = 0; j < ports.angle_count(); ++j) {
     const double phi = ports.shaft_angle_rad[j];
@@ -284,7 +284,7 @@ TEST_P(DesignIdentities, TorqueTablesAgreeWithTheRevolutionAndThePressureSides) 
     if (j % 9 != 0) continue;
     // The per-chamber table at the same angle: its sums, its pressures (each chamber at the pressure
     // of its side) and its shaft torque, which is the virtual work of those pressures.
-    const TorqueTable t = torque_table(*rotors, pump.flow.ports, op, phi);
+    const TorqueTable t = torque_table(*rotors, pump.flow().ports, op, phi);
     ASSERT_EQ(t.chambers.size(), static_cast<std::size_t>(Z()));
     double inner = 0, outer = 0, work = 0;
     for (const ChamberTorque& c : t.chambers) {
@@ -305,10 +305,10 @@ TEST_P(DesignIdentities, TorqueTablesAgreeWithTheRevolutionAndThePressureSides) 
 }
 
 TEST_P(DesignIdentities, PowersAndEfficienciesFollowTheirDefinitions) {
-  const auto analysed = analyze_pump(*rotors, design);
+  const auto analysed = analyze(design);
   ASSERT_TRUE(analysed.ok()) << format_diagnostics(analysed.diagnostics());
-  const MechanicalResult& m = analysed->mechanical;
-  const VolumetricResult& v = analysed->volumetric;
+  const MechanicalResult& m = analysed->mechanical();
+  const VolumetricResult& v = analysed->volumetric();
   const double omega = design.operating.speed_rad_s;
   const double dp = design.operating.outlet_pressure_Pa - design.operating.inlet_pressure_Pa;
   const double q_r = v.headline_breakdown().real_flow_m3_s;

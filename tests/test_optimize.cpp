@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "gerotor/analysis.hpp"
+#include "gerotor/geometric_analysis.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/optimize.hpp"
 #include "gerotor/validation.hpp"

@@ -16,7 +16,7 @@
 #include "gerotor/design_io.hpp"
 #include "gerotor/optimize.hpp"
 #include "gerotor/ports.hpp"
-#include "gerotor/pump.hpp"
+#include "gerotor/analyze.hpp"
 #include "gerotor/sweep.hpp"
 #include "gerotor/tolerance.hpp"
 #include "gerotor/validation.hpp"
@@ -110,7 +110,7 @@ TEST(Study, SharedGeometryAcceptsAValidDesignWithASmallR2) {
   const Design d = small_design();
   ASSERT_LT(d.geometry.lobe_centre_radius_m, 0.5 * units::mm);
   ASSERT_TRUE(validate(d).empty()) << format_diagnostics(validate(d));
-  ASSERT_TRUE(analyze_pump(d).ok()) << "the design is valid for 'gerotor check'";
+  ASSERT_TRUE(analyze(d).ok()) << "the design is valid for 'gerotor check'";
   const auto speed = evaluate_variants(d, {"speed"}, {1000 * units::rpm}, StudyOptions{});
   ASSERT_TRUE(speed.ok()) << format_diagnostics(speed.diagnostics());
   EXPECT_TRUE(speed->front().valid()) << speed->front().message;
@@ -118,10 +118,10 @@ TEST(Study, SharedGeometryAcceptsAValidDesignWithASmallR2) {
   ASSERT_TRUE(sweep.ok()) << format_diagnostics(sweep.diagnostics());
   for (const auto& p : sweep->points) EXPECT_TRUE(p.valid()) << p.rule() << ": " << p.message;
   // The shared geometry gives the same metrics as a full analysis of the design.
-  const auto full = analyze_pump(d).value();
+  const auto full = analyze(d).value();
   const auto nominal = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
   ASSERT_TRUE(nominal.valid()) << nominal.message;
-  EXPECT_NEAR(nominal.metrics[metric("eta_vol")], full.volumetric.headline_breakdown().volumetric_efficiency, 1e-12);
+  EXPECT_NEAR(nominal.metrics[metric("eta_vol")], full.volumetric().headline_breakdown().volumetric_efficiency, 1e-12);
   ToleranceOptions options;
   options.samples = 20;
   const auto run = run_tolerance_study(d, options);
@@ -209,16 +209,16 @@ TEST(Metrics, OneTableGivesTheValuesColumnsAndLabels) {
   EXPECT_THROW((void)study_metric_index("no_such_metric"), std::logic_error);
   // The accessors read the analysis: the same numbers as the pump's own results.
   const Design d = example_design("aerospace-fuel-pump.json");
-  const auto pump = analyze_pump(d).value();
-  const auto values = study_metric_values({pump.volumetric, pump.mechanical, pump.geometry.summary.displacement_m3_per_rev,
-                                           pump.geometry.summary.flow_irregularity});
+  const auto pump = analyze(d).value();
+  const auto values = study_metric_values({pump.volumetric(), pump.mechanical(), pump.geometry().summary.displacement_m3_per_rev,
+                                           pump.geometry().summary.flow_irregularity});
   ASSERT_EQ(values.size(), table.size());
-  EXPECT_EQ(values[metric("eta_total")], pump.mechanical.total_efficiency);
-  EXPECT_EQ(values[metric("displacement")], pump.geometry.summary.displacement_m3_per_rev / units::cm3);
-  EXPECT_EQ(values[metric("real_flow")], pump.volumetric.headline_breakdown().real_flow_m3_s / units::litre_per_min);
+  EXPECT_EQ(values[metric("eta_total")], pump.mechanical().total_efficiency);
+  EXPECT_EQ(values[metric("displacement")], pump.geometry().summary.displacement_m3_per_rev / units::cm3);
+  EXPECT_EQ(values[metric("real_flow")], pump.volumetric().headline_breakdown().real_flow_m3_s / units::litre_per_min);
   const Evaluation e = evaluate_variants(d, {}, {}, StudyOptions{}).value().front();
   EXPECT_EQ(e.metrics, values) << "a study evaluates the table";
-  EXPECT_EQ(e.metric("eta_total"), pump.mechanical.total_efficiency);
+  EXPECT_EQ(e.metric("eta_total"), pump.mechanical().total_efficiency);
   // Column names and labels follow from name and unit (what the CSV, JSON and SVG use).
   const StudyMetric& flow = table[metric("real_flow")];
   const StudyMetric& eta = table[metric("eta_vol")];

@@ -277,15 +277,11 @@ TEST(SvgProfile, EveryChamberContactAndPortOnceInsideTheViewBox) {
   for (const auto& file : testing::example_file_names()) {
     Design d = testing::example_design(file);
     d.name = hostile;
-    const auto rotors = RotorPair::build(d).value();
-    const auto ports = build_ports(rotors, d.ports).value();
+    const Analysis analysis = analyze(d).value();
+    const RotorPair& rotors = analysis.rotors();
     ProfileSvgOptions options;
     options.shaft_angle_rad = 12 * units::degree;
-    options.volume_scale_min_m3 = 1e-9;
-    options.volume_scale_max_m3 = 5e-7;
-    options.inlet_port = ports.inlet;
-    options.outlet_port = ports.outlet;
-    const std::string svg = render_profile_svg(d, rotors, options);
+    const std::string svg = render_profile_svg(analysis, options);
     const SvgDocument doc = checked(svg);
     EXPECT_EQ(svg.find(hostile), std::string::npos) << file;
     EXPECT_NE(svg.find(hostile_escaped + "  |  Z = " + std::to_string(d.geometry.tooth_count)), std::string::npos) << file;
@@ -320,18 +316,21 @@ TEST(SvgProfile, EveryChamberContactAndPortOnceInsideTheViewBox) {
   }
 }
 
-TEST(SvgProfile, NoPortsAndAnEmptyColourScaleGiveAPlainPicture) {
+// The chambers take their colours from the revolution's least and largest volume: at the angle
+// where chamber 1 is largest it has the top colour of the scale, and any angle (negative, beyond a
+// turn) draws a valid picture.
+TEST(SvgProfile, ChambersAreColouredOnTheRevolutionsVolumeScale) {
   const Design d = testing::example_design("automotive-lube-pump.json");
-  const auto rotors = RotorPair::build(d).value();
-  ProfileSvgOptions options;  // no ports, volume scale 0 … 0
-  options.shaft_angle_rad = -7.5;  // any angle, also negative and beyond a turn
-  const SvgDocument doc = checked(render_profile_svg(d, rotors, options));
-  std::size_t dashed_ports = 0;
-  for (const auto* p : doc.all("path")) dashed_ports += p->has("stroke-dasharray") && p->attribute("fill") == "none" ? 1 : 0;
-  EXPECT_EQ(dashed_ports, 0u);
+  const Analysis analysis = analyze(d).value();
+  const int Z = d.geometry.tooth_count;
+  ProfileSvgOptions options;
+  options.shaft_angle_rad = -std::numbers::pi / (Z - 1);  // chamber 1 (index 0) at its largest
+  const SvgDocument doc = checked(render_profile_svg(analysis, options));
   const auto chambers = doc.with("path", "fill-opacity", "0.85");
-  ASSERT_EQ(chambers.size(), static_cast<std::size_t>(d.geometry.tooth_count));
-  for (const auto* c : chambers) EXPECT_EQ(c->attribute("fill"), viridis(0.5)) << "no scale: the middle colour";
+  ASSERT_EQ(chambers.size(), static_cast<std::size_t>(Z));
+  EXPECT_EQ(chambers[0]->attribute("fill"), viridis(1.0)) << "the largest chamber has the top colour";
+  options.shaft_angle_rad = -7.5 - 4 * std::numbers::pi;
+  EXPECT_EQ(checked(render_profile_svg(analysis, options)).with("path", "fill-opacity", "0.85").size(), static_cast<std::size_t>(Z));
 }
 
 TEST(SvgCheck, TheReaderCatchesWhatItIsFor) {
