@@ -16,6 +16,8 @@ add_library(gerotor_core
   src/parameters.cpp
   src/strict_json.cpp
   src/study.cpp
+  src/study_files.cpp
+  src/study_summary.cpp
   src/sweep.cpp
   src/results_io.cpp
   src/rotor_pair.cpp

@@ -17,6 +17,7 @@ add_executable(gerotor_tests
   test_torque.cpp
   test_nsga2.cpp
   test_study.cpp
+  test_study_summary.cpp
 )
 target_link_libraries(gerotor_tests PRIVATE gerotor_core gerotor_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})
