@@ -1,6 +1,9 @@
 # gerotor_core: plain C++20 — parameters, validation, profiles, kinematics, chambers, analysis, files.
 add_library(gerotor_core
   src/analysis.cpp
+  src/analysis_cost.cpp
+  src/clearance_map.cpp
+  src/comparison_model.cpp
   src/data_import.cpp
   src/design_io.cpp
   src/file_io.cpp
@@ -19,6 +22,7 @@ add_library(gerotor_core
   src/study_files.cpp
   src/study_summary.cpp
   src/sweep.cpp
+  src/result_list.cpp
   src/results_io.cpp
   src/rotor_pair.cpp
   src/text.cpp

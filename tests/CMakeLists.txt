@@ -18,6 +18,7 @@ add_executable(gerotor_tests
   test_nsga2.cpp
   test_study.cpp
   test_study_summary.cpp
+  test_face_models.cpp
 )
 target_link_libraries(gerotor_tests PRIVATE gerotor_core gerotor_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_options(gerotor_tests PRIVATE ${GEROTOR_WARNINGS})
