@@ -6,6 +6,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GEROTOR_DEFAULT
 configure_file(default_design.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_design.cpp @ONLY)
 
 add_library(gerotor_cli_lib STATIC
+  command_table.cpp
   commands.cpp
   exploration_commands.cpp
   support.cpp

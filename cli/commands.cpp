@@ -1,5 +1,6 @@
 // Subcommands of `gerotor`. Thin: load a design, call the core, write what it returns.
 #include "commands.hpp"
+#include "command_table.hpp"
 #include "exploration_commands.hpp"
 #include "support.hpp"
 
@@ -20,6 +21,7 @@
 #include "gerotor/pump.hpp"
 #include "gerotor/results_io.hpp"
 #include "gerotor/rotor_pair.hpp"
+#include "gerotor/study_summary.hpp"
 #include "gerotor/sweep.hpp"
 #include "gerotor/text.hpp"
 
@@ -156,7 +158,13 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
   sweep->add_option("--shard", sweep_shard, "evaluate only shard I of N (I from 0); write it with --json and join the shards with "
                                             "'gerotor merge'");
 
-  ExplorationCommandsPtr exploration = add_exploration_commands(app);
+  // The study commands: one row of the command table each (command_table.hpp).
+  Arguments table_arguments;
+  std::vector<std::pair<const Command*, CLI::App*>> table_commands;
+  for (const Command& command : command_table()) {
+    table_commands.emplace_back(&command, app.add_subcommand(command.name, command.description));
+    command.setup(*table_commands.back().second, table_arguments);
+  }
 
   std::vector<std::string> reversed(arguments.rbegin(), arguments.rend());
   if (!reversed.empty()) reversed.pop_back();  // argv[0]
@@ -193,7 +201,9 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
 
   int exit_code = exit_ok;
   try {
-    if (auto explored = run_exploration_commands(*exploration, out, err)) return *explored;
+    for (const auto& [command, parsed] : table_commands) {
+      if (parsed->parsed()) return command->handler(table_arguments, out, err);
+    }
     if (analyze->parsed()) {
       auto loaded = load(design_path, err, exit_code);
       if (!loaded) return exit_code;
@@ -366,14 +376,7 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
       const auto sweep_threads = parse_threads_argument(sweep_threads_text, err);
       if (!sweep_threads) return exit_invalid;
       std::vector<SweepAxis> axes;
-      for (const auto& text : sweep_axes) {
-        auto axis = parse_sweep_axis(text);
-        if (!axis) {
-          err << "error: argument: --vary " << text << ": " << axis.diagnostics().front().message << '\n';
-          return exit_invalid;
-        }
-        axes.push_back(std::move(axis).value());
-      }
+      if (!parse_vary_arguments(sweep_axes, parse_sweep_axis, axes, err)) return exit_invalid;
       const int metric_index = find_study_metric(sweep_metric);
       if (metric_index < 0) {
         err << "error: argument: --metric: unknown metric '" << sweep_metric << "'; see 'gerotor sweep --help'\n";
@@ -406,14 +409,9 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
         }
         options.shard = *shard;
       }
-      if (::isatty(2) != 0) {
-        options.progress = [&err](std::size_t done, std::size_t total) {
-          err << strprintf("\rsweep: %3.0f %% (%zu/%zu)", 100.0 * static_cast<double>(done) / static_cast<double>(total), done, total)
-              << std::flush;
-        };
-      }
+      options.progress = progress_printer(err, "sweep");
       auto result = run_sweep(loaded->design, axes, options);
-      if (options.progress) err << "\r" << std::string(40, ' ') << "\r";
+      clear_progress(err, options.progress, 40);
       if (!result) {
         print_study_failure(err, loaded->label, result.diagnostics());
         return exit_invalid;
@@ -429,50 +427,8 @@ int run(const std::vector<std::string>& arguments, std::ostream& out, std::ostre
                             " (" + to_string(loaded->design.leakage.model) + " leakage model)";
         write_text_file(sweep_svg, sweep_to_svg(s, metric->name, title).value());
       }
-      // Summary: counts, the metric's range and where, the invalid points with their rules.
-      std::size_t valid = 0;
-      const SweepPoint* best = nullptr;
-      const SweepPoint* worst = nullptr;
-      for (const auto& p : s.points) {
-        if (!p.valid()) continue;
-        ++valid;
-        if (best == nullptr || p.metrics[column] > best->metrics[column]) best = &p;
-        if (worst == nullptr || p.metrics[column] < worst->metrics[column]) worst = &p;
-      }
-      auto where = [&](const SweepPoint& p) {
-        std::string text;
-        for (std::size_t a = 0; a < s.axes.size(); ++a) {
-          text += strprintf("%s%s = %g %s", a ? ", " : "", s.axes[a].parameter.c_str(), p.axis_values[a], s.axes[a].unit.c_str());
-        }
-        return text;
-      };
-      std::string text = strprintf("sweep: %zu points, %zu valid, %zu invalid; %s geometry; %.3f s on %s\n", s.points.size(), valid,
-                                   s.points.size() - valid, s.shared_geometry ? "one shared" : "per-point", s.seconds,
-                                   *sweep_threads > 0 ? std::to_string(*sweep_threads).append(" thread(s)").c_str() : "all cores");
-      if (best != nullptr) {
-        text += strprintf("%s [%s]: highest %.6g at %s; lowest %.6g at %s\n", metric->name, metric->unit, best->metrics[column],
-                          where(*best).c_str(), worst->metrics[column], where(*worst).c_str());
-      } else if (!s.points.empty()) {
-        // Still a result (which rule each point breaks), written and exit code 0, as for a map.
-        std::vector<std::pair<std::string, std::size_t>> rules;
-        for (const auto& p : s.points) {
-          auto it = std::find_if(rules.begin(), rules.end(), [&](const auto& r) { return r.first == p.rule(); });
-          if (it == rules.end()) rules.emplace_back(p.rule(), 1);
-          else ++it->second;
-        }
-        const auto most = std::max_element(rules.begin(), rules.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-        text += strprintf("no valid point in the sweep: every point breaks a rule (most often %s, %zu of %zu)\n", most->first.c_str(),
-                          most->second, s.points.size());
-      }
-      std::size_t shown = 0;
-      for (const auto& p : s.points) {
-        if (p.valid() || shown >= 10) continue;
-        text += "  invalid at " + where(p) + ": " + p.rule() + ": " + p.message + "\n";
-        ++shown;
-      }
-      if (s.points.size() - valid > shown) text += strprintf("  ... and %zu more invalid points\n", s.points.size() - valid - shown);
-      if (s.cancelled) text += "  (cancelled before the end)\n";
-      return emit(out, err, text);
+      // Summary: counts, the metric's range and where, the invalid points with their rules (core).
+      return emit(out, err, sweep_report_text(s, summarize(s, column), *sweep_threads));
     }
   } catch (const std::exception& error) {
     err << "error: " << error.what() << '\n';

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command_table.hpp"
 #include "commands.hpp"
 #include "test_designs.hpp"
 
@@ -148,6 +149,25 @@ TEST(Cli, HelpEverywhereExitsZero) {
     const CliRun r = run(args);
     EXPECT_EQ(r.exit_code, 0) << args.front();
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << r.out;
+  }
+}
+
+TEST(Cli, TheCommandTableIsRegisteredAfterTheOtherCommandsInHelpOrder) {
+  std::vector<std::string> names;
+  for (const cli::Command& command : cli::command_table()) names.emplace_back(command.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"map", "tolerance", "optimize", "merge"}));
+  const CliRun r = run({"--help"});
+  ASSERT_EQ(r.exit_code, 0);
+  std::size_t at = 0;
+  for (const char* name : {"analyze", "check", "profile", "export", "sweep", "map", "tolerance", "optimize", "merge"}) {
+    const std::size_t found = r.out.find(std::string("\n  ") + name + " ", at);
+    ASSERT_NE(found, std::string::npos) << name << " after " << at << " in\n" << r.out;
+    at = found + 1;
+  }
+  for (const cli::Command& command : cli::command_table()) {
+    const CliRun help = run({command.name, "--help"});
+    EXPECT_EQ(help.exit_code, 0) << command.name;
+    EXPECT_NE(help.out.find(command.description), std::string::npos) << help.out;
   }
 }
 
