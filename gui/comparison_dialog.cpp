@@ -18,6 +18,7 @@
 
 #include "controller.hpp"
 #include "gerotor/file_io.hpp"
+#include "gerotor/comparison_model.hpp"
 #include "gerotor/data_import.hpp"
 #include "gerotor/units.hpp"
 #include "map_view.hpp"
@@ -31,56 +32,15 @@ struct ComparisonDialog::Table {
 
 namespace {
 
-struct UnitChoice {
-  const char* name;
-  double factor;  // SI per unit
-};
-
-struct QuantityChoice {
-  const char* label;
-  PlotKind plot;
-  bool is_map;
-  std::vector<UnitChoice> units;
-};
-
-const std::vector<QuantityChoice>& quantities() {
-  static const std::vector<QuantityChoice> list = {
-      {"real flow over the angle", PlotKind::flow, false, {{"L/min", units::litre_per_min}, {"m³/s", 1}, {"cm³/s", 1e-6}}},
-      {"theoretical flow (real ports) over the angle", PlotKind::flow, false,
-       {{"L/min", units::litre_per_min}, {"m³/s", 1}, {"cm³/s", 1e-6}}},
-      {"chamber 1 volume over the angle", PlotKind::volumes, false, {{"mm³", units::mm3}, {"cm³", units::cm3}, {"m³", 1}}},
-      {"shaft pressure torque over the angle", PlotKind::torque, false, {{"N·m", 1}, {"N·mm", 1e-3}}},
-      {"chamber 1 inlet overlap over the angle", PlotKind::ports, false, {{"mm²", units::mm2}, {"m²", 1}}},
-      {"efficiency map value over jp, jc (µm)", PlotKind::flow, true, {{"fraction (0–1)", 1}, {"%", 0.01}}},
-  };
-  return list;
-}
-
-/// Model curve (SI abscissa rad, SI values) of a quantity.
-void model_curve(const PumpAnalysis& a, int quantity, std::vector<double>& x, std::vector<double>& y) {
-  const RevolutionTable& rev = a.geometry.revolution;
-  x = rev.shaft_angle_rad;
-  y.resize(x.size());
-  for (std::size_t j = 0; j < x.size(); ++j) {
-    switch (quantity) {
-      case 0: y[j] = a.volumetric.real_flow_m3_s_per_angle[j]; break;
-      case 1: y[j] = a.volumetric.theoretical_flow_real_ports_m3_s_per_angle[j]; break;
-      case 2: y[j] = rev.volume(j, 0); break;
-      case 3: y[j] = a.mechanical.shaft_pressure_torque_Nm_per_angle[j]; break;
-      default: y[j] = a.flow.port_table.inlet_overlap_m2[a.flow.port_table.index(j, 0)]; break;
-    }
+/// The plot a model quantity is drawn on.
+PlotKind plot_of(QuantityFamily family) {
+  switch (family) {
+    case QuantityFamily::chamber_volume: return PlotKind::volumes;
+    case QuantityFamily::port_area: return PlotKind::ports;
+    case QuantityFamily::flow: return PlotKind::flow;
+    case QuantityFamily::torque: return PlotKind::torque;
   }
-}
-
-/// Factor from SI to the plot's display units.
-double display_factor(PlotKind plot) {
-  switch (plot) {
-    case PlotKind::volumes: return units::mm3;
-    case PlotKind::ports: return units::mm2;
-    case PlotKind::flow: return units::litre_per_min;
-    case PlotKind::torque: return 1;
-  }
-  return 1;
+  return PlotKind::flow;
 }
 
 }  // namespace
@@ -100,7 +60,7 @@ ComparisonDialog::ComparisonDialog(Controller* controller, PlotsPanel* plots, QW
 
   auto* form = new QFormLayout();
   quantity_ = new QComboBox(this);
-  for (const QuantityChoice& q : quantities()) quantity_->addItem(QString::fromUtf8(q.label));
+  for (const ComparisonQuantity& q : comparison_quantities()) quantity_->addItem(QString::fromUtf8(q.label));
   angle_column_ = new QComboBox(this);
   angle_unit_ = new QComboBox(this);
   angle_unit_->addItem(QStringLiteral("deg"), units::degree);
@@ -135,7 +95,7 @@ ComparisonDialog::ComparisonDialog(Controller* controller, PlotsPanel* plots, QW
 
   const auto fill_units = [this, unit_box] {
     unit_box->clear();
-    for (const UnitChoice& u : quantities()[static_cast<std::size_t>(quantity_->currentIndex())].units) {
+    for (const QuantityUnit& u : comparison_quantities()[static_cast<std::size_t>(quantity_->currentIndex())].units) {
       unit_box->addItem(QString::fromUtf8(u.name), u.factor);
     }
   };
@@ -217,7 +177,8 @@ QString ComparisonDialog::apply() {
   if (analysis == nullptr) return fail(QStringLiteral("the design is invalid: no model to compare with"));
   if (table_->data.columns.empty()) return fail(QStringLiteral("no data loaded"));
   const int q = quantity_->currentIndex();
-  const QuantityChoice& choice = quantities()[static_cast<std::size_t>(q)];
+  const ComparisonQuantity& choice = comparison_quantities()[static_cast<std::size_t>(q)];
+  const PlotKind plot = plot_of(choice.family);
   const double factor = quantity_factor_->value();
   if (choice.is_map) {
     // Columns: jp (µm) = the angle column, jc (µm) = the quantity column, value = the column after it.
@@ -260,11 +221,10 @@ QString ComparisonDialog::apply() {
   mapping.quantity_factor = factor;
   auto curve = map_columns(table_->data, mapping);
   if (!curve) return fail(QString::fromStdString(format_diagnostics(curve.diagnostics())));
-  std::vector<double> model_x, model_y;
-  model_curve(*analysis, q, model_x, model_y);
-  auto metrics = compare_to_model(*curve, model_x, model_y, 2 * std::numbers::pi);
+  const ModelCurve model = model_curve(*analysis, static_cast<std::size_t>(q));
+  auto metrics = compare_to_model(*curve, model.angle_rad, model.values, 2 * std::numbers::pi);
   if (!metrics) return fail(QString::fromStdString(format_diagnostics(metrics.diagnostics())));
-  const double shown = display_factor(choice.plot);
+  const double shown = display_factor(choice.family);
   QList<QPointF> points;
   for (std::size_t i = 0; i < curve->x.size(); ++i) {
     double deg = std::fmod(curve->x[i] / units::degree, 360.0);
@@ -272,10 +232,10 @@ QString ComparisonDialog::apply() {
     points.append(QPointF(deg, curve->y[i] / shown));
   }
   const QString name = QStringLiteral("data: ") + QFileInfo(path_->text()).fileName();
-  plots_->setOverlay(choice.plot, name, points);
-  plots_->setCurrentIndex(static_cast<int>(choice.plot));
+  plots_->setOverlay(plot, name, points);
+  plots_->setCurrentIndex(static_cast<int>(plot));
   const ErrorMetrics& m = metrics.value();
-  const QString unit = PlotsPanel::plotUnit(choice.plot);
+  const QString unit = QString::fromUtf8(display_unit(choice.family));
   const QString text = QStringLiteral("%1 points against the model's %2: max |error| %3 %4 (%5 % of the model's range, at %6°), "
                                       "RMS %7 %4 (%8 %), bias %9 %4")
                            .arg(m.count)

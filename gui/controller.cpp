@@ -11,6 +11,7 @@
 #include <memory>
 #include <numbers>
 
+#include "gerotor/analysis_cost.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/validation.hpp"
 #include "parameters.hpp"
@@ -92,18 +93,6 @@ void Controller::applyDesign(const Design& design) {
 
 namespace {
 
-/// Rough cost of analyze_pump relative to the examples (angles × profile samples × teeth, plus the
-/// conjugate envelope): above the threshold (≈ 20 ms) the analysis runs in the worker.
-bool is_expensive(const Design& d) {
-  const double angles = 2 * std::numbers::pi / std::max(d.resolution.angular_step_rad, 1e-6);
-  const double work = angles * d.resolution.profile_samples_per_tooth * std::max(d.geometry.tooth_count - 1, 1);
-  const double envelope = d.geometry.outer_kind == OuterRotorKind::conjugate
-                              ? static_cast<double>(d.resolution.envelope_positions) * d.resolution.envelope_samples_per_tooth *
-                                    std::max(d.geometry.tooth_count - 1, 1)
-                              : 0.0;
-  return work > 2.5e6 || envelope > 3e6;
-}
-
 struct AnalysisOutcome {
   std::optional<RotorPair> rotors;
   std::optional<PumpAnalysis> analysis;
@@ -154,7 +143,7 @@ void Controller::recompute() {
     diagnostics_ = {Diagnostic{rule::internal_error, error.what()}};
     return;
   }
-  if (is_expensive(design_)) {
+  if (analysis_is_expensive(design_)) {
     busy_ = true;
     startAnalysisWorker();
     return;

@@ -14,22 +14,11 @@
 #include <limits>
 
 #include "controller.hpp"
+#include "gerotor/clearance_map.hpp"
 #include "gerotor/svg_plot.hpp"
 #include "gerotor/units.hpp"
 
 namespace gerotor::gui {
-
-namespace {
-constexpr int map_size = 41;
-
-std::vector<double> axis_values(double current_um) {
-  const double low = current_um > 0 ? 0.2 * current_um : 5.0;
-  const double high = current_um > 0 ? 3.0 * current_um : 105.0;
-  std::vector<double> values(map_size);
-  for (int i = 0; i < map_size; ++i) values[static_cast<std::size_t>(i)] = low + (high - low) * i / (map_size - 1);
-  return values;
-}
-}  // namespace
 
 HeatMapCanvas::HeatMapCanvas(QWidget* parent) : QWidget(parent) { setMinimumSize(300, 240); }
 
@@ -132,10 +121,8 @@ MapView::MapView(Controller* controller, QWidget* parent) : QWidget(parent), con
   auto* layout = new QVBoxLayout(this);
   auto* controls = new QHBoxLayout();
   metric_box_ = new QComboBox(this);
-  // The metrics that vary over the clearances, as the study metrics table marks them.
-  for (const auto& m : study_metrics()) {
-    if (m.on_clearance_map) metric_box_->addItem(QString::fromUtf8(m.name));
-  }
+  // The metrics that vary over the clearances (core's clearance-map table).
+  for (const std::string& name : clearance_map_metrics()) metric_box_->addItem(QString::fromStdString(name));
   compute_button_ = new QPushButton(QStringLiteral("Compute map"), this);
   cancel_button_ = new QPushButton(QStringLiteral("Cancel"), this);
   cancel_button_->setEnabled(false);
@@ -196,16 +183,14 @@ void MapView::compute() {
     return;
   }
   const Design design = controller_->design();
-  std::vector<SweepAxis> axes(2);
-  axes[0] = SweepAxis{"jp", "um", units::um, axis_values(design.geometry.profile_clearance_m / units::um)};
-  axes[1] = SweepAxis{"jc", "um", units::um, axis_values(design.geometry.axial_clearance_m / units::um)};
+  const std::vector<SweepAxis> axes = clearance_map_axes(design);
   auto flag = std::make_shared<std::atomic<bool>>(false);
   auto done = std::make_shared<std::atomic<bool>>(false);
   const std::uint64_t generation = ++generation_;
   running_ = true;
   cancel_button_->setEnabled(true);
   progress_->setValue(0);
-  info_->setText(QStringLiteral("computing %1 × %2 map…").arg(map_size).arg(map_size));
+  info_->setText(QStringLiteral("computing %1 × %2 map…").arg(clearance_map_size).arg(clearance_map_size));
   std::thread thread([this, design, axes, flag, done, generation] {
     SweepOptions options;
     options.threads = 1;
@@ -242,28 +227,17 @@ void MapView::compute() {
 }
 
 std::vector<double> MapView::metricValues() const {
-  std::vector<double> values;
-  if (!result_) return values;
+  if (!result_) return {};
   const int found = find_study_metric(metric().toStdString());
-  const std::size_t column = found < 0 ? 0 : static_cast<std::size_t>(found);
-  // Sweep points are row-major with the last axis (jc) fastest; the canvas wants jc rows, jp fastest.
-  const std::size_t nx = result_->axes[0].values.size(), ny = result_->axes[1].values.size();
-  values.assign(nx * ny, std::numeric_limits<double>::quiet_NaN());
-  for (std::size_t ix = 0; ix < nx; ++ix) {
-    for (std::size_t iy = 0; iy < ny; ++iy) {
-      const SweepPoint& p = result_->points[ix * ny + iy];
-      if (p.valid() && column < p.metrics.size()) values[iy * nx + ix] = p.metrics[column];
-    }
-  }
-  return values;
+  return map_grid(*result_, found < 0 ? 0 : static_cast<std::size_t>(found));
 }
 
 void MapView::showResult() {
   if (!result_) return;
   const int found = find_study_metric(metric().toStdString());
-  const QString unit = found < 0 ? QString() : QString::fromUtf8(study_metrics()[static_cast<std::size_t>(found)].unit);
+  const QString label = found < 0 ? metric() : QString::fromStdString(map_value_label(study_metrics()[static_cast<std::size_t>(found)]));
   canvas_->setMap(result_->axes[0].values, result_->axes[1].values, metricValues(), QStringLiteral("jp (µm)"),
-                  QStringLiteral("jc (µm)"), metric() + (unit.isEmpty() || unit == QStringLiteral("1") ? QString() : QStringLiteral(" (") + unit + ")"));
+                  QStringLiteral("jc (µm)"), label);
   const Design& d = controller_->design();
   canvas_->setMarker(d.geometry.profile_clearance_m / units::um, d.geometry.axial_clearance_m / units::um);
 }

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "controller.hpp"
+#include "gerotor/result_list.hpp"
 #include "gerotor/torque.hpp"
 #include "gerotor/units.hpp"
 #include "map_view.hpp"
@@ -363,29 +364,11 @@ void ResultPanel::refresh() {
     return;
   }
   const Design& d = controller_->design();
-  const GeometricSummary& s = a->geometry.summary;
-  const LeakageBreakdown& leak = a->volumetric.headline_breakdown();
-  const MechanicalResult& m = a->mechanical;
-  const auto row = [](const QString& name, double value, const char* unit, int decimals = 4) {
-    return QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td>%3</td></tr>")
-        .arg(name, QString::number(value, 'f', decimals), QString::fromUtf8(unit));
-  };
   QString html = QStringLiteral("<table cellspacing='2'>");
-  html += row(QStringLiteral("displacement"), s.displacement_m3_per_rev / units::cm3, "cm³/rev");
-  html += row(QStringLiteral("dead volume"), s.minimum.volume_m3 / units::mm3, "mm³", 2);
-  html += row(QStringLiteral("max chamber volume"), s.maximum.volume_m3 / units::mm3, "mm³", 2);
-  html += row(QStringLiteral("theoretical flow (D·n)"), s.mean_theoretical_flow_m3_s / units::litre_per_min, "L/min");
-  html += row(QStringLiteral("irregularity, ideal ports"), s.flow_irregularity * 100, "%", 3);
-  html += row(QStringLiteral("inter-profile leakage"), leak.inter_profile_m3_s / units::litre_per_min, "L/min");
-  html += row(QStringLiteral("inter-face leakage"), leak.inter_face_m3_s / units::litre_per_min, "L/min");
-  html += row(QStringLiteral("real flow Q_r (") + QString::fromUtf8(to_string(a->volumetric.headline)) + ")",
-              leak.real_flow_m3_s / units::litre_per_min, "L/min");
-  html += row(QStringLiteral("volumetric efficiency η_vol"), leak.volumetric_efficiency * 100, "%", 3);
-  html += row(QStringLiteral("mean shaft pressure torque"), m.mean_shaft_pressure_torque_Nm, "N·m");
-  html += row(QStringLiteral("hydromechanical efficiency η_hm"), m.hydromechanical_efficiency_refined_viscous * 100, "%", 3);
-  html += row(QStringLiteral("total efficiency η"), m.total_efficiency * 100, "%", 3);
-  html += row(QStringLiteral("shaft power"), m.shaft_power_W, "W", 1);
-  html += row(QStringLiteral("trapped volume / rev"), a->flow.trapped_volume_per_rev_m3 / units::mm3, "mm³", 3);
+  for (const ResultItem& item : result_list(*a)) {  // core's list: names, values, units, decimals
+    html += QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td>%3</td></tr>")
+                .arg(QString::fromStdString(item.name), QString::number(item.value, 'f', item.decimals), QString::fromUtf8(item.unit));
+  }
   html += QStringLiteral("</table><p><small>ΔP = %1 bar at %2 rpm, jp = %3 µm, jc = %4 µm</small></p>")
               .arg((d.operating.outlet_pressure_Pa - d.operating.inlet_pressure_Pa) / units::bar, 0, 'g', 5)
               .arg(d.operating.speed_rad_s / units::rpm, 0, 'g', 6)
