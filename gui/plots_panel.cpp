@@ -41,7 +41,7 @@ QString PlotsPanel::plotUnit(PlotKind kind) {
     case PlotKind::volumes: return QStringLiteral("mm³");
     case PlotKind::ports: return QStringLiteral("mm²");
     case PlotKind::flow: return QStringLiteral("L/min");
-    case PlotKind::torque: return QStringLiteral("N·m");
+    case PlotKind::torque: return QString::fromUtf8(display_unit(QuantityKind::torque).symbol);
   }
   return {};
 }
@@ -219,10 +219,11 @@ void PlotsPanel::refreshPlot(PlotKind kind) {
       setSeriesCount(plot, 4, {QStringLiteral("shaft M_i + (Z−1)/Z·M_o"), QStringLiteral("inner rotor M_i"),
                                QStringLiteral("outer rotor M_o"), QStringLiteral("ideal ΔP·D/2π")});
       const MechanicalResult& mech = analysis->mechanical();
-      fill(0, [&](std::size_t j) { return mech.shaft_pressure_torque_Nm_per_angle[j]; });
-      fill(1, [&](std::size_t j) { return mech.inner_pressure_torque_Nm_per_angle[j]; });
-      fill(2, [&](std::size_t j) { return mech.outer_pressure_torque_Nm_per_angle[j]; });
-      fill(3, [&](std::size_t) { return mech.ideal_shaft_pressure_torque_Nm; });
+      const double unit = display_unit(QuantityKind::torque).si_per_unit;  // N·mm, as the CLI
+      fill(0, [&](std::size_t j) { return mech.shaft_pressure_torque_Nm_per_angle[j] / unit; });
+      fill(1, [&](std::size_t j) { return mech.inner_pressure_torque_Nm_per_angle[j] / unit; });
+      fill(2, [&](std::size_t j) { return mech.outer_pressure_torque_Nm_per_angle[j] / unit; });
+      fill(3, [&](std::size_t) { return mech.ideal_shaft_pressure_torque_Nm / unit; });
       plot.series[3]->setPen(QPen(QColor(90, 90, 90), 1.5, Qt::DotLine));
       break;
     }
@@ -255,9 +256,12 @@ void PlotsPanel::refreshTorqueTable() {
     return;
   }
   const TorqueTable table = torque_table(*analysis, controller_->shaftAngle());
+  const DisplayUnit& torque = display_unit(QuantityKind::torque);  // N·mm, as the CLI's torque table
+  const QString torque_unit = QString::fromUtf8(torque.symbol);
+  const double torque_si = torque.si_per_unit;
   const QStringList headers = {QStringLiteral("chamber"), QStringLiteral("port"), QStringLiteral("p (bar)"),
-                               QStringLiteral("F_inner x (N)"), QStringLiteral("F_inner y (N)"), QStringLiteral("M_inner (N·m)"),
-                               QStringLiteral("F_outer x (N)"), QStringLiteral("F_outer y (N)"), QStringLiteral("M_outer (N·m)")};
+                               QStringLiteral("F_inner x (N)"), QStringLiteral("F_inner y (N)"), QStringLiteral("M_inner (%1)").arg(torque_unit),
+                               QStringLiteral("F_outer x (N)"), QStringLiteral("F_outer y (N)"), QStringLiteral("M_outer (%1)").arg(torque_unit)};
   torque_table_->setColumnCount(static_cast<int>(headers.size()));
   torque_table_->setHorizontalHeaderLabels(headers);
   torque_table_->setRowCount(static_cast<int>(table.chambers.size()) + 2);
@@ -282,10 +286,10 @@ void PlotsPanel::refreshTorqueTable() {
     set(row, 2, QString::number(c.pressure_Pa / units::bar, 'f', 3));
     set(row, 3, QString::number(c.inner.force_N.x, 'f', 2));
     set(row, 4, QString::number(c.inner.force_N.y, 'f', 2));
-    set(row, 5, QString::number(c.inner_torque_Nm, 'f', 4));
+    set(row, 5, QString::number(c.inner_torque_Nm / torque_si, 'f', 3));
     set(row, 6, QString::number(c.outer.force_N.x, 'f', 2));
     set(row, 7, QString::number(c.outer.force_N.y, 'f', 2));
-    set(row, 8, QString::number(c.outer_torque_Nm, 'f', 4));
+    set(row, 8, QString::number(c.outer_torque_Nm / torque_si, 'f', 3));
     ++row;
   }
   set(row, 0, QStringLiteral("sum"));
@@ -293,15 +297,15 @@ void PlotsPanel::refreshTorqueTable() {
   set(row, 2, QString());
   set(row, 3, QString::number(table.inner_force_N.x, 'f', 2));
   set(row, 4, QString::number(table.inner_force_N.y, 'f', 2));
-  set(row, 5, QString::number(table.inner_sum_Nm, 'f', 4));
+  set(row, 5, QString::number(table.inner_sum_Nm / torque_si, 'f', 3));
   set(row, 6, QString::number(table.outer_force_N.x, 'f', 2));
   set(row, 7, QString::number(table.outer_force_N.y, 'f', 2));
-  set(row, 8, QString::number(table.outer_sum_Nm, 'f', 4));
+  set(row, 8, QString::number(table.outer_sum_Nm / torque_si, 'f', 3));
   ++row;
   set(row, 0, QStringLiteral("shaft"));
   set(row, 1, QStringLiteral("φ = %1°").arg(table.shaft_angle_rad / deg, 0, 'f', 1));
   for (int column = 2; column < 8; ++column) set(row, column, QString());
-  set(row, 8, QString::number(table.shaft_pressure_torque_Nm, 'f', 4) + QStringLiteral(" (M_i + (Z−1)/Z·M_o)"));
+  set(row, 8, QString::number(table.shaft_pressure_torque_Nm / torque_si, 'f', 3) + QStringLiteral(" (M_i + (Z−1)/Z·M_o)"));
   torque_table_->resizeColumnsToContents();
 }
 

@@ -136,7 +136,7 @@ TEST_F(ComparisonModel, TableOfQuantities) {
   EXPECT_DOUBLE_EQ(q[0].units.front().factor, 1e-3 / 60);  // L/min in m³/s
   EXPECT_DOUBLE_EQ(q[2].units.front().factor, 1e-9);       // mm³
   EXPECT_DOUBLE_EQ(display_factor(QuantityFamily::port_area), 1e-6);
-  EXPECT_STREQ(display_unit(QuantityFamily::torque), "N·m");
+  EXPECT_STREQ(display_unit(QuantityFamily::torque), "N·mm");  // the one torque unit of every face
   EXPECT_THROW(model_curve(*analysis, 5), std::out_of_range);
   EXPECT_THROW(model_curve(*analysis, 6), std::out_of_range);
 }
@@ -182,7 +182,9 @@ TEST_F(ComparisonModel, ResultListAgreesWithItself) {
   EXPECT_EQ(list[7].name, std::string("real flow Q_r (") + to_string(design.leakage.model) + ")");
   EXPECT_EQ(list[8].name, "volumetric efficiency η_vol");
   EXPECT_EQ(list[8].decimals, 3);
-  EXPECT_NEAR(list[9].value, (design.operating.outlet_pressure_Pa - design.operating.inlet_pressure_Pa) * D / (2 * std::numbers::pi),
+  // Torques in N·mm, the unit of every face (the CLI's report and tables included).
+  EXPECT_STREQ(list[9].unit, "N·mm");
+  EXPECT_NEAR(list[9].value, (design.operating.outlet_pressure_Pa - design.operating.inlet_pressure_Pa) * D / (2 * std::numbers::pi) / 1e-3,
               2e-3 * list[9].value);
   EXPECT_EQ(list[12].name, "shaft power");
   EXPECT_EQ(list[12].decimals, 1);

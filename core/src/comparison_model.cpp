@@ -13,7 +13,7 @@ const std::vector<ComparisonQuantity>& comparison_quantities() {
       {"real flow over the angle", QuantityFamily::flow, false, flow_units},
       {"theoretical flow (real ports) over the angle", QuantityFamily::flow, false, flow_units},
       {"chamber 1 volume over the angle", QuantityFamily::chamber_volume, false, {{"mm³", units::mm3}, {"cm³", units::cm3}, {"m³", 1}}},
-      {"shaft pressure torque over the angle", QuantityFamily::torque, false, {{"N·m", 1}, {"N·mm", 1e-3}}},
+      {"shaft pressure torque over the angle", QuantityFamily::torque, false, {{"N·mm", units::N_mm}, {"N·m", 1}}},
       {"chamber 1 inlet overlap over the angle", QuantityFamily::port_area, false, {{"mm²", units::mm2}, {"m²", 1}}},
       {"efficiency map value over jp, jc (µm)", QuantityFamily::flow, true, {{"fraction (0–1)", 1}, {"%", 0.01}}},
   };
@@ -43,7 +43,7 @@ double display_factor(QuantityFamily family) {
     case QuantityFamily::chamber_volume: return units::mm3;
     case QuantityFamily::port_area: return units::mm2;
     case QuantityFamily::flow: return units::litre_per_min;
-    case QuantityFamily::torque: return 1;
+    case QuantityFamily::torque: return gerotor::display_unit(QuantityKind::torque).si_per_unit;
   }
   return 1;
 }
@@ -53,7 +53,7 @@ const char* display_unit(QuantityFamily family) {
     case QuantityFamily::chamber_volume: return "mm³";
     case QuantityFamily::port_area: return "mm²";
     case QuantityFamily::flow: return "L/min";
-    case QuantityFamily::torque: return "N·m";
+    case QuantityFamily::torque: return gerotor::display_unit(QuantityKind::torque).symbol;
   }
   return "";
 }

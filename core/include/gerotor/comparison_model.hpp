@@ -37,7 +37,7 @@ struct ModelCurve {
 /// std::out_of_range beyond the table or for the map value).
 ModelCurve model_curve(const Analysis& analysis, std::size_t quantity);
 
-/// Factor from SI to the family's display unit (mm³, mm², L/min, N·m) and that unit's name.
+/// Factor from SI to the family's display unit (mm³, mm², L/min, and for torques units.hpp's N·mm) and that unit's name.
 double display_factor(QuantityFamily family);
 const char* display_unit(QuantityFamily family);
 
