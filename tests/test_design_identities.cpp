@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <ostream>
 #include <cstdint>
 #include <filesystem>
 #include <numbers>
@@ -32,6 +33,8 @@ struct DesignCase {
   std::string path;       ///< an example file, or empty for a random design
   std::uint64_t seed = 0; ///< of the random design
 };
+/// How gtest shows a case (in ctest's test names): by its name, not its bytes.
+void PrintTo(const DesignCase& c, std::ostream* os) { *os << c.name; }
 
 std::vector<std::filesystem::path> example_files() {
   std::vector<std::filesystem::path> files;

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <numbers>
+#include <ostream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -186,6 +187,8 @@ struct BadInput {
   const char* rule;
   std::vector<std::string> named;  ///< substrings of the first message
 };
+/// How gtest shows a case (in ctest's test names): by its name, not its bytes.
+void PrintTo(const BadInput& input, std::ostream* os) { *os << input.name; }
 
 BadInput axis(const char* name, std::string text, std::vector<std::string> named = {}) {
   if (named.empty()) named = {"'" + text + "'"};
