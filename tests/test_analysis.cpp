@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -222,11 +223,16 @@ TEST(RevolutionTable, HasOneRowPerStepAndZColumns) {
 TEST(Golden, ExampleSummariesMatchTheStoredResults) {
   // tests/golden/<example>.summary.json holds the summary written when the models were checked; any
   // change in a figure beyond 1e-9 relative is a change in behaviour and must be explained.
+  // GEROTOR_REGENERATE_GOLDEN=1 rewrites them (as the CLI golden files), after such an explanation.
   for (const auto& name : testing::example_file_names()) {
     const Design d = testing::example_design(name);
     const auto analysis = analyze(d).value();
     const auto current = nlohmann::json::parse(analysis_to_json(analysis))["summary"];
-    std::ifstream in(std::string(GEROTOR_GOLDEN_DIR) + "/" + name.substr(0, name.size() - 5) + ".summary.json");
+    const std::string path = std::string(GEROTOR_GOLDEN_DIR) + "/" + name.substr(0, name.size() - 5) + ".summary.json";
+    if (std::getenv("GEROTOR_REGENERATE_GOLDEN") != nullptr) {
+      std::ofstream(path) << nlohmann::ordered_json::parse(analysis_to_json(analysis))["summary"].dump(2) << "\n";  // file order
+    }
+    std::ifstream in(path);
     ASSERT_TRUE(in.good()) << "missing golden file for " << name;
     const auto golden = nlohmann::json::parse(in);
     ASSERT_EQ(golden.size(), current.size()) << name;

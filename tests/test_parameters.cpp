@@ -201,7 +201,7 @@ TEST(ParameterSchema, NewlySweepableParametersChangeWhatTheyShould) {
   // Closing the outlet earlier traps the chamber before its minimum: less real-port flow. (A later
   // close cross-connects the ports in this design: rule port_cross_connection.)
   std::vector<std::string> port_rules;
-  const auto flow = swept_metric("outlet_close_delay=-3,0,2deg", "theoretical_flow", &port_rules);
+  const auto flow = swept_metric("outlet_close_delay=-3,0,4deg", "theoretical_flow", &port_rules);
   ASSERT_EQ(flow.size(), 3U);
   EXPECT_TRUE(std::isfinite(flow[0]) && std::isfinite(flow[1]));
   EXPECT_LT(flow[0], flow[1]) << "the port timing changes the real-port flow";

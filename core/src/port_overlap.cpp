@@ -118,12 +118,6 @@ double illinois_root(F&& f, double a, double fa, double b, double fb) {
 ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors) : rotors_(&rotors) {
   const Vec2 junction = rotors.outer().lobe_point(0, rotors.outer().junction_angle_rad());
   junction_polar_angle_rad_ = std::atan2(junction.y, junction.x);
-  // A few samples per chord of the polygon grid: two crossings of one cut closer than this are a
-  // near-tangency whose sliver is negligible.
-  const int count = std::max(64, 2 * rotors.resolution().profile_samples_per_tooth) * (rotors.tooth_count() - 1);
-  grid_step_rad_ = two_pi / count;
-  grid_points_.reserve(static_cast<std::size_t>(count));
-  for (int j = 0; j < count; ++j) grid_points_.push_back(rotors.inner().point(j * grid_step_rad_));
 }
 
 namespace {
@@ -163,8 +157,8 @@ struct Crossing {
 };
 
 /// Crossings of a chamber curve with a cut (closed forms; the inner profile bracketed on the grid).
-void find_crossings(const Placement& at, const Curve& curve, const Cut& cut, double grid_step,
-                    const std::vector<Vec2>& grid, std::vector<Crossing>& out) {
+void find_crossings(const Placement& at, const Curve& curve, const Cut& cut, const RotorPair& rotors,
+                    std::vector<Crossing>& out) {
   out.clear();
   const double low = std::min(curve.begin, curve.end), high = std::max(curve.begin, curve.end);
   auto keep = [&](double p) {
@@ -214,20 +208,23 @@ void find_crossings(const Placement& at, const Curve& curve, const Cut& cut, dou
       local.direction = at.to_inner(cut.direction);
       const InnerProfile& inner = at.inner();
       auto level = [&](double theta) { return local.level(inner.point(theta)); };
-      const auto count = static_cast<long long>(grid.size());
+      // Bracket on the rotor pair's grid of the profile (adaptive: denser where it bends), unrolled
+      // past 2π: grid point i is θ = grid[i mod n] + 2π·(i div n) + offset.
+      const std::vector<double>& thetas = rotors.inner_grid_parameters();
+      const std::vector<Vec2>& points = rotors.inner_grid_points();
+      const std::size_t n = thetas.size();
+      const double offset = two_pi * std::floor(low / two_pi);
       double previous_theta = low, previous_level = level(low);
-      const auto first = static_cast<long long>(std::floor(low / grid_step)) + 1;
-      const auto last = static_cast<long long>(std::ceil(high / grid_step)) - 1;
       auto step_to = [&](double theta, double value) {
         if ((value < 0) != (previous_level < 0)) {
           keep(illinois_root(level, previous_theta, previous_level, theta, value));
         }
         previous_theta = theta, previous_level = value;
       };
-      for (long long j = first; j <= last; ++j) {
-        const double theta = static_cast<double>(j) * grid_step;
-        if (theta <= low || theta >= high) continue;
-        step_to(theta, local.level(grid[static_cast<std::size_t>(((j % count) + count) % count)]));
+      for (auto i = static_cast<std::size_t>(std::upper_bound(thetas.begin(), thetas.end(), low - offset) - thetas.begin());; ++i) {
+        const double theta = thetas[i % n] + two_pi * static_cast<double>(i / n) + offset;
+        if (theta >= high) break;
+        step_to(theta, local.level(points[i % n]));
       }
       step_to(high, level(high));
       return;
@@ -264,15 +261,17 @@ double ExactPortOverlap::chamber_area_by_pieces_m2(int chamber, double shaft_ang
   return area;
 }
 
-double ExactPortOverlap::overlap_m2(int chamber, double shaft_angle_rad, const PortRegion& port) const {
-  const Placement at(*rotors_, shaft_angle_rad);
+namespace {
+
+/// The overlap of the chamber bounded by `boundary` with the port.
+double overlap_with_boundary(const RotorPair& rotors, const Placement& at, const std::vector<Curve>& boundary,
+                             const PortRegion& port) {
   const Vec2 c = at.outer_centre();
-  const std::vector<Curve> boundary = chamber_boundary(*rotors_, junction_polar_angle_rad_, chamber, shaft_angle_rad);
   // The port's circles cut the chambers only where the radial bounds lie inside the root circles
   // (the chambers lie between the inner root circle and the outer one).
   const double tolerance = 1e-12;
-  const bool inner_cuts = port.inner_radius_m > rotors_->inner().root_radius_m() * (1 + tolerance);
-  const bool outer_cuts = port.outer_radius_m < rotors_->outer().root_radius_m() * (1 - tolerance);
+  const bool inner_cuts = port.inner_radius_m > rotors.inner().root_radius_m() * (1 + tolerance);
+  const bool outer_cuts = port.outer_radius_m < rotors.outer().root_radius_m() * (1 - tolerance);
   std::vector<Cut> cuts = {{true, c, polar(1, port.open_rad), 0}, {true, c, polar(1, port.close_rad), 0}};
   // Port circles, counterclockwise round the port: the inner one about the inner centre, clockwise,
   // from the close edge back to the open edge; the outer one about c from open to close.
@@ -301,7 +300,7 @@ double ExactPortOverlap::overlap_m2(int chamber, double shaft_angle_rad, const P
   for (const Curve& curve : boundary) {
     splits.assign({curve.begin, curve.end});
     for (std::size_t cut_index = 0; cut_index < cuts.size(); ++cut_index) {
-      find_crossings(at, curve, cuts[cut_index], grid_step_rad_, grid_points_, crossings);
+      find_crossings(at, curve, cuts[cut_index], rotors, crossings);
       for (const Crossing& x : crossings) {
         splits.push_back(x.parameter);
         if (cut_index >= 2) {
@@ -352,7 +351,7 @@ double ExactPortOverlap::overlap_m2(int chamber, double shaft_angle_rad, const P
       const Cut ray{true, c, (1.0 / norm(middle - c)) * (middle - c), 0};
       int count = 0;
       for (const Curve& curve : boundary) {
-        find_crossings(at, curve, ray, grid_step_rad_, grid_points_, crossings);
+        find_crossings(at, curve, ray, rotors, crossings);
         for (const Crossing& x : crossings) count += norm_squared(x.point - c) < norm_squared(middle - c) ? 1 : 0;
       }
       inside = count % 2 == 1;
@@ -371,6 +370,21 @@ double ExactPortOverlap::overlap_m2(int chamber, double shaft_angle_rad, const P
     add(arc_curve.end);
   }
   return area;
+}
+
+}  // namespace
+
+double ExactPortOverlap::overlap_m2(int chamber, double shaft_angle_rad, const PortRegion& port) const {
+  double area = 0;
+  overlaps_m2(chamber, shaft_angle_rad, &port, &area, 1);
+  return area;
+}
+
+void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const PortRegion* ports, double* areas,
+                                   int port_count) const {
+  const Placement at(*rotors_, shaft_angle_rad);
+  const std::vector<Curve> boundary = chamber_boundary(*rotors_, junction_polar_angle_rad_, chamber, shaft_angle_rad);
+  for (int i = 0; i < port_count; ++i) areas[i] = overlap_with_boundary(*rotors_, at, boundary, ports[i]);
 }
 
 }  // namespace gerotor

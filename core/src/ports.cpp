@@ -1,4 +1,5 @@
-// Kidney ports, chamber–port overlaps by Clipper, connections and pressure sides.
+// Kidney ports, exact chamber–port overlaps (port_overlap.hpp), connections and pressure sides; Clipper for
+// the port-on-port check and the tests' independent polygon overlaps.
 #include "gerotor/ports.hpp"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <polyclipping/clipper.hpp>
 
 #include "gerotor/polygon.hpp"
+#include "gerotor/port_overlap.hpp"
 #include "gerotor/text.hpp"
 
 namespace gerotor {
@@ -80,27 +82,12 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   return norm(p - (a + t * d));
 }
 
-/// Area of polygon ∩ {p : cross(u_a, p − c) ≥ 0 and cross(p − c, u_b) ≥ 0}, the convex wedge from
-/// direction u_a to u_b (span ≤ π) about c: Sutherland–Hodgman against each edge line, then shoelace.
-/// `first` and `second` are scratch buffers the caller keeps across calls.
-double wedge_intersection_area(const std::vector<Vec2>& polygon, Vec2 c, Vec2 u_a, Vec2 u_b, std::vector<Vec2>& first,
-                               std::vector<Vec2>& second) {
-  auto clip = [](const std::vector<Vec2>& in, std::vector<Vec2>& out, auto&& inside_distance) {
-    out.clear();
-    out.reserve(in.size() + 4);
-    for (std::size_t i = 0; i < in.size(); ++i) {
-      const Vec2 p = in[i], q = in[(i + 1) % in.size()];
-      const double dp = inside_distance(p), dq = inside_distance(q);
-      if (dp >= 0) out.push_back(p);
-      if ((dp >= 0) != (dq >= 0)) out.push_back(p + (dp / (dp - dq)) * (q - p));
-    }
-  };
-  clip(polygon, first, [&](Vec2 p) { return cross(u_a, p - c); });
-  clip(first, second, [&](Vec2 p) { return cross(p - c, u_b); });
-  return std::max(0.0, signed_area(second));
-}
-
 }  // namespace
+
+std::array<PortRegion, 2> port_regions(const PortGeometry& ports) {
+  return {PortRegion{ports.inlet_open_rad, ports.inlet_close_rad, ports.inner_radius_m, ports.outer_radius_m},
+          PortRegion{ports.outlet_open_rad, ports.outlet_close_rad, ports.inner_radius_m, ports.outer_radius_m}};
+}
 
 Vec2 ray_exit_from_circle(Vec2 origin, double angle, double r) {
   const Vec2 u = polar(1, angle);
@@ -249,36 +236,13 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   // is a whole number of steps, one pass of chamber 0 over its cycle serves every chamber.
   const double shift_steps = 2 * pi / (Z - 1) / step;
   const bool commensurate = std::abs(shift_steps - std::round(shift_steps)) < 1e-9;
-  // A chamber lies inside the ports' radial band (its boundary runs between the two root circles), so
-  // against a port it is wholly inside the wedge (overlap = its exact area), wholly outside (0), or
-  // across an edge: only then is it clipped.
-  const Vec2 c = rotors.outer_centre();
-  const bool default_band = ports.inner_radius_m <= rotors.inner().root_radius_m() * (1 + 1e-12) &&
-                            ports.outer_radius_m >= rotors.outer().root_radius_m() * (1 - 1e-12);
-  std::vector<Vec2> polygon, first_clip, second_clip;  // reused at every angle
-  auto overlap = [&](const std::vector<Vec2>& port, double open, double close, double exact_area) {
-    if (default_band) {
-      const Vec2 u_open = polar(1, open), u_close = polar(1, close);
-      bool all_inside = true, all_before = true, all_after = true;
-      for (const Vec2 p : polygon) {
-        const Vec2 d = p - c;
-        const bool after_open = cross(u_open, d) >= 0, before_close = cross(d, u_close) >= 0;
-        all_inside = all_inside && after_open && before_close;
-        all_before = all_before && !after_open;
-        all_after = all_after && !before_close;
-      }
-      if (all_inside) return exact_area;
-      if (all_before || all_after) return 0.0;
-      // The band holds the chamber: only the wedge cuts.
-      return wedge_intersection_area(polygon, c, u_open, u_close, first_clip, second_clip);
-    }
-    return intersection_area_m2(polygon, port);
-  };
+  // Exact overlaps (port_overlap.hpp): Green's theorem on the chamber's true boundary, no polygons.
+  const ExactPortOverlap exact(rotors);
+  const std::array<PortRegion, 2> regions = port_regions(ports);
   auto overlaps_of_chamber_0 = [&](double phi, double& inlet, double& outlet) {
-    rotors.chamber_polygon(0, phi, polygon);  // built once per angle, for both ports
-    const double area = rotors.chamber_area(0, phi);
-    inlet = overlap(ports.inlet, ports.inlet_open_rad, ports.inlet_close_rad, area);
-    outlet = overlap(ports.outlet, ports.outlet_open_rad, ports.outlet_close_rad, area);
+    double areas[2];
+    exact.overlaps_m2(0, phi, regions.data(), areas, 2);
+    inlet = areas[0], outlet = areas[1];
   };
   if (commensurate) {
     const auto shift = static_cast<std::size_t>(std::llround(shift_steps));

@@ -46,11 +46,14 @@ TorqueTable torque_table(const RotorPair& rotors, const PortGeometry& ports, con
   const int Z = rotors.tooth_count();
   const double H = rotors.geometry().width_m;
   const MeshState state = rotors.mesh_state(phi);
-  const double threshold = connection_threshold_m2(rotors);  // as in port_table
+  const double threshold = connection_threshold_m2(rotors);  // as in port_table, with its exact overlaps
+  const ExactPortOverlap exact(rotors);
+  const std::array<PortRegion, 2> regions = port_regions(ports);
   auto open_to = [&](int k, double angle) {
-    const auto polygon = rotors.chamber_polygon(k, angle);
-    if (intersection_area_m2(polygon, ports.outlet) > threshold) return PortSide::outlet;
-    if (intersection_area_m2(polygon, ports.inlet) > threshold) return PortSide::inlet;
+    double areas[2];  // inlet, outlet
+    exact.overlaps_m2(k, angle, regions.data(), areas, 2);
+    if (areas[1] > threshold) return PortSide::outlet;
+    if (areas[0] > threshold) return PortSide::inlet;
     return PortSide::none;
   };
   // Sealed chambers: the rule of the port table, pressure_side(), walking chamber k back in time (it

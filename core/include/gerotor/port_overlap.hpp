@@ -30,15 +30,17 @@ struct PortRegion {
   double outer_radius_m = 0;  ///< outer bound: a circle about the outer centre c
 };
 
-/// Exact chamber–port overlaps for one rotor pair. Holds a sample grid of the inner profile (its own
-/// frame, built once) for bracketing crossings; keeps a pointer to `rotors`, which must outlive it.
-/// Thread-safe for concurrent calls (no mutable state).
+/// Exact chamber–port overlaps for one rotor pair. Brackets crossings with the inner profile on the
+/// rotor pair's own sample grid of it; keeps a pointer to `rotors`, which must outlive it. Cheap to
+/// build; thread-safe for concurrent calls (no mutable state).
 class ExactPortOverlap {
  public:
   explicit ExactPortOverlap(const RotorPair& rotors);
 
   /// Area of chamber k at shaft angle φ inside the port (m²).
   [[nodiscard]] double overlap_m2(int chamber, double shaft_angle_rad, const PortRegion& port) const;
+  /// The same for several ports at once (the chamber's boundary built once): areas[i] for ports[i].
+  void overlaps_m2(int chamber, double shaft_angle_rad, const PortRegion* ports, double* areas, int port_count) const;
 
   /// Area of chamber k at φ by Green's theorem about c over its exact boundary pieces: equals
   /// RotorPair::chamber_area (which integrates about the inner centre in the inner frame) to rounding.
@@ -47,8 +49,6 @@ class ExactPortOverlap {
  private:
   const RotorPair* rotors_;
   double junction_polar_angle_rad_ = 0;  ///< polar angle about c (outer frame) of lobe 0's junction
-  double grid_step_rad_ = 0;             ///< the inner profile sampled every grid_step_rad_ in θ
-  std::vector<Vec2> grid_points_;        ///< P(j·grid_step) in the inner frame, one turn
 };
 
 }  // namespace gerotor

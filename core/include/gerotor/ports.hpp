@@ -11,10 +11,12 @@
 #pragma once
 
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <vector>
 
 #include "gerotor/design.hpp"
+#include "gerotor/port_overlap.hpp"
 #include "gerotor/result.hpp"
 #include "gerotor/rotor_pair.hpp"
 #include "gerotor/vec2.hpp"
@@ -45,6 +47,9 @@ struct PortGeometry {
   /// circle.
   double film_width_at_largest_m = 0, film_width_at_smallest_m = 0;
 };
+
+/// The inlet and outlet as regions for the exact overlaps (port_overlap.hpp): {inlet, outlet}.
+std::array<PortRegion, 2> port_regions(const PortGeometry& ports);
 
 /// Where the ray from `origin` at `angle` leaves the circle of radius r about (0, 0) (origin inside):
 /// the inner end of a port edge, with origin = the outer centre and r = the ports' inner radius.

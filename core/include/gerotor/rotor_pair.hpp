@@ -73,6 +73,10 @@ class RotorPair {
   /// Outlines of the rotors' profiles placed at φ (fixed frame, closed, counterclockwise).
   [[nodiscard]] std::vector<Vec2> inner_outline(double shaft_angle_rad) const;
   [[nodiscard]] std::vector<Vec2> outer_outline(double shaft_angle_rad) const;
+  /// The inner profile's sample grid (its own frame, one turn, parameters ascending in [0, 2π)), from
+  /// which the chamber polygons take their inner boundary; exact overlaps bracket crossings on it.
+  [[nodiscard]] const std::vector<double>& inner_grid_parameters() const { return inner_grid_theta_; }
+  [[nodiscard]] const std::vector<Vec2>& inner_grid_points() const { return inner_grid_points_; }
   /// Sum of all chamber areas, constant over the angle: outer enclosed area − inner enclosed area.
   [[nodiscard]] double chamber_area_sum_m2() const;
 
