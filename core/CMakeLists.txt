@@ -11,6 +11,7 @@ add_library(gerotor_core
   src/flow.cpp
   src/ports.cpp
   src/port_overlap.cpp
+  src/part_set.cpp
   src/profile_svg.cpp
   src/analyze.cpp
   src/result.cpp

@@ -27,6 +27,7 @@ add_executable(gerotor_tests
   test_design_identities.cpp
   test_svg.cpp
   test_parsers.cpp
+  test_part_set.cpp
   test_study_summary.cpp
   test_face_models.cpp
 )
