@@ -43,6 +43,7 @@
 #include "gerotor/results_io.hpp"
 #include "gerotor/sweep.hpp"
 #include "gerotor/units.hpp"
+#include "gerotor_cad/part_set.hpp"
 #include "gerotor_cad/rotor_solids.hpp"
 #include "map_view.hpp"
 #include "occt_view.hpp"
@@ -452,7 +453,7 @@ QString MainWindow::exportTo(ExportKind kind, const QString& path, bool wait) {
       if (!solids) throw std::runtime_error(format_diagnostics(solids.diagnostics()));
       auto housing = cad::build_housing_parts(shared);
       if (!housing) throw std::runtime_error(format_diagnostics(housing.diagnostics()));
-      const std::vector<TopoDS_Shape> shapes = {solids->inner, solids->outer, housing->port_plate, housing->housing};
+      const std::vector<TopoDS_Shape> shapes = cad::part_shapes(PartSet::all(), *solids, &*housing);  // what `export --parts` names
       if (!cancel->load()) {
         if (kind == ExportKind::step) cad::write_step(temporary, shapes);
         else if (kind == ExportKind::iges) cad::write_iges(temporary, shapes);

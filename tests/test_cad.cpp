@@ -31,6 +31,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "gerotor_cad/part_set.hpp"
 #include "gerotor_cad/rotor_solids.hpp"
 #include "gerotor/file_io.hpp"
 #include "gerotor/validation.hpp"
@@ -202,6 +203,25 @@ TEST(Cad, PortPlateAndHousingHaveTheirVolumes) {
   const double r_in = (0.5 * d.geometry.outer_diameter_m + d.geometry.outer_diameter_clearance_m) * 1e3;
   const double housing = d.geometry.width_m * 1e3 * pi * (R * R - r_in * r_in);
   EXPECT_NEAR(cad::volume_of(parts.housing, 0.002).exact_integration_mm3 / housing, 1.0, 1e-9);
+}
+
+TEST(Cad, PartShapesComeInTheOneOrderWhateverTheList) {
+  const auto analysis = analyze(testing::example_design("aerospace-fuel-pump.json")).value();
+  const auto solids = cad::build_rotor_solids(analysis.rotors(), 0.0).value();
+  const auto housing = cad::build_housing_parts(analysis).value();
+  const auto same = [](const std::vector<TopoDS_Shape>& got, const std::vector<TopoDS_Shape>& want) {
+    if (got.size() != want.size()) return false;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      if (!got[i].IsSame(want[i])) return false;
+    }
+    return true;
+  };
+  EXPECT_TRUE(same(cad::part_shapes(PartSet::all(), solids, &housing), {solids.inner, solids.outer, housing.port_plate, housing.housing}));
+  EXPECT_TRUE(same(cad::part_shapes(parse_part_set("housing,inner").value(), solids, &housing), {solids.inner, housing.housing}));
+  EXPECT_TRUE(same(cad::part_shapes(parse_part_set("ports").value(), solids, &housing), {housing.port_plate}));
+  // Both rotors need no housing parts.
+  EXPECT_TRUE(same(cad::part_shapes(parse_part_set(default_part_list).value(), solids, nullptr), {solids.inner, solids.outer}));
+  EXPECT_THROW(cad::part_shapes(parse_part_set("housing").value(), solids, nullptr), std::logic_error);
 }
 
 TEST(Cad, IgesReadsBackAndSvgUsesTrueCurves) {
