@@ -8,6 +8,7 @@ configure_file(default_design.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_design.
 add_library(gerotor_cli_lib STATIC
   command_table.cpp
   commands.cpp
+  design_commands.cpp
   exploration_commands.cpp
   support.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_design.cpp

@@ -1,12 +1,12 @@
-// The study commands of `gerotor` as one table: each row names a command, describes it, adds its
-// options (setup) and runs it once parsed (handler: check the arguments, call the core, emit what it
-// returns). run() in commands.cpp registers the rows in order, after its own commands, and calls the
-// handler of the one given.
+// The commands of `gerotor` as one table: each row names a command, describes it, adds its options
+// (setup) and runs it once parsed (handler: check the arguments, call the core, emit what it returns).
+// run() in commands.cpp registers the rows in order and calls the handler of the one given.
 #pragma once
 
 #include <iosfwd>
 #include <vector>
 
+#include "design_commands.hpp"
 #include "exploration_commands.hpp"
 
 namespace CLI {
@@ -17,6 +17,11 @@ namespace gerotor::cli {
 
 /// Every table command's arguments; a command's setup and handler use only its own member.
 struct Arguments {
+  AnalyzeArguments analyze;
+  CheckArguments check;
+  ProfileArguments profile;
+  ExportArguments export_;
+  SweepArguments sweep;
   StudyArguments map, tolerance, optimize, merge;
 };
 

@@ -152,10 +152,14 @@ TEST(Cli, HelpEverywhereExitsZero) {
   }
 }
 
-TEST(Cli, TheCommandTableIsRegisteredAfterTheOtherCommandsInHelpOrder) {
+TEST(Cli, TheCommandTableIsEveryCommandInHelpOrder) {
   std::vector<std::string> names;
   for (const cli::Command& command : cli::command_table()) names.emplace_back(command.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"map", "tolerance", "optimize", "merge"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"analyze", "check", "profile", "export", "sweep", "map", "tolerance", "optimize", "merge"}));
+  // The unknown-command message names every command of the table (in its own order).
+  const CliRun unknown = run({"nonsense"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  for (const std::string& name : names) EXPECT_NE(unknown.err.find(" " + name + (name == "merge" ? ")" : ",")), std::string::npos) << name;
   const CliRun r = run({"--help"});
   ASSERT_EQ(r.exit_code, 0);
   std::size_t at = 0;
