@@ -3,6 +3,7 @@
 #include "gerotor/port_overlap.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -20,18 +21,50 @@ double wrap_into(double angle, double low) { return angle - two_pi * std::floor(
 
 Vec2 perpendicular(Vec2 v) { return {-v.y, v.x}; }  // v turned by +90°
 
-enum class CurveKind { arc, segment, inner_profile };
+/// The conjugate root of gap 0 in the outer frame (about c): vertices with ascending polar angles.
+struct RootPolyline {
+  const std::vector<Vec2>* points = nullptr;
+  const std::vector<double>* angles = nullptr;
+  const std::vector<double>* prefix = nullptr;  ///< prefix[i] = Σ_{j<i} ½ p_j × p_{j+1}
+  double profile_speed_bound = 0;               ///< ≥ |P'(θ)| of the inner profile
+  const Vec2* junctions = nullptr;              ///< gap 0's junctions (outer frame): on lobe 0, on lobe 1
 
-/// One boundary piece, traversed from `begin` to `end`. arc: centre + radius·e^{iβ}, parameter β;
-/// segment: from `centre` to `to`, parameter s in [0, 1]; inner profile: P(θ) placed at the shaft
-/// angle, parameter θ.
-struct Curve {
-  CurveKind kind = CurveKind::arc;
-  Vec2 centre{}, to{};
-  double radius = 0, begin = 0, end = 1;
+  [[nodiscard]] std::size_t segment(double local_angle) const {
+    const auto& a = *angles;
+    const auto i = static_cast<std::size_t>(std::upper_bound(a.begin(), a.end(), local_angle) - a.begin());
+    return std::clamp<std::size_t>(i == 0 ? 0 : i - 1, 0, a.size() - 2);
+  }
+  /// The point at polar angle b (outer frame): where the ray at b meets its segment.
+  [[nodiscard]] Vec2 point(double local_angle, std::size_t i) const {
+    const Vec2 p = (*points)[i], d = (*points)[i + 1] - p, u{std::cos(local_angle), std::sin(local_angle)};
+    return p + (-cross(u, p) / cross(u, d)) * d;
+  }
+  /// ½∫ q × dq from angle b1 to b2 ≥ b1 (about c, outer frame).
+  [[nodiscard]] double green(double b1, double b2) const {
+    const std::size_t i1 = segment(b1), i2 = segment(b2);
+    const Vec2 q1 = point(b1, i1), q2 = point(b2, i2);
+    if (i1 == i2) return 0.5 * cross(q1, q2);
+    const auto& p = *points;
+    return 0.5 * cross(q1, p[i1 + 1]) + ((*prefix)[i2] - (*prefix)[i1 + 1]) + 0.5 * cross(p[i2], q2);
+  }
 };
 
-Curve arc(Vec2 centre, double radius, double begin, double end) { return {CurveKind::arc, centre, {}, radius, begin, end}; }
+enum class CurveKind { arc, root_polyline, inner_profile };
+
+/// One boundary piece, traversed from `begin` to `end`, with its end points. arc: centre + ρe^{iβ},
+/// parameter β; root polyline: the conjugate root turned by `rotation` about c, parameter its polar
+/// angle β about c (fixed frame); inner profile: P(θ) placed at the shaft angle, parameter θ.
+struct Curve {
+  CurveKind kind = CurveKind::arc;
+  Vec2 centre{};
+  double radius = 0, begin = 0, end = 1;
+  Vec2 first{}, last{};  ///< points at begin and end
+  double rotation = 0;
+};
+
+Curve arc(Vec2 centre, double radius, double begin, double end) {
+  return {CurveKind::arc, centre, radius, begin, end, centre + polar(radius, begin), centre + polar(radius, end)};
+}
 
 /// A cut: the line through `centre` along `direction` (a crossing counts on the ray side only) or
 /// the circle of `radius` about `centre`.
@@ -39,6 +72,7 @@ struct Cut {
   bool is_line = true;
   Vec2 centre{}, direction{};
   double radius = 0;
+  double angle = 0;  ///< a line's polar angle (of `direction`)
   /// Signed level of q: positive left of the ray / outside the circle.
   [[nodiscard]] double level(Vec2 q) const {
     return is_line ? cross(direction, q - centre) : norm_squared(q - centre) - radius * radius;
@@ -49,28 +83,48 @@ struct Cut {
 /// The rotor pair placed at one shaft angle: points, tangents and Green integrals of the pieces.
 class Placement {
  public:
-  Placement(const RotorPair& rotors, double shaft_angle_rad)
-      : inner_(rotors.inner()), cos_(std::cos(shaft_angle_rad)), sin_(std::sin(shaft_angle_rad)), c_(rotors.outer_centre()) {}
+  Placement(const RotorPair& rotors, double shaft_angle_rad, RootPolyline root)
+      : rotors_(rotors), inner_(rotors.inner()), root_(root), cos_(std::cos(shaft_angle_rad)),
+        sin_(std::sin(shaft_angle_rad)), c_(rotors.outer_centre()) {}
 
+  [[nodiscard]] const RotorPair& rotors() const { return rotors_; }
+  [[nodiscard]] const RootPolyline& root() const { return root_; }
   [[nodiscard]] Vec2 outer_centre() const { return c_; }
   [[nodiscard]] Vec2 to_fixed(Vec2 p) const { return rotate(p, cos_, sin_); }
   [[nodiscard]] Vec2 to_inner(Vec2 p) const { return rotate(p, cos_, -sin_); }
   [[nodiscard]] const InnerProfile& inner() const { return inner_; }
+  /// A bound on |P'(θ)| over the inner profile (ExactPortOverlap's constructor).
+  [[nodiscard]] double profile_speed_bound() const { return root_.profile_speed_bound; }
 
   [[nodiscard]] Vec2 point(const Curve& curve, double p) const {
     switch (curve.kind) {
       case CurveKind::arc: return curve.centre + polar(curve.radius, p);
-      case CurveKind::segment: return curve.centre + p * (curve.to - curve.centre);
+      case CurveKind::root_polyline: {
+        const double b = p - curve.rotation;
+        return c_ + rotate(root_.point(b, root_.segment(b)), curve.rotation);
+      }
       case CurveKind::inner_profile: return to_fixed(inner_.point(p));
     }
     return {};
+  }
+  /// A point of the curve strictly between parameters p1 and p2 (points q1, q2): on an arc the
+  /// bisector of the end radii, without trigonometry (pieces span less than half a turn).
+  [[nodiscard]] Vec2 between(const Curve& curve, double p1, double p2, Vec2 q1, Vec2 q2) const {
+    if (curve.kind == CurveKind::arc && std::abs(p2 - p1) < 0.9 * pi) {
+      const Vec2 sum = (q1 - curve.centre) + (q2 - curve.centre);
+      return curve.centre + (curve.radius / norm(sum)) * sum;
+    }
+    return point(curve, 0.5 * (p1 + p2));
   }
   /// Direction of travel at parameter p.
   [[nodiscard]] Vec2 tangent(const Curve& curve, double p) const {
     const double sense = curve.end >= curve.begin ? 1.0 : -1.0;
     switch (curve.kind) {
       case CurveKind::arc: return sense * Vec2{-std::sin(p), std::cos(p)};
-      case CurveKind::segment: return curve.to - curve.centre;
+      case CurveKind::root_polyline: {
+        const std::size_t i = root_.segment(p - curve.rotation);
+        return sense * rotate((*root_.points)[i + 1] - (*root_.points)[i], curve.rotation);
+      }
       // P' = (m − S·ψ')·i·n with m − S·ψ' > 0 (no undercut): the tangent is n turned by +90°.
       case CurveKind::inner_profile: return sense * to_fixed(perpendicular(inner_.unit_normal(p)));
     }
@@ -81,7 +135,9 @@ class Placement {
     switch (curve.kind) {
       case CurveKind::arc:  // ½(A − c) × (q2 − q1) + ½ρ²Δβ
         return 0.5 * cross(curve.centre - c_, q2 - q1) + 0.5 * curve.radius * curve.radius * (p2 - p);
-      case CurveKind::segment: return 0.5 * cross(q1 - c_, q2 - q1);
+      case CurveKind::root_polyline:  // rotation-invariant about c
+        return p2 >= p ? root_.green(p - curve.rotation, p2 - curve.rotation)
+                       : -root_.green(p2 - curve.rotation, p - curve.rotation);
       // ½∫q × dq about the inner centre is F(θ2) − F(θ1) (rotation-invariant); moving the origin
       // to c subtracts ½c × (q2 − q1).
       case CurveKind::inner_profile:
@@ -91,7 +147,9 @@ class Placement {
   }
 
  private:
+  const RotorPair& rotors_;
   const InnerProfile& inner_;
+  RootPolyline root_;
   double cos_, sin_;
   Vec2 c_;
 };
@@ -113,19 +171,16 @@ double illinois_root(F&& f, double a, double fa, double b, double fb) {
   return b;
 }
 
-}  // namespace
-
-ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors) : rotors_(&rotors) {
-  const Vec2 junction = rotors.outer().lobe_point(0, rotors.outer().junction_angle_rad());
-  junction_polar_angle_rad_ = std::atan2(junction.y, junction.x);
-}
-
-namespace {
-
 /// The exact boundary of chamber k at φ, counterclockwise: lobe k's arc from the contact to its
 /// junction, the root piece of gap k, lobe k+1's arc from its junction to the contact, the inner
-/// profile back from θ_{k+1} to θ_k.
-std::vector<Curve> chamber_boundary(const RotorPair& rotors, double junction_polar_angle, int k, double phi) {
+/// profile back from θ_{k+1} to θ_k; and its area (Green over the whole boundary, about c).
+struct ChamberBoundary {
+  std::array<Curve, 4> curves;
+  double area = 0;
+};
+
+ChamberBoundary chamber_boundary(const Placement& at, double junction_polar_angle, int k, double phi) {
+  const RotorPair& rotors = at.rotors();
   const int Z = rotors.tooth_count();
   const RotorGeometry& g = rotors.geometry();
   const OuterProfile& outer = rotors.outer();
@@ -133,22 +188,31 @@ std::vector<Curve> chamber_boundary(const RotorPair& rotors, double junction_pol
   const double pitch = two_pi / Z, t_j = outer.junction_angle_rad();
   const double theta_a = rotors.contact_parameter_rad(k, phi), theta_b = rotors.contact_parameter_rad(k + 1, phi);
   const auto contact_a = rotors.inner().contact_sample(theta_a), contact_b = rotors.inner().contact_sample(theta_b);
+  const Vec2 q_a = at.to_fixed(contact_a.point), q_b = at.to_fixed(contact_b.point);
   const double gap = rotors.outer_angle_rad(phi) + pitch * k;  // lobe k's angle; lobe k+1 at gap + pitch
-  std::vector<Curve> curves;
-  curves.push_back(arc(c + polar(g.lobe_centre_radius_m, gap), g.lobe_radius_m, gap + contact_a.lobe_angle, gap + t_j));
+  // The outer rotor's points from its own frame by one rotation: lobe centres and junctions.
+  const double cos_gap = std::cos(gap), sin_gap = std::sin(gap);
+  auto from_outer = [&](Vec2 p) { return c + rotate(p, cos_gap, sin_gap); };
+  const Vec2 junction_k = from_outer(at.root().junctions[0]), junction_next = from_outer(at.root().junctions[1]);
+  const Vec2 centre_k = from_outer({g.lobe_centre_radius_m, 0});
+  const Vec2 centre_next = from_outer(rotate(Vec2{g.lobe_centre_radius_m, 0}, pitch));
+  ChamberBoundary b;
+  b.curves[0] = {CurveKind::arc, centre_k, g.lobe_radius_m, gap + contact_a.lobe_angle, gap + t_j, q_a, junction_k};
+  b.curves[2] = {CurveKind::arc, centre_next, g.lobe_radius_m, gap + pitch + two_pi - t_j, gap + pitch + contact_b.lobe_angle,
+                 junction_next, q_b};
   if (outer.kind() == OuterRotorKind::circular_arc) {
-    curves.push_back(arc(c, outer.root_radius_m(), gap + junction_polar_angle, gap + pitch - junction_polar_angle));
+    b.curves[1] = {CurveKind::arc, c, outer.root_radius_m(), gap + junction_polar_angle, gap + pitch - junction_polar_angle};
   } else {
-    const auto& root = outer.root_piece();
-    const double cos_gap = std::cos(gap), sin_gap = std::sin(gap);
-    for (std::size_t i = 0; i + 1 < root.size(); ++i) {
-      curves.push_back({CurveKind::segment, c + rotate(root[i], cos_gap, sin_gap), c + rotate(root[i + 1], cos_gap, sin_gap)});
-    }
+    const RootPolyline& root = at.root();
+    b.curves[1] = {CurveKind::root_polyline, c, 0, gap + root.angles->front(), gap + root.angles->back()};
+    b.curves[1].rotation = gap;
   }
-  curves.push_back(arc(c + polar(g.lobe_centre_radius_m, gap + pitch), g.lobe_radius_m, gap + pitch + two_pi - t_j,
-                       gap + pitch + contact_b.lobe_angle));
-  curves.push_back({CurveKind::inner_profile, {}, {}, 0, theta_b, theta_a});
-  return curves;
+  b.curves[1].first = b.curves[0].last;  // the junctions are shared
+  b.curves[1].last = b.curves[2].first;
+  b.curves[3] = {CurveKind::inner_profile, {}, 0, theta_b, theta_a, q_b, q_a};
+  for (int i = 0; i < 3; ++i) b.area += at.green(b.curves[i], b.curves[i].begin, b.curves[i].end, b.curves[i].first, b.curves[i].last);
+  b.area += contact_a.primitive - contact_b.primitive - 0.5 * cross(c, q_a - q_b);  // the inner piece, from θ_b to θ_a
+  return b;
 }
 
 struct Crossing {
@@ -156,10 +220,9 @@ struct Crossing {
   Vec2 point;
 };
 
-/// Crossings of a chamber curve with a cut (closed forms; the inner profile bracketed on the grid).
-void find_crossings(const Placement& at, const Curve& curve, const Cut& cut, const RotorPair& rotors,
-                    std::vector<Crossing>& out) {
-  out.clear();
+/// Crossings of a chamber curve with a cut, appended to `out` (closed forms; the inner profile
+/// bracketed on the rotor pair's grid of it).
+void find_crossings(const Placement& at, const Curve& curve, const Cut& cut, std::vector<Crossing>& out) {
   const double low = std::min(curve.begin, curve.end), high = std::max(curve.begin, curve.end);
   auto keep = [&](double p) {
     const Vec2 q = at.point(curve, p);
@@ -167,37 +230,52 @@ void find_crossings(const Placement& at, const Curve& curve, const Cut& cut, con
   };
   switch (curve.kind) {
     case CurveKind::arc: {
-      // On the circle q = A + ρe^{iβ} the level is a + b·cos(β − β0): solve cos(β − β0) = −a/b.
-      double a = 0, b = 0, beta0 = 0;
       const Vec2 d = curve.centre - cut.centre;
+      if (cut.is_line && norm_squared(d) == 0) {  // a circle about c (the root): the ray meets it at its own angle
+        const double p = wrap_into(cut.angle, low);
+        if (p <= high) out.push_back({p, curve.centre + curve.radius * cut.direction});
+        return;
+      }
+      // On the circle q = A + ρe^{iβ} the level is a + b·cos(β − β0): solve cos(β − β0) = −a/b.
+      double a = 0, b = 0;
+      Vec2 towards{};
       if (cut.is_line) {
-        const Vec2 normal = perpendicular(cut.direction);  // level = normal · (q − centre)
-        a = dot(normal, d), b = curve.radius, beta0 = std::atan2(normal.y, normal.x);
+        towards = perpendicular(cut.direction);  // level = normal · (q − centre)
+        a = dot(towards, d), b = curve.radius;
       } else {
         a = norm_squared(d) + curve.radius * curve.radius - cut.radius * cut.radius;
-        b = 2 * curve.radius * norm(d), beta0 = std::atan2(d.y, d.x);
+        b = 2 * curve.radius * norm(d), towards = d;
       }
-      if (!(b > 0) || std::abs(a) >= b) return;
-      const double spread = std::acos(-a / b);
+      if (!(b > 0) || std::abs(a) >= b) return;  // no crossing: decided without trigonometry
+      const double beta0 = std::atan2(towards.y, towards.x), spread = std::acos(-a / b);
       for (const double beta : {beta0 - spread, beta0 + spread}) {
         const double p = wrap_into(beta, low);
         if (p <= high) keep(p);
       }
       return;
     }
-    case CurveKind::segment: {
-      const Vec2 a = curve.centre, d = curve.to - curve.centre;
-      if (cut.is_line) {
-        const double la = cut.level(a), lb = cut.level(curve.to);
-        if ((la < 0) != (lb < 0) && la != lb) keep(la / (la - lb));
+    case CurveKind::root_polyline: {
+      if (cut.is_line) {  // the root is polar about c: the ray at α meets it once, at α
+        const double p = wrap_into(cut.angle, low);
+        if (p <= high) keep(p);
         return;
       }
-      const double qa = norm_squared(d), qb = 2 * dot(a - cut.centre, d), qc = cut.level(a);
-      const double discriminant = qb * qb - 4 * qa * qc;
-      if (!(qa > 0) || discriminant <= 0) return;
-      const double root = std::sqrt(discriminant);
-      for (const double s : {(-qb - root) / (2 * qa), (-qb + root) / (2 * qa)}) {
-        if (s >= 0 && s <= 1) keep(s);
+      const auto& points = *at.root().points;
+      for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+        const Vec2 a = curve.centre + rotate(points[i], curve.rotation);  // fixed frame
+        const Vec2 d = rotate(points[i + 1] - points[i], curve.rotation);
+        const Vec2 from_centre = a - cut.centre;
+        const double qa = norm_squared(d), qb = 2 * dot(from_centre, d), qc = norm_squared(from_centre) - cut.radius * cut.radius;
+        const double discriminant = qb * qb - 4 * qa * qc;
+        if (!(qa > 0) || discriminant <= 0) continue;
+        const double root = std::sqrt(discriminant);
+        for (const double s : {(-qb - root) / (2 * qa), (-qb + root) / (2 * qa)}) {
+          if (s < 0 || s > 1) continue;
+          const Vec2 q = a + s * d;
+          const Vec2 about_c = q - curve.centre;
+          const double p = wrap_into(std::atan2(about_c.y, about_c.x), low);
+          if (p <= high) out.push_back({p, q});
+        }
       }
       return;
     }
@@ -209,24 +287,37 @@ void find_crossings(const Placement& at, const Curve& curve, const Cut& cut, con
       const InnerProfile& inner = at.inner();
       auto level = [&](double theta) { return local.level(inner.point(theta)); };
       // Bracket on the rotor pair's grid of the profile (adaptive: denser where it bends), unrolled
-      // past 2π: grid point i is θ = grid[i mod n] + 2π·(i div n) + offset.
-      const std::vector<double>& thetas = rotors.inner_grid_parameters();
-      const std::vector<Vec2>& points = rotors.inner_grid_points();
+      // past 2π: grid point i is θ = grid[i mod n] + 2π·(i div n) + offset. The ends are the contacts.
+      const std::vector<double>& thetas = at.rotors().inner_grid_parameters();
+      const std::vector<Vec2>& points = at.rotors().inner_grid_points();
       const std::size_t n = thetas.size();
       const double offset = two_pi * std::floor(low / two_pi);
-      double previous_theta = low, previous_level = level(low);
-      auto step_to = [&](double theta, double value) {
-        if ((value < 0) != (previous_level < 0)) {
-          keep(illinois_root(level, previous_theta, previous_level, theta, value));
+      const Vec2 low_point = at.to_inner(curve.begin < curve.end ? curve.first : curve.last);
+      const Vec2 high_point = at.to_inner(curve.begin < curve.end ? curve.last : curve.first);
+      // |level'| ≤ slope on the profile (|(P − O)·P'| or |u × P'|, with |P'| ≤ the profile's speed
+      // bound): a stretch whose end values share a sign and exceed slope × its length together
+      // holds no crossing. Bisect the grid's index range so; cells that remain are bracketed.
+      const double speed = at.profile_speed_bound();
+      const double slope = cut.is_line ? speed : 2 * (inner.tip_radius_m() + norm(cut.centre)) * speed;
+      auto theta_at = [&](std::size_t i) { return thetas[i % n] + two_pi * static_cast<double>(i / n) + offset; };
+      auto level_at = [&](std::size_t i) { return local.level(points[i % n]); };
+      const auto first = static_cast<std::size_t>(std::upper_bound(thetas.begin(), thetas.end(), low - offset) - thetas.begin());
+      std::size_t last = first;  // one past the last grid point below `high`
+      while (theta_at(last) < high) ++last;
+      // Stretch (θ0, f0) … (θ1, f1) with grid points first_index … last_index − 1 strictly inside.
+      auto search = [&](auto&& self, double theta0, double level0, double theta1, double level1, std::size_t first_index,
+                        std::size_t last_index) -> void {
+        if ((level0 < 0) == (level1 < 0) && std::abs(level0) + std::abs(level1) > slope * (theta1 - theta0)) return;
+        if (first_index == last_index) {  // one grid cell
+          if ((level0 < 0) != (level1 < 0)) keep(illinois_root(level, theta0, level0, theta1, level1));
+          return;
         }
-        previous_theta = theta, previous_level = value;
+        const std::size_t middle = first_index + (last_index - first_index) / 2;
+        const double theta_m = theta_at(middle), level_m = level_at(middle);
+        self(self, theta0, level0, theta_m, level_m, first_index, middle);
+        self(self, theta_m, level_m, theta1, level1, middle + 1, last_index);
       };
-      for (auto i = static_cast<std::size_t>(std::upper_bound(thetas.begin(), thetas.end(), low - offset) - thetas.begin());; ++i) {
-        const double theta = thetas[i % n] + two_pi * static_cast<double>(i / n) + offset;
-        if (theta >= high) break;
-        step_to(theta, local.level(points[i % n]));
-      }
-      step_to(high, level(high));
+      search(search, low, local.level(low_point), high, local.level(high_point), first, last);
       return;
     }
   }
@@ -250,84 +341,94 @@ struct CircleCrossing {
   bool enters;
 };
 
-}  // namespace
+/// Reused buffers of one overlaps_m2 call.
+struct Workspace {
+  std::array<std::vector<Crossing>, 4> crossings;  ///< per curve
+  std::vector<Crossing> scratch;
+  std::vector<Crossing> splits;
+  std::array<std::vector<CircleCrossing>, 2> circle_crossings;
+};
 
-double ExactPortOverlap::chamber_area_by_pieces_m2(int chamber, double shaft_angle_rad) const {
-  const Placement at(*rotors_, shaft_angle_rad);
-  double area = 0;
-  for (const Curve& curve : chamber_boundary(*rotors_, junction_polar_angle_rad_, chamber, shaft_angle_rad)) {
-    area += at.green(curve, curve.begin, curve.end, at.point(curve, curve.begin), at.point(curve, curve.end));
-  }
-  return area;
-}
-
-namespace {
-
-/// The overlap of the chamber bounded by `boundary` with the port.
-double overlap_with_boundary(const RotorPair& rotors, const Placement& at, const std::vector<Curve>& boundary,
-                             const PortRegion& port) {
+/// The overlap of the chamber with the port.
+double overlap_with_boundary(const Placement& at, const ChamberBoundary& chamber, const PortRegion& port, Workspace& w) {
+  const RotorPair& rotors = at.rotors();
   const Vec2 c = at.outer_centre();
   // The port's circles cut the chambers only where the radial bounds lie inside the root circles
   // (the chambers lie between the inner root circle and the outer one).
   const double tolerance = 1e-12;
   const bool inner_cuts = port.inner_radius_m > rotors.inner().root_radius_m() * (1 + tolerance);
   const bool outer_cuts = port.outer_radius_m < rotors.outer().root_radius_m() * (1 - tolerance);
-  std::vector<Cut> cuts = {{true, c, polar(1, port.open_rad), 0}, {true, c, polar(1, port.close_rad), 0}};
+  std::array<Cut, 4> cuts{};
+  std::size_t cut_count = 0;
+  const bool given = port.open_direction.x != 0 || port.open_direction.y != 0;
+  cuts[cut_count++] = {true, c, given ? port.open_direction : polar(1, port.open_rad), 0, port.open_rad};
+  cuts[cut_count++] = {true, c, given ? port.close_direction : polar(1, port.close_rad), 0, port.close_rad};
   // Port circles, counterclockwise round the port: the inner one about the inner centre, clockwise,
   // from the close edge back to the open edge; the outer one about c from open to close.
-  Curve port_circles[2];
-  bool circle_cuts[2] = {inner_cuts, outer_cuts};
-  std::size_t cut_of_circle[2] = {0, 0};
-  std::vector<CircleCrossing> circle_crossings[2];
+  std::array<Curve, 2> port_circles{};
+  std::array<std::size_t, 2> cut_of_circle{4, 4};
   if (inner_cuts) {
     const Vec2 inner_close = ray_exit_from_circle(c, port.close_rad, port.inner_radius_m);
     const Vec2 inner_open = ray_exit_from_circle(c, port.open_rad, port.inner_radius_m);
     const double gamma_close = std::atan2(inner_close.y, inner_close.x);
     const double gamma_open = gamma_close - wrap_into(gamma_close - std::atan2(inner_open.y, inner_open.x), 0);
     port_circles[0] = arc({0, 0}, port.inner_radius_m, gamma_close, gamma_open);
-    cut_of_circle[0] = cuts.size();
-    cuts.push_back({false, {0, 0}, {}, port.inner_radius_m});
+    cut_of_circle[0] = cut_count;
+    cuts[cut_count++] = {false, {0, 0}, {}, port.inner_radius_m};
   }
   if (outer_cuts) {
     port_circles[1] = arc(c, port.outer_radius_m, port.open_rad, port.close_rad);
-    cut_of_circle[1] = cuts.size();
-    cuts.push_back({false, c, {}, port.outer_radius_m});
+    cut_of_circle[1] = cut_count;
+    cuts[cut_count++] = {false, c, {}, port.outer_radius_m};
   }
 
-  double area = 0;
-  std::vector<Crossing> crossings;
-  std::vector<double> splits;
-  for (const Curve& curve : boundary) {
-    splits.assign({curve.begin, curve.end});
-    for (std::size_t cut_index = 0; cut_index < cuts.size(); ++cut_index) {
-      find_crossings(at, curve, cuts[cut_index], rotors, crossings);
-      for (const Crossing& x : crossings) {
-        splits.push_back(x.parameter);
-        if (cut_index >= 2) {
-          const std::size_t circle = cut_of_circle[0] == cut_index && inner_cuts ? 0 : 1;
-          const Vec2 travel = at.tangent(port_circles[circle], std::atan2(x.point.y - port_circles[circle].centre.y,
-                                                                          x.point.x - port_circles[circle].centre.x));
-          circle_crossings[circle].push_back({x.point, cross(at.tangent(curve, x.parameter), travel) > 0});
+  std::size_t crossing_count = 0;
+  for (std::size_t i = 0; i < chamber.curves.size(); ++i) {
+    w.crossings[i].clear();
+    for (std::size_t cut = 0; cut < cut_count; ++cut) {
+      w.scratch.clear();
+      find_crossings(at, chamber.curves[i], cuts[cut], w.scratch);
+      crossing_count += w.scratch.size();
+      w.crossings[i].insert(w.crossings[i].end(), w.scratch.begin(), w.scratch.end());
+      for (int circle = 0; circle < 2; ++circle) {
+        if (cut_of_circle[static_cast<std::size_t>(circle)] != cut) continue;
+        const Curve& port_circle = port_circles[static_cast<std::size_t>(circle)];
+        for (const Crossing& x : w.scratch) {
+          const Vec2 d = x.point - port_circle.centre;
+          const Vec2 travel = at.tangent(port_circle, std::atan2(d.y, d.x));
+          w.circle_crossings[static_cast<std::size_t>(circle)].push_back(
+              {x.point, cross(at.tangent(chamber.curves[i], x.parameter), travel) > 0});
         }
       }
     }
+  }
+  // No edge crosses the chamber (and so no port boundary enters it): it is wholly inside or outside.
+  if (crossing_count == 0) {
+    return inside_port(chamber.curves[1].first, c, port, inner_cuts, outer_cuts) ? chamber.area : 0.0;
+  }
+
+  double area = 0;
+  for (std::size_t i = 0; i < chamber.curves.size(); ++i) {
+    const Curve& curve = chamber.curves[i];
     // The chamber's boundary inside the port, piece by piece between the crossings.
-    if (curve.end >= curve.begin) {
-      std::sort(splits.begin(), splits.end());
-    } else {
-      std::sort(splits.begin(), splits.end(), std::greater<>());
-    }
-    Vec2 q1 = at.point(curve, splits.front());
-    for (std::size_t i = 0; i + 1 < splits.size(); ++i) {
-      const double p1 = splits[i], p2 = splits[i + 1];
-      const Vec2 q2 = at.point(curve, p2);
-      if (p2 != p1 && inside_port(at.point(curve, 0.5 * (p1 + p2)), c, port, inner_cuts, outer_cuts)) area += at.green(curve, p1, p2, q1, q2);
-      q1 = q2;
+    w.splits.assign({{curve.begin, curve.first}, {curve.end, curve.last}});
+    w.splits.insert(w.splits.end(), w.crossings[i].begin(), w.crossings[i].end());
+    const bool forward = curve.end >= curve.begin;
+    std::sort(w.splits.begin(), w.splits.end(), [forward](const Crossing& a, const Crossing& b) {
+      return forward ? a.parameter < b.parameter : a.parameter > b.parameter;
+    });
+    for (std::size_t j = 0; j + 1 < w.splits.size(); ++j) {
+      const Crossing& from = w.splits[j];
+      const Crossing& to = w.splits[j + 1];
+      if (to.parameter == from.parameter) continue;
+      if (inside_port(at.between(curve, from.parameter, to.parameter, from.point, to.point), c, port, inner_cuts, outer_cuts)) {
+        area += at.green(curve, from.parameter, to.parameter, from.point, to.point);
+      }
     }
   }
   // The port's circles inside the chamber: between crossings, entering or leaving as the crossing says.
-  for (int circle = 0; circle < 2; ++circle) {
-    if (!circle_cuts[circle]) continue;
+  for (std::size_t circle = 0; circle < 2; ++circle) {
+    if (cut_of_circle[circle] == 4) continue;
     const Curve& arc_curve = port_circles[circle];
     const double low = std::min(arc_curve.begin, arc_curve.end);
     struct Event {
@@ -335,11 +436,12 @@ double overlap_with_boundary(const RotorPair& rotors, const Placement& at, const
       bool enters;
     };
     std::vector<Event> events;
-    for (const CircleCrossing& x : circle_crossings[circle]) {
+    for (const CircleCrossing& x : w.circle_crossings[circle]) {
       const Vec2 d = x.point - arc_curve.centre;
       const double p = wrap_into(std::atan2(d.y, d.x), low);
       if (p <= std::max(arc_curve.begin, arc_curve.end)) events.push_back({p, x.enters});
     }
+    w.circle_crossings[circle].clear();
     const bool forward = arc_curve.end >= arc_curve.begin;
     std::sort(events.begin(), events.end(),
               [forward](const Event& a, const Event& b) { return forward ? a.parameter < b.parameter : a.parameter > b.parameter; });
@@ -348,11 +450,12 @@ double overlap_with_boundary(const RotorPair& rotors, const Placement& at, const
       // Wholly inside or wholly outside the chamber: count the chamber's crossings on the ray from c
       // (outside every chamber) to the arc's midpoint.
       const Vec2 middle = at.point(arc_curve, 0.5 * (arc_curve.begin + arc_curve.end));
-      const Cut ray{true, c, (1.0 / norm(middle - c)) * (middle - c), 0};
+      const Cut ray{true, c, (1.0 / norm(middle - c)) * (middle - c), 0, std::atan2(middle.y - c.y, middle.x - c.x)};
       int count = 0;
-      for (const Curve& curve : boundary) {
-        find_crossings(at, curve, ray, rotors, crossings);
-        for (const Crossing& x : crossings) count += norm_squared(x.point - c) < norm_squared(middle - c) ? 1 : 0;
+      for (const Curve& curve : chamber.curves) {
+        w.scratch.clear();
+        find_crossings(at, curve, ray, w.scratch);
+        for (const Crossing& x : w.scratch) count += norm_squared(x.point - c) < norm_squared(middle - c) ? 1 : 0;
       }
       inside = count % 2 == 1;
     } else {
@@ -374,6 +477,39 @@ double overlap_with_boundary(const RotorPair& rotors, const Placement& at, const
 
 }  // namespace
 
+ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors) : rotors_(&rotors) {
+  const Vec2 junction = rotors.outer().lobe_point(0, rotors.outer().junction_angle_rad());
+  junction_polar_angle_rad_ = std::atan2(junction.y, junction.x);
+  // |P'| = m − S·ψ' (no undercut) is periodic in u = (Z−1)θ: its largest value over 64 samples of
+  // one period, with 5 % to spare (the samples miss the true maximum by O(h²), far less).
+  const RotorGeometry& g = rotors.geometry();
+  const double R2 = g.lobe_centre_radius_m, r2 = g.tooth_count * g.eccentricity_m, S = g.lobe_radius_m;
+  for (int i = 0; i < 64; ++i) {
+    const double cos_u = std::cos(two_pi * i / 64), m2 = R2 * R2 + r2 * r2 + 2 * R2 * r2 * cos_u;
+    const double turn_rate = 1.0 + (g.tooth_count - 1) * r2 * (r2 + R2 * cos_u) / m2;  // ψ', as InnerProfile::curvature
+    profile_speed_bound_ = std::max(profile_speed_bound_, std::abs(std::sqrt(m2) - S * turn_rate));
+  }
+  profile_speed_bound_ *= 1.05;
+  junction_points_m_[0] = rotors.outer().lobe_point(0, rotors.outer().junction_angle_rad());
+  junction_points_m_[1] = rotors.outer().lobe_point(1, 2 * pi - rotors.outer().junction_angle_rad());
+  if (rotors.outer().kind() == OuterRotorKind::conjugate) {
+    const std::vector<Vec2>& root = rotors.outer().root_piece();
+    root_prefix_m2_.assign(1, 0.0);
+    for (std::size_t i = 0; i < root.size(); ++i) {
+      root_angles_rad_.push_back(std::atan2(root[i].y, root[i].x));
+      if (i + 1 < root.size()) root_prefix_m2_.push_back(root_prefix_m2_.back() + 0.5 * cross(root[i], root[i + 1]));
+    }
+  }
+}
+
+double ExactPortOverlap::chamber_area_by_pieces_m2(int chamber, double shaft_angle_rad) const {
+  const Placement at(*rotors_, shaft_angle_rad, {&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()});
+  const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad);
+  double area = 0;  // every piece by its own Green integral, the inner one by the primitive at both ends
+  for (const Curve& curve : boundary.curves) area += at.green(curve, curve.begin, curve.end, curve.first, curve.last);
+  return area;
+}
+
 double ExactPortOverlap::overlap_m2(int chamber, double shaft_angle_rad, const PortRegion& port) const {
   double area = 0;
   overlaps_m2(chamber, shaft_angle_rad, &port, &area, 1);
@@ -382,9 +518,10 @@ double ExactPortOverlap::overlap_m2(int chamber, double shaft_angle_rad, const P
 
 void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const PortRegion* ports, double* areas,
                                    int port_count) const {
-  const Placement at(*rotors_, shaft_angle_rad);
-  const std::vector<Curve> boundary = chamber_boundary(*rotors_, junction_polar_angle_rad_, chamber, shaft_angle_rad);
-  for (int i = 0; i < port_count; ++i) areas[i] = overlap_with_boundary(*rotors_, at, boundary, ports[i]);
+  const Placement at(*rotors_, shaft_angle_rad, {&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()});
+  const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad);
+  Workspace workspace;
+  for (int i = 0; i < port_count; ++i) areas[i] = overlap_with_boundary(at, boundary, ports[i], workspace);
 }
 
 }  // namespace gerotor

@@ -85,8 +85,10 @@ double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
 }  // namespace
 
 std::array<PortRegion, 2> port_regions(const PortGeometry& ports) {
-  return {PortRegion{ports.inlet_open_rad, ports.inlet_close_rad, ports.inner_radius_m, ports.outer_radius_m},
-          PortRegion{ports.outlet_open_rad, ports.outlet_close_rad, ports.inner_radius_m, ports.outer_radius_m}};
+  return {PortRegion{ports.inlet_open_rad, ports.inlet_close_rad, ports.inner_radius_m, ports.outer_radius_m,
+                     polar(1, ports.inlet_open_rad), polar(1, ports.inlet_close_rad)},
+          PortRegion{ports.outlet_open_rad, ports.outlet_close_rad, ports.inner_radius_m, ports.outer_radius_m,
+                     polar(1, ports.outlet_open_rad), polar(1, ports.outlet_close_rad)}};
 }
 
 Vec2 ray_exit_from_circle(Vec2 origin, double angle, double r) {

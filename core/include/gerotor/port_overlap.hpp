@@ -9,12 +9,15 @@
 // which is the part of the chamber's boundary inside the port plus the part of the port's boundary
 // inside the chamber. The port's radial edges pass through c and contribute nothing; its circles
 // only where the radial bounds cut into the chambers (non-default bounds). Every piece has a closed
-// form (arcs, segments; the inner profile by its area primitive F), and the points where the curves
-// cross are found in closed form (line–circle, circle–circle, line/circle–segment) or, on the inner
-// profile, bracketed on a fixed sample grid and refined by the Illinois method to rounding. No
+// form (arcs; the conjugate root, a polyline polar about c, by prefix sums; the inner profile by its
+// area primitive F), and the points where the curves cross are found in closed form (line–circle,
+// circle–circle, ray–polyline by its polar angles, circle–segment) or, on the inner profile,
+// bracketed on the rotor pair's sample grid of it and refined by the Illinois method to rounding. A
+// chamber that no port edge crosses is wholly inside or outside: one point decides. No
 // polygon and no clipping: the polygon overlaps by Clipper are the independent check in the tests.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "gerotor/rotor_pair.hpp"
@@ -28,6 +31,9 @@ struct PortRegion {
   double close_rad = 0;       ///< second edge, open < close ≤ open + 2π (counterclockwise from open)
   double inner_radius_m = 0;  ///< inner bound: a circle about the inner centre (origin)
   double outer_radius_m = 0;  ///< outer bound: a circle about the outer centre c
+  /// Unit vectors of the edges, (cos, sin) of open and close: computed per call when left zero;
+  /// port_regions() (ports.hpp) fills them once for the tables.
+  Vec2 open_direction{}, close_direction{};
 };
 
 /// Exact chamber–port overlaps for one rotor pair. Brackets crossings with the inner profile on the
@@ -49,6 +55,12 @@ class ExactPortOverlap {
  private:
   const RotorPair* rotors_;
   double junction_polar_angle_rad_ = 0;  ///< polar angle about c (outer frame) of lobe 0's junction
+  // A conjugate root (a polyline, polar about c): its vertices' polar angles (ascending) and the
+  // prefix sums of ½ p_i × p_{i+1}, so that any stretch of it integrates in O(log n).
+  std::vector<double> root_angles_rad_;
+  double profile_speed_bound_ = 0;  ///< ≥ |P'(θ)|, for ruling out crossings without sampling
+  std::array<Vec2, 2> junction_points_m_{};  ///< gap 0's junctions (outer frame): on lobe 0, on lobe 1
+  std::vector<double> root_prefix_m2_;
 };
 
 }  // namespace gerotor
