@@ -238,6 +238,8 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   // is a whole number of steps, one pass of chamber 0 over its cycle serves every chamber.
   const double shift_steps = 2 * pi / (Z - 1) / step;
   const bool commensurate = std::abs(shift_steps - std::round(shift_steps)) < 1e-9;
+  const auto shift = commensurate ? static_cast<std::size_t>(std::llround(shift_steps)) : std::size_t{0};
+  const std::size_t cycle = shift * static_cast<std::size_t>(Z);  // chamber 0's cycle in steps
   // Exact overlaps (port_overlap.hpp): Green's theorem on the chamber's true boundary, no polygons.
   const ExactPortOverlap exact(rotors);
   const std::array<PortRegion, 2> regions = port_regions(ports);
@@ -247,8 +249,6 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
     inlet = areas[0], outlet = areas[1];
   };
   if (commensurate) {
-    const auto shift = static_cast<std::size_t>(std::llround(shift_steps));
-    const std::size_t cycle = shift * static_cast<std::size_t>(Z);
     std::vector<double> inlet(cycle), outlet(cycle);
     for (std::size_t m = 0; m < cycle; ++m) overlaps_of_chamber_0(static_cast<double>(m) * step, inlet[m], outlet[m]);
     for (std::size_t j = 0; j < count; ++j) {
@@ -289,6 +289,20 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   // ψ = φ_j + 2πk/(Z−1) of chamber 0's cycle 2πZ/(Z−1); in phase order, the cell before a cell is the
   // chamber one step earlier (cyclically: the cycle repeats).
   table.pressure_side = table.connection;
+  if (commensurate) {
+    // Phase m = j + k·shift (steps of chamber 0's cycle): cell (m mod shift, m div shift) has it, and
+    // one step back in phase is one step back in time. No sort: index arithmetic.
+    std::vector<PortSide> by_phase(cycle);
+    for (std::size_t m = 0; m < cycle; ++m) by_phase[m] = table.connection[table.index(m % shift, static_cast<int>(m / shift))];
+    std::vector<PortSide> side_by_phase(cycle);
+    for (std::size_t m = 0; m < cycle; ++m) {
+      side_by_phase[m] = pressure_side([&](std::size_t back) { return by_phase[(m + cycle - back % cycle) % cycle]; }, cycle - 1);
+    }
+    for (std::size_t j = 0; j < count; ++j) {
+      for (int k = 0; k < Z; ++k) table.pressure_side[table.index(j, k)] = side_by_phase[(j + static_cast<std::size_t>(k) * shift) % cycle];
+    }
+    return table;
+  }
   const double cycle_length = 2 * pi * Z / (Z - 1);
   std::vector<std::pair<double, std::size_t>> by_phase;
   by_phase.reserve(cells);
