@@ -107,6 +107,40 @@ TEST(ExactPortOverlap, AdjacentPortsAddUp) {
   }
 }
 
+// The polar path (a chamber as the region between two curves polar about c) and the crossings path
+// (every boundary piece cut by every edge) are two ways to the same overlap: they agree to rounding
+// on every design, chamber and angle, for ports anywhere; the shipped examples take the polar path.
+TEST(ExactPortOverlap, ThePolarPathAgreesWithTheCrossingsPath) {
+  std::mt19937_64 random(20261220);
+  std::uniform_real_distribution<double> angle(0, 2 * pi), fraction(0, 1);
+  int polar_designs = 0;
+  for (const Design& design : all_test_designs()) {
+    const RotorPair rotors = build(design);
+    const ExactPortOverlap fastest(rotors), crossings(rotors, ExactPortOverlap::Method::crossings);
+    EXPECT_FALSE(crossings.polar_path());
+    polar_designs += fastest.polar_path() ? 1 : 0;
+    const double scale = largest_chamber_area(rotors);
+    const double r_inner = rotors.inner().root_radius_m(), r_outer = rotors.outer().root_radius_m();
+    double worst = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+      const double open = angle(random), span = 0.05 + (pi - 0.05) * fraction(random);
+      const PortRegion port{open, open + span, r_inner, r_outer};
+      const double phi = angle(random);
+      for (int k = 0; k < rotors.tooth_count(); ++k) {
+        const double a = fastest.overlap_m2(k, phi, port), b = crossings.overlap_m2(k, phi, port);
+        worst = std::max(worst, std::abs(a - b) / scale);
+        EXPECT_NEAR(a, b, 1e-12 * scale) << design.name << " chamber " << k << " at " << phi << " port " << open << "+" << span;
+      }
+    }
+    std::printf("%s: polar path %s, largest |polar - crossings| / A_max = %.3g\n", design.name.c_str(),
+                fastest.polar_path() ? "in use" : "not applicable", worst);
+  }
+  for (const std::string& file : example_file_names()) {
+    EXPECT_TRUE(ExactPortOverlap(build(example_design(file))).polar_path()) << file;
+  }
+  EXPECT_GT(polar_designs, 0);
+}
+
 struct ClipperAgreement {
   double at_coarse = 0, at_fine = 0, extrapolated = 0;  ///< largest |exact − Clipper| / A_max
 };

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "gerotor/ports.hpp"
 
@@ -20,6 +21,12 @@ constexpr double two_pi = 2 * pi;
 double wrap_into(double angle, double low) { return angle - two_pi * std::floor((angle - low) / two_pi); }
 
 Vec2 perpendicular(Vec2 v) { return {-v.y, v.x}; }  // v turned by +90°
+
+/// angle + 2πn nearest to `centre` (std::remainder, without its cost).
+double unwrap_near(double angle, double centre) {
+  const double d = angle - centre;
+  return angle - two_pi * std::floor(d / two_pi + 0.5);
+}
 
 /// The conjugate root of gap 0 in the outer frame (about c): vertices with ascending polar angles.
 struct RootPolyline {
@@ -177,6 +184,11 @@ double illinois_root(F&& f, double a, double fa, double b, double fb) {
 struct ChamberBoundary {
   std::array<Curve, 4> curves;
   double area = 0;
+  std::array<double, 3> outer_green{};  ///< ½∫(q − c) × dq over each of curves 0–2, whole
+  double primitive_a = 0, primitive_b = 0;  ///< F(θ_k), F(θ_{k+1}) of the contacts
+  double gap_centre = 0;  ///< polar angle about c of the gap's centre (every point of the chamber is within π of it)
+  std::array<double, 2> lobe_angle{};      ///< polar angles about c of the centres of lobes k and k+1
+  std::array<Vec2, 2> lobe_direction{};    ///< their unit vectors from c
 };
 
 ChamberBoundary chamber_boundary(const Placement& at, double junction_polar_angle, int k, double phi) {
@@ -210,7 +222,14 @@ ChamberBoundary chamber_boundary(const Placement& at, double junction_polar_angl
   b.curves[1].first = b.curves[0].last;  // the junctions are shared
   b.curves[1].last = b.curves[2].first;
   b.curves[3] = {CurveKind::inner_profile, {}, 0, theta_b, theta_a, q_b, q_a};
-  for (int i = 0; i < 3; ++i) b.area += at.green(b.curves[i], b.curves[i].begin, b.curves[i].end, b.curves[i].first, b.curves[i].last);
+  for (std::size_t i = 0; i < 3; ++i) {
+    b.outer_green[i] = at.green(b.curves[i], b.curves[i].begin, b.curves[i].end, b.curves[i].first, b.curves[i].last);
+    b.area += b.outer_green[i];
+  }
+  b.primitive_a = contact_a.primitive, b.primitive_b = contact_b.primitive;
+  b.gap_centre = gap + 0.5 * pitch;
+  b.lobe_angle = {gap, gap + pitch};
+  b.lobe_direction = {Vec2{cos_gap, sin_gap}, (1.0 / g.lobe_centre_radius_m) * (centre_next - c)};
   b.area += contact_a.primitive - contact_b.primitive - 0.5 * cross(c, q_a - q_b);  // the inner piece, from θ_b to θ_a
   return b;
 }
@@ -334,6 +353,14 @@ bool inside_port(Vec2 q, Vec2 c, const PortRegion& port, bool inner_cuts, bool o
   return wrap_into(w, port.open_rad) - port.open_rad <= port.close_rad - port.open_rad;
 }
 
+/// Whether the port's radial bounds cut into the chambers, which lie between the inner root circle
+/// and the outer one (1e-12 relative: a bound at a root circle does not cut).
+bool inner_bound_cuts(const PortRegion& port, double inner_root_radius) { return port.inner_radius_m > inner_root_radius * (1 + 1e-12); }
+bool outer_bound_cuts(const PortRegion& port, double outer_root_radius) { return port.outer_radius_m < outer_root_radius * (1 - 1e-12); }
+bool radial_bounds_cut(const PortRegion& port, double inner_root_radius, double outer_root_radius) {
+  return inner_bound_cuts(port, inner_root_radius) || outer_bound_cuts(port, outer_root_radius);
+}
+
 /// Where a port circle crosses the chamber's boundary, and whether the port's boundary (travelled
 /// counterclockwise round the port) enters the chamber there.
 struct CircleCrossing {
@@ -355,9 +382,8 @@ double overlap_with_boundary(const Placement& at, const ChamberBoundary& chamber
   const Vec2 c = at.outer_centre();
   // The port's circles cut the chambers only where the radial bounds lie inside the root circles
   // (the chambers lie between the inner root circle and the outer one).
-  const double tolerance = 1e-12;
-  const bool inner_cuts = port.inner_radius_m > rotors.inner().root_radius_m() * (1 + tolerance);
-  const bool outer_cuts = port.outer_radius_m < rotors.outer().root_radius_m() * (1 - tolerance);
+  const bool inner_cuts = inner_bound_cuts(port, rotors.inner().root_radius_m());
+  const bool outer_cuts = outer_bound_cuts(port, rotors.outer().root_radius_m());
   std::array<Cut, 4> cuts{};
   std::size_t cut_count = 0;
   const bool given = port.open_direction.x != 0 || port.open_direction.y != 0;
@@ -475,9 +501,190 @@ double overlap_with_boundary(const Placement& at, const ChamberBoundary& chamber
   return area;
 }
 
+/// A chamber by its polar angles about c (ExactPortOverlap's polar path). With the port's edges on
+/// rays from c (which add nothing to ½∮(q − c) × dq) and radial bounds that do not cut, the overlap
+/// with the sector is the chamber boundary's Green integral over its points whose polar angle lies
+/// in the sector. The boundary splits into branches along which the polar angle is monotone: the
+/// inner profile is one (condition (i) of port_overlap.hpp), the root another; a lobe arc is one, or
+/// two where it runs past the point at which the ray from c touches it (a junction beyond that
+/// tangent point, root radius² > R2² − S², folds the boundary back). On a branch the point at a given
+/// polar angle is closed-form (ray–circle; the root by its angle) or, on the inner profile, one root
+/// of the ray's level (Illinois). A chamber inside the sector is its exact area.
+class PolarChamber {
+ public:
+  /// Where rays from c touch a lobe circle: in the lobe's frame (lobe centre on the +x axis at R2
+  /// from c) at lobe-frame angles ±acos(−S/R2), at the point (R2 − S²/R2, ±S·sqrt(1 − S²/R2²)) from c,
+  /// of polar angle ±asin(S/R2).
+  struct LobeTangent {
+    double lobe_frame_angle = 0, polar_offset = 0;
+    Vec2 point_from_c{};  ///< for the + sign
+  };
+
+  PolarChamber(const Placement& at, const ChamberBoundary& b, const LobeTangent& tangent)
+      : at_(at), b_(b), tangent_(tangent), c_(at.outer_centre()), middle_(b.gap_centre) {
+    const Vec2 qa = b.curves[0].first - c_, qb = b.curves[2].last - c_;
+    alpha_a_ = unwrap_near(std::atan2(qa.y, qa.x), middle_);
+    alpha_b_ = unwrap_near(std::atan2(qb.y, qb.x), middle_);
+  }
+
+  /// Overlap with the sector [open, open + span] about c (span ≤ 2π).
+  [[nodiscard]] double overlap(double open, double span) {
+    if (!(alpha_b_ > alpha_a_)) return 0.0;  // an empty chamber
+    const double o = unwrap_near(open, middle_);
+    double area = 0;
+    for (const double shift : {0.0, -two_pi}) {  // the sector unwrapped near the chamber, and one turn back
+      const double low = o + shift, high = o + shift + span;
+      if (low <= alpha_a_ && high >= alpha_b_) {
+        area += b_.area;
+      } else if (high > alpha_a_ && low < alpha_b_) {
+        area += between(std::max(low, alpha_a_), std::min(high, alpha_b_));
+      }
+    }
+    return area;
+  }
+
+ private:
+  /// A stretch of a chamber curve along which the polar angle about c is monotone.
+  struct Branch {
+    std::size_t curve;
+    double p_begin, p_end;  ///< curve parameters, in the curve's direction
+    double a_begin, a_end;  ///< polar angles about c there (unwrapped near the gap's centre)
+    Vec2 q_begin, q_end;
+    bool far_side;  ///< a lobe stretch seen from c behind its tangent point (the ray's farther meeting)
+  };
+
+  /// The outer boundary's branches (on first use: a chamber no edge crosses needs none).
+  void make_branches() {
+    const Curve& root = b_.curves[1];  // its parameter is its polar angle about c (near the gap's centre)
+    add_lobe_branches(0, 0, alpha_a_, root.begin);
+    branches_[branch_count_++] = {1, root.begin, root.end, root.begin, root.end, root.first, root.last, false};
+    add_lobe_branches(2, 1, root.end, alpha_b_);
+  }
+
+  /// Lobe curve i (0 or 2; lobe j = 0 or 1 of the chamber) from polar angle a_begin to a_end, as one
+  /// branch, or two split at its tangent point from c. The arc's parameter is the lobe's polar angle
+  /// about c + the lobe-frame angle.
+  void add_lobe_branches(std::size_t i, std::size_t j, double a_begin, double a_end) {
+    const Curve& curve = b_.curves[i];
+    const double low = std::min(curve.begin, curve.end), high = std::max(curve.begin, curve.end);
+    const double mid = 0.5 * (low + high), lobe_angle = b_.lobe_angle[j];
+    double split = 0, sign = 0;
+    for (const double side : {1.0, -1.0}) {
+      const double p = unwrap_near(lobe_angle + side * tangent_.lobe_frame_angle, mid);
+      if (p > low && p < high) split = p, sign = side;
+    }
+    // Near or far side at a stretch's end that is not the tangent point: (q − c)·(q − A) < 0 facing c.
+    auto far_side = [&](Vec2 q) { return dot(q - c_, q - curve.centre) > 0; };
+    if (sign == 0) {
+      branches_[branch_count_++] = {i, curve.begin, curve.end, a_begin, a_end, curve.first, curve.last,
+                                    far_side(curve.first) || far_side(curve.last)};
+      return;
+    }
+    const Vec2 local{tangent_.point_from_c.x, sign * tangent_.point_from_c.y};
+    const Vec2 q = c_ + rotate(local, b_.lobe_direction[j].x, b_.lobe_direction[j].y);
+    const double a = unwrap_near(lobe_angle + sign * tangent_.polar_offset, middle_);
+    branches_[branch_count_++] = {i, curve.begin, split, a_begin, a, curve.first, q, far_side(curve.first)};
+    branches_[branch_count_++] = {i, split, curve.end, a, a_end, q, curve.last, far_side(curve.last)};
+  }
+
+  /// The branch's parameter and point at polar angle β (between its end angles).
+  [[nodiscard]] std::pair<double, Vec2> on_branch(const Branch& branch, double beta) const {
+    if (beta == branch.a_begin) return {branch.p_begin, branch.q_begin};
+    if (beta == branch.a_end) return {branch.p_end, branch.q_end};
+    const Curve& curve = b_.curves[branch.curve];
+    if (branch.curve == 1) return {beta, at_.point(curve, beta)};
+    const Vec2 u{std::cos(beta), std::sin(beta)};
+    const Vec2 d = curve.centre - c_;  // |c + t·u − A| = S
+    const double along = dot(u, d);
+    const double root = std::sqrt(std::max(0.0, along * along - norm_squared(d) + curve.radius * curve.radius));
+    const Vec2 q = c_ + (branch.far_side ? along + root : along - root) * u, from_centre = q - curve.centre;
+    return {unwrap_near(std::atan2(from_centre.y, from_centre.x), 0.5 * (branch.p_begin + branch.p_end)), q};
+  }
+
+  /// ½∫(q − c) × dq over the outer boundary's points with polar angle in [β1, β2].
+  [[nodiscard]] double outer_green(double beta1, double beta2) {
+    if (branch_count_ == 0) make_branches();
+    double sum = 0;
+    for (std::size_t j = 0; j < branch_count_; ++j) {
+      const Branch& branch = branches_[j];
+      const bool rising = branch.a_end >= branch.a_begin;
+      const double low = rising ? branch.a_begin : branch.a_end, high = rising ? branch.a_end : branch.a_begin;
+      if (!(high > beta1 && low < beta2)) continue;
+      if (low >= beta1 && high <= beta2 && branch.p_begin == b_.curves[branch.curve].begin &&
+          branch.p_end == b_.curves[branch.curve].end) {
+        sum += b_.outer_green[branch.curve];  // a whole curve
+        continue;
+      }
+      // In the curve's direction: from the angle at which the branch enters [β1, β2] to where it leaves.
+      const double enter = rising ? std::max(low, beta1) : std::min(high, beta2);
+      const double leave = rising ? std::min(high, beta2) : std::max(low, beta1);
+      const auto [p1, q1] = on_branch(branch, enter);
+      const auto [p2, q2] = on_branch(branch, leave);
+      sum += at_.green(b_.curves[branch.curve], p1, p2, q1, q2);
+    }
+    return sum;
+  }
+
+  struct InnerPoint {
+    double primitive;  ///< F(θ)
+    Vec2 point;        ///< fixed frame
+  };
+  /// The inner profile's point at polar angle β about c, between the contacts: the root of the ray's
+  /// level u × (P(θ) − c) by Newton steps from the angle's proportion of the span, kept in the bracket
+  /// (the level rises through the one root when the span is below π; beyond, the level is the angle
+  /// difference and the bracket is bisected instead).
+  [[nodiscard]] InnerPoint inner_at(double beta) const {
+    const Curve& inner = b_.curves[3];  // from θ_b (at α_b) back to θ_a (at α_a)
+    if (beta == alpha_a_) return {b_.primitive_a, inner.last};
+    if (beta == alpha_b_) return {b_.primitive_b, inner.first};
+    const Vec2 u{std::cos(beta), std::sin(beta)};
+    const Vec2 u_local = at_.to_inner(u), c_local = at_.to_inner(c_);
+    const InnerProfile& profile = at_.inner();
+    double low = inner.end, high = inner.begin;  // θ_a, θ_b
+    double theta = low + (beta - alpha_a_) / (alpha_b_ - alpha_a_) * (high - low);
+    if (alpha_b_ - alpha_a_ < 0.9 * pi) {
+      for (int iteration = 0; iteration < 60; ++iteration) {
+        const InnerProfile::PointAndDerivative p = profile.point_and_derivative(theta);
+        const double level = cross(u_local, p.point - c_local), slope = cross(u_local, p.derivative);
+        if (level == 0) break;
+        (level < 0 ? low : high) = theta;
+        double next = slope > 0 ? theta - level / slope : 0.5 * (low + high);
+        if (!(next > low && next < high)) next = 0.5 * (low + high);
+        const bool converged = std::abs(next - theta) <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(theta));
+        theta = next;
+        if (converged || high - low <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(theta))) break;
+      }
+    } else {
+      auto level = [&](double t) {
+        const Vec2 d = profile.point(t) - c_local;
+        return std::atan2(cross(u_local, d), dot(u_local, d));
+      };
+      auto level_of = [&](Vec2 fixed) { return std::atan2(cross(u, fixed - c_), dot(u, fixed - c_)); };
+      theta = illinois_root(level, low, level_of(inner.last), high, level_of(inner.first));
+    }
+    const InnerProfile::ContactSample sample = profile.contact_sample(theta);
+    return {sample.primitive, at_.to_fixed(sample.point)};
+  }
+
+  /// The chamber's part between polar angles β1 < β2: the outer boundary forward, the inner one back.
+  [[nodiscard]] double between(double beta1, double beta2) {
+    const InnerPoint q1 = inner_at(beta1), q2 = inner_at(beta2);
+    return outer_green(beta1, beta2) + (q1.primitive - q2.primitive) - 0.5 * cross(c_, q1.point - q2.point);
+  }
+
+  const Placement& at_;
+  const ChamberBoundary& b_;
+  const LobeTangent& tangent_;
+  Vec2 c_;
+  double middle_;
+  double alpha_a_ = 0, alpha_b_ = 0;
+  std::array<Branch, 5> branches_{};
+  std::size_t branch_count_ = 0;
+};
+
 }  // namespace
 
-ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors) : rotors_(&rotors) {
+ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors, Method method) : rotors_(&rotors) {
   const Vec2 junction = rotors.outer().lobe_point(0, rotors.outer().junction_angle_rad());
   junction_polar_angle_rad_ = std::atan2(junction.y, junction.x);
   // |P'| = m − S·ψ' (no undercut) is periodic in u = (Z−1)θ: its largest value over 64 samples of
@@ -490,6 +697,23 @@ ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors) : rotors_(&rotors) {
     profile_speed_bound_ = std::max(profile_speed_bound_, std::abs(std::sqrt(m2) - S * turn_rate));
   }
   profile_speed_bound_ *= 1.05;
+  // The polar path's conditions (port_overlap.hpp). (i) The distance of the inner profile's tangent
+  // line from its centre is P·n = C·n − S = (R2² + e·r2 + R2(e + r2)·cos u)/m − S, a function of
+  // u = (Z−1)θ alone: its least value over 256 samples of one period, 2 % and 1e-9·R2 to spare, must
+  // exceed e.
+  if (method == Method::fastest) {
+    const double e = g.eccentricity_m;
+    double least_support = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 256; ++i) {
+      const double cos_u = std::cos(two_pi * i / 256);
+      const double m = std::sqrt(R2 * R2 + r2 * r2 + 2 * R2 * r2 * cos_u);
+      least_support = std::min(least_support, (R2 * R2 + e * r2 + R2 * (e + r2) * cos_u) / m - S);
+    }
+    polar_ = least_support > 1.02 * e + 1e-9 * R2;
+  }
+  lobe_tangent_angle_rad_ = std::acos(-S / R2);  // PolarChamber::LobeTangent
+  tangent_polar_offset_rad_ = std::asin(S / R2);
+  tangent_point_from_c_m_ = {R2 - S * S / R2, S * std::sqrt(1 - (S / R2) * (S / R2))};
   junction_points_m_[0] = rotors.outer().lobe_point(0, rotors.outer().junction_angle_rad());
   junction_points_m_[1] = rotors.outer().lobe_point(1, 2 * pi - rotors.outer().junction_angle_rad());
   if (rotors.outer().kind() == OuterRotorKind::conjugate) {
@@ -520,8 +744,20 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const Po
                                    int port_count) const {
   const Placement at(*rotors_, shaft_angle_rad, {&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()});
   const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad);
-  Workspace workspace;
-  for (int i = 0; i < port_count; ++i) areas[i] = overlap_with_boundary(at, boundary, ports[i], workspace);
+  std::optional<Workspace> workspace;
+  std::optional<PolarChamber> polar;
+  const PolarChamber::LobeTangent tangent{lobe_tangent_angle_rad_, tangent_polar_offset_rad_, tangent_point_from_c_m_};
+  const double inner_root = rotors_->inner().root_radius_m(), outer_root = rotors_->outer().root_radius_m();
+  for (int i = 0; i < port_count; ++i) {
+    const PortRegion& port = ports[i];
+    if (polar_ && !radial_bounds_cut(port, inner_root, outer_root)) {
+      if (!polar) polar.emplace(at, boundary, tangent);
+      areas[i] = polar->overlap(port.open_rad, port.close_rad - port.open_rad);
+    } else {
+      if (!workspace) workspace.emplace();
+      areas[i] = overlap_with_boundary(at, boundary, port, *workspace);
+    }
+  }
 }
 
 }  // namespace gerotor

@@ -146,6 +146,17 @@ Vec2 InnerProfile::point(double theta) const {
   return Vec2{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz} - scale * normal_dir;
 }
 
+InnerProfile::PointAndDerivative InnerProfile::point_and_derivative(double theta) const {
+  const double c1 = std::cos(theta), s1 = std::sin(theta);
+  const double cos_u = std::cos((Z_ - 1) * theta), sin_u = std::sin((Z_ - 1) * theta);
+  const double cz = c1 * cos_u - s1 * sin_u, sz = s1 * cos_u + c1 * sin_u;  // e^{iZθ} = e^{iθ}·e^{iu}
+  const Vec2 N{R2_ * c1 + r2_ * cz, R2_ * s1 + r2_ * sz};
+  const double m2 = norm_squared(N), m = std::sqrt(m2);
+  const Vec2 n = (1.0 / m) * N;
+  const double psi_rate = 1.0 + (Z_ - 1) * r2_ * (r2_ + R2_ * cos_u) / m2;  // d(arg N)/dθ
+  return {Vec2{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz} - S_ * n, (m - S_ * psi_rate) * Vec2{-n.y, n.x}};
+}
+
 double InnerProfile::area_primitive(double theta) const { return contact_sample(theta).primitive; }
 
 double InnerProfile::arc_centre_path_length(double theta) const {

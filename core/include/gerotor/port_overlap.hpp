@@ -15,6 +15,16 @@
 // bracketed on the rotor pair's sample grid of it and refined by the Illinois method to rounding. A
 // chamber that no port edge crosses is wholly inside or outside: one point decides. No
 // polygon and no clipping: the polygon overlaps by Clipper are the independent check in the tests.
+//
+// The polar path: the port's edges are rays from c and add nothing to ½∮(q − c) × dq, so when its
+// radial bounds do not cut the chambers the overlap is the Green integral of the chamber boundary's
+// points whose polar angle about c lies in the port. Split into stretches of monotone polar angle
+// (the root; each lobe arc, in two where it runs past its tangent point from c; the inner profile),
+// each stretch meets an edge's ray at most once, in closed form on the arcs and the root and by one
+// root-find on the inner profile. It holds when (i) the inner profile's tangent lines all pass
+// farther than e from its centre (the profile is then star-shaped about every point where c can lie
+// in its frame) and (ii) the port's radial bounds do not cut the chambers. Otherwise the crossings
+// path above applies; the tests hold the two to each other.
 #pragma once
 
 #include <array>
@@ -41,7 +51,15 @@ struct PortRegion {
 /// build; thread-safe for concurrent calls (no mutable state).
 class ExactPortOverlap {
  public:
-  explicit ExactPortOverlap(const RotorPair& rotors);
+  enum class Method {
+    fastest,    ///< the polar path where it holds, else the crossings
+    crossings,  ///< always the crossings (the general path; the tests' second method)
+  };
+  explicit ExactPortOverlap(const RotorPair& rotors, Method method = Method::fastest);
+
+  /// Whether the inner profile is star-shaped about c in every placement (condition (i) above): the
+  /// polar path is then in use for ports whose radial bounds do not cut the chambers.
+  [[nodiscard]] bool polar_path() const { return polar_; }
 
   /// Area of chamber k at shaft angle φ inside the port (m²).
   [[nodiscard]] double overlap_m2(int chamber, double shaft_angle_rad, const PortRegion& port) const;
@@ -54,6 +72,11 @@ class ExactPortOverlap {
 
  private:
   const RotorPair* rotors_;
+  bool polar_ = false;
+  // Where rays from c touch a lobe circle (the polar path splits lobe arcs there): lobe-frame angle
+  // acos(−S/R2), polar angle asin(S/R2) off the lobe centre's, and the point from c (+ side).
+  double lobe_tangent_angle_rad_ = 0, tangent_polar_offset_rad_ = 0;
+  Vec2 tangent_point_from_c_m_{};
   double junction_polar_angle_rad_ = 0;  ///< polar angle about c (outer frame) of lobe 0's junction
   // A conjugate root (a polyline, polar about c): its vertices' polar angles (ascending) and the
   // prefix sums of ½ p_i × p_{i+1}, so that any stretch of it integrates in O(log n).

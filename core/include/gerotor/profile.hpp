@@ -30,6 +30,11 @@ class InnerProfile {
   [[nodiscard]] Vec2 unit_normal(double theta) const;  ///< n(θ), outward normal of C
   [[nodiscard]] double arc_centre_speed(double theta) const;  ///< m(θ) = |C'(θ)|, Eq. 2 (corrected)
   [[nodiscard]] Vec2 point(double theta) const;        ///< P(θ) = C − S·n, Eq. 1 (corrected, unmirrored)
+  /// P(θ) and P'(θ) = (m − S·ψ')·i·n together (one set of trigonometric values), for Newton steps.
+  struct PointAndDerivative {
+    Vec2 point, derivative;
+  };
+  [[nodiscard]] PointAndDerivative point_and_derivative(double theta) const;
 
   /// F(θ) = ½∫₀^θ P × dP (m²), in closed form but for ∫m dθ (an elliptic integral of the second
   /// kind, 2(R2+r2)/(Z−1)·E((Z−1)θ/2, k)), which comes from a quintic Hermite table built with the
