@@ -39,7 +39,7 @@ Result<Analysis> analyze(const Design& design) {
   auto flow = build_flow_geometry(*rotors, design.ports, geometry.revolution);
   if (!flow) return flow.diagnostics();
   VolumetricResult volumetric = evaluate_volumetric(*flow, design.geometry, design.operating, design.leakage);
-  FaceGeometry faces = build_face_geometry(*rotors, *flow);
+  FaceGeometry faces = build_face_geometry(*rotors, *flow, geometry.revolution);
   MechanicalResult mechanical = evaluate_mechanical(faces, design.geometry, design.operating, volumetric,
                                                     geometry.summary.displacement_m3_per_rev);
   auto state = std::make_shared<const Analysis::State>(Analysis::State{design, std::move(rotors).value(), std::move(geometry),

@@ -10,10 +10,13 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-/// Mean polar radius of a closed polyline about `centre`, weighted by polar angle (∮ r dβ / 2π).
-double mean_polar_radius(const std::vector<Vec2>& polygon, Vec2 centre) {
+/// Mean polar radius of a closed polyline about `centre`, weighted by polar angle (∮ r dβ / 2π). The
+/// polyline repeats `periods` times round the centre (turned), each period the same number of points:
+/// one period's edges give the mean.
+double mean_polar_radius(const std::vector<Vec2>& polygon, Vec2 centre, std::size_t periods) {
+  const std::size_t edges = polygon.size() % periods == 0 ? polygon.size() / periods : polygon.size();
   double weighted = 0, turned = 0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) {
+  for (std::size_t i = 0; i < edges; ++i) {
     const Vec2 a = polygon[i] - centre, b = polygon[(i + 1) % polygon.size()] - centre;
     const double d_beta = std::atan2(cross(a, b), dot(a, b));
     weighted += 0.5 * (norm(a) + norm(b)) * d_beta;
@@ -136,8 +139,10 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
     }
     flow.leak_path_radius_index.push_back(std::move(indices));
   }
-  flow.inner_profile_mean_radius_m = mean_polar_radius(rotors.inner().polyline(rotors.resolution().profile_samples_per_tooth), {0, 0});
-  flow.outer_profile_mean_radius_m = mean_polar_radius(rotors.outer().polyline(rotors.resolution().profile_samples_per_tooth), {0, 0});
+  // Z−1 inner teeth, Z outer lobes; the inner grid is inner().polyline(samples per tooth).
+  flow.inner_profile_mean_radius_m = mean_polar_radius(rotors.inner_grid_points(), {0, 0}, static_cast<std::size_t>(Z - 1));
+  flow.outer_profile_mean_radius_m = mean_polar_radius(rotors.outer().polyline(rotors.resolution().profile_samples_per_tooth),
+                                                       {0, 0}, static_cast<std::size_t>(Z));
   return flow;
 }
 

@@ -158,12 +158,20 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   table.chamber_volume_m3.resize(count * static_cast<std::size_t>(Z));
   table.ideal_flow_m3_s.resize(count);
   table.chamber_area_rate_m2_per_rad.resize(count * static_cast<std::size_t>(Z));
-  std::vector<double> areas, rates;
+  table.contact_point_inner_frame_m.resize(count * static_cast<std::size_t>(Z));
+  std::vector<double> areas(static_cast<std::size_t>(Z)), rates(static_cast<std::size_t>(Z));
+  std::vector<InnerProfile::ContactSample> contacts(static_cast<std::size_t>(Z));
+  const ContactGrid grid(rotors, count);  // one sample per inner-tooth phase, when the step allows
   std::size_t min_index = 0, max_index = 0;
   for (std::size_t j = 0; j < count; ++j) {
     const double phi = 2 * pi * static_cast<double>(j) / static_cast<double>(count);
     table.shaft_angle_rad[j] = phi;
-    rotors.chamber_areas_and_rates(phi, areas, rates);
+    for (int k = 0; k < Z; ++k) {
+      contacts[static_cast<std::size_t>(k)] = grid.at(grid.index(k, static_cast<long long>(j)));
+      table.contact_point_inner_frame_m[j * static_cast<std::size_t>(Z) + static_cast<std::size_t>(k)] =
+          contacts[static_cast<std::size_t>(k)].point;
+    }
+    rotors.chamber_areas_and_rates(phi, contacts.data(), areas.data(), rates.data());
     for (int k = 0; k < Z; ++k) {
       const std::size_t index = j * static_cast<std::size_t>(Z) + static_cast<std::size_t>(k);
       table.chamber_volume_m3[index] = g.width_m * areas[static_cast<std::size_t>(k)];

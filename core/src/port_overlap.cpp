@@ -191,7 +191,9 @@ struct ChamberBoundary {
   std::array<Vec2, 2> lobe_direction{};    ///< their unit vectors from c
 };
 
-ChamberBoundary chamber_boundary(const Placement& at, double junction_polar_angle, int k, double phi) {
+/// `contact_a`, `contact_b`: the contact samples at θ_k(φ) and θ_{k+1}(φ).
+ChamberBoundary chamber_boundary(const Placement& at, double junction_polar_angle, int k, double phi,
+                                 const InnerProfile::ContactSample& contact_a, const InnerProfile::ContactSample& contact_b) {
   const RotorPair& rotors = at.rotors();
   const int Z = rotors.tooth_count();
   const RotorGeometry& g = rotors.geometry();
@@ -199,7 +201,6 @@ ChamberBoundary chamber_boundary(const Placement& at, double junction_polar_angl
   const Vec2 c = rotors.outer_centre();
   const double pitch = two_pi / Z, t_j = outer.junction_angle_rad();
   const double theta_a = rotors.contact_parameter_rad(k, phi), theta_b = rotors.contact_parameter_rad(k + 1, phi);
-  const auto contact_a = rotors.inner().contact_sample(theta_a), contact_b = rotors.inner().contact_sample(theta_b);
   const Vec2 q_a = at.to_fixed(contact_a.point), q_b = at.to_fixed(contact_b.point);
   const double gap = rotors.outer_angle_rad(phi) + pitch * k;  // lobe k's angle; lobe k+1 at gap + pitch
   // The outer rotor's points from its own frame by one rotation: lobe centres and junctions.
@@ -728,7 +729,9 @@ ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors, Method method) : rot
 
 double ExactPortOverlap::chamber_area_by_pieces_m2(int chamber, double shaft_angle_rad) const {
   const Placement at(*rotors_, shaft_angle_rad, {&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()});
-  const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad);
+  const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad,
+                                                    rotors_->inner().contact_sample(rotors_->contact_parameter_rad(chamber, shaft_angle_rad)),
+                                                    rotors_->inner().contact_sample(rotors_->contact_parameter_rad(chamber + 1, shaft_angle_rad)));
   double area = 0;  // every piece by its own Green integral, the inner one by the primitive at both ends
   for (const Curve& curve : boundary.curves) area += at.green(curve, curve.begin, curve.end, curve.first, curve.last);
   return area;
@@ -742,8 +745,16 @@ double ExactPortOverlap::overlap_m2(int chamber, double shaft_angle_rad, const P
 
 void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const PortRegion* ports, double* areas,
                                    int port_count) const {
+  overlaps_m2(chamber, shaft_angle_rad, rotors_->inner().contact_sample(rotors_->contact_parameter_rad(chamber, shaft_angle_rad)),
+              rotors_->inner().contact_sample(rotors_->contact_parameter_rad(chamber + 1, shaft_angle_rad)), ports, areas,
+              port_count);
+}
+
+void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const InnerProfile::ContactSample& contact_a,
+                                   const InnerProfile::ContactSample& contact_b, const PortRegion* ports, double* areas,
+                                   int port_count) const {
   const Placement at(*rotors_, shaft_angle_rad, {&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()});
-  const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad);
+  const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad, contact_a, contact_b);
   std::optional<Workspace> workspace;
   std::optional<PolarChamber> polar;
   const PolarChamber::LobeTangent tangent{lobe_tangent_angle_rad_, tangent_polar_offset_rad_, tangent_point_from_c_m_};

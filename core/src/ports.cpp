@@ -249,8 +249,16 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
     inlet = areas[0], outlet = areas[1];
   };
   if (commensurate) {
+    // Chamber 0 at φ_m = m·Δφ has its contacts at grid indices −m and N − m (θ_0 and θ_1).
+    const ContactGrid grid(rotors, count);
     std::vector<double> inlet(cycle), outlet(cycle);
-    for (std::size_t m = 0; m < cycle; ++m) overlaps_of_chamber_0(static_cast<double>(m) * step, inlet[m], outlet[m]);
+    for (std::size_t m = 0; m < cycle; ++m) {
+      double areas[2];
+      const auto phase = static_cast<long long>(m);
+      exact.overlaps_m2(0, static_cast<double>(m) * step, grid.at(grid.index(0, phase)), grid.at(grid.index(1, phase)),
+                        regions.data(), areas, 2);
+      inlet[m] = areas[0], outlet[m] = areas[1];
+    }
     for (std::size_t j = 0; j < count; ++j) {
       for (int k = 0; k < Z; ++k) {
         const std::size_t m = (j + static_cast<std::size_t>(k) * shift) % cycle;

@@ -307,13 +307,15 @@ double OuterProfile::enclosed_area_m2() const {
 
 std::vector<Vec2> OuterProfile::polyline(int samples_per_arc) const {
   std::vector<Vec2> points;
+  points.reserve(static_cast<std::size_t>(Z_) * (static_cast<std::size_t>(samples_per_arc) + root_piece_.size()));
   for (int lobe = 0; lobe < Z_; ++lobe) {
     for (int i = 0; i < samples_per_arc; ++i) {  // arc from 2π − t_J down to t_J (counterclockwise about O)
       const double t = (2 * pi - junction_t_) + (2 * junction_t_ - 2 * pi) * i / samples_per_arc;
       points.push_back(lobe_point(lobe, t));
     }
     const double gamma = 2 * pi * lobe / Z_;
-    for (std::size_t i = 0; i + 1 < root_piece_.size(); ++i) points.push_back(rotate(root_piece_[i], gamma));
+    const double cos_gamma = std::cos(gamma), sin_gamma = std::sin(gamma);
+    for (std::size_t i = 0; i + 1 < root_piece_.size(); ++i) points.push_back(rotate(root_piece_[i], cos_gamma, sin_gamma));
   }
   return points;
 }

@@ -77,23 +77,30 @@ void RotorPair::chamber_areas_and_rates(double shaft_angle_rad, std::vector<doub
   const int Z = tooth_count();
   areas.resize(static_cast<std::size_t>(Z));
   rates.resize(static_cast<std::size_t>(Z));
+  std::vector<InnerProfile::ContactSample> contacts(static_cast<std::size_t>(Z));
+  for (int k = 0; k < Z; ++k) contacts[static_cast<std::size_t>(k)] = inner_.contact_sample(contact_parameter_rad(k, shaft_angle_rad));
+  chamber_areas_and_rates(shaft_angle_rad, contacts.data(), areas.data(), rates.data());
+}
+
+void RotorPair::chamber_areas_and_rates(double shaft_angle_rad, const InnerProfile::ContactSample* contacts, double* areas,
+                                        double* rates) const {
+  const int Z = tooth_count();
   const double cos_phi = std::cos(shaft_angle_rad), sin_phi = std::sin(shaft_angle_rad);
   const Vec2 c = rotate(outer_centre(), cos_phi, -sin_phi);    // outer centre in the inner frame
   const Vec2 pitch = rotate(pitch_point(), cos_phi, -sin_phi);  // pitch point in the inner frame
-  const InnerProfile::ContactSample first = inner_.contact_sample(contact_parameter_rad(0, shaft_angle_rad));
-  InnerProfile::ContactSample start = first;
-  double start_distance_squared = norm_squared(first.point - pitch);
+  InnerProfile::ContactSample start = contacts[0];
+  double start_distance_squared = norm_squared(start.point - pitch);
   for (int k = 0; k < Z; ++k) {
-    InnerProfile::ContactSample end = first;
+    InnerProfile::ContactSample end = contacts[0];
     if (k + 1 < Z) {
-      end = inner_.contact_sample(contact_parameter_rad(k + 1, shaft_angle_rad));
+      end = contacts[k + 1];
     } else {
       end.primitive += inner_.enclosed_area_m2();  // θ_Z = θ_0 + 2π
     }
     const double end_distance_squared = norm_squared(end.point - pitch);
-    areas[static_cast<std::size_t>(k)] = chamber_area_from(c, start, end);
+    areas[k] = chamber_area_from(c, start, end);
     // Rate formula (docs/geometry.md §Rate formula): dA_k/dφ = (|Q_{k+1} − I|² − |Q_k − I|²)/(2Z).
-    rates[static_cast<std::size_t>(k)] = (end_distance_squared - start_distance_squared) / (2.0 * Z);
+    rates[k] = (end_distance_squared - start_distance_squared) / (2.0 * Z);
     start = end;
     start_distance_squared = end_distance_squared;
   }
@@ -217,5 +224,33 @@ std::vector<Vec2> RotorPair::outer_outline(double shaft_angle_rad) const {
 }
 
 double RotorPair::chamber_area_sum_m2() const { return outer_.enclosed_area_m2() - inner_.enclosed_area_m2(); }
+
+}  // namespace gerotor
+
+namespace gerotor {
+
+ContactGrid::ContactGrid(const RotorPair& rotors, std::size_t angle_count)
+    : inner_(&rotors.inner()), angle_count_(angle_count), tooth_count_(rotors.tooth_count()),
+      step_rad_(2 * pi / (static_cast<double>(angle_count) * rotors.tooth_count())) {
+  const auto teeth = static_cast<std::size_t>(tooth_count_ - 1);  // of the inner rotor
+  if (angle_count == 0 || angle_count % teeth != 0) return;
+  period_ = static_cast<long long>(angle_count / teeth * static_cast<std::size_t>(tooth_count_));
+  area_per_tooth_m2_ = inner_->enclosed_area_m2() / static_cast<double>(teeth);
+  samples_.reserve(static_cast<std::size_t>(period_));
+  for (long long r = 0; r < period_; ++r) samples_.push_back(inner_->contact_sample(static_cast<double>(r) * step_rad_));
+  for (std::size_t m = 0; m < teeth; ++m) turns_.push_back(polar(1, 2 * pi * static_cast<double>(m) / static_cast<double>(teeth)));
+}
+
+InnerProfile::ContactSample ContactGrid::at(long long n) const {
+  if (period_ == 0) return inner_->contact_sample(static_cast<double>(n) * step_rad_);
+  const long long teeth = tooth_count_ - 1;
+  long long m = n / period_;  // floor division: n = m·p + r, 0 ≤ r < p
+  if (m * period_ > n) --m;
+  InnerProfile::ContactSample sample = samples_[static_cast<std::size_t>(n - m * period_)];
+  const Vec2 turn = turns_[static_cast<std::size_t>(((m % teeth) + teeth) % teeth)];
+  sample.point = rotate(sample.point, turn.x, turn.y);
+  sample.primitive += static_cast<double>(m) * area_per_tooth_m2_;
+  return sample;
+}
 
 }  // namespace gerotor

@@ -238,7 +238,7 @@ Result<std::vector<Evaluation>> evaluate_variants(const Design& base, const std:
     if (!flow_built) return flow_built.diagnostics();
     displacement = geometric.summary.displacement_m3_per_rev;
     irregularity = geometric.summary.flow_irregularity;
-    faces = build_face_geometry(*built, *flow_built);
+    faces = build_face_geometry(*built, *flow_built, geometric.revolution);
     flow = std::move(flow_built).value();
   }
   // What a cancel leaves unreached stays cancelled.

@@ -84,7 +84,7 @@ TorqueTable torque_table(const RotorPair& rotors, const PortGeometry& ports, con
   return table;
 }
 
-FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& flow) {
+FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& flow, const RevolutionTable& revolution) {
   const RotorGeometry& g = rotors.geometry();
   FaceGeometry faces;
   const double r_bore = 0.5 * g.bore_diameter_m;
@@ -101,18 +101,24 @@ FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& fl
   faces.gradient_length_m = 0.5 * (flow.ports.land_length_at_largest_m + flow.ports.land_length_at_smallest_m);
   // Eq. 16 with Eqs. 17–18 in closed form (each wall's projected-area torque is P·H·(ρ_B² − ρ_A²)/2;
   // docs/torque-models.md §Pressure forces and torques).
-  // Outlet-side wall moments per angle, from the contact points only, in the inner frame (distances
-  // do not depend on the frame): |Q_k|² about the inner centre, |Q_k − c|² about the outer one.
+  // Outlet-side wall moments per angle, from the contact points only (the revolution table's, in the
+  // inner frame; distances do not depend on the frame): |Q_k|² about the inner centre, |Q_k − c|²
+  // about the outer one.
   const PortTable& t = flow.port_table;
   const int Z = rotors.tooth_count();
-  std::vector<double> to_inner(static_cast<std::size_t>(Z) + 1), to_outer(static_cast<std::size_t>(Z) + 1);
+  const auto z = static_cast<std::size_t>(Z);
+  std::vector<double> to_inner(z + 1), to_outer(z + 1);
+  const bool same_angles = revolution.contact_point_inner_frame_m.size() == t.angle_count() * z;  // else evaluated
+  faces.inner_outlet_moment_m2.reserve(t.angle_count());
+  faces.outer_outlet_moment_m2.reserve(t.angle_count());
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     const double phi = t.shaft_angle_rad[j];
     const Vec2 c = rotate(rotors.outer_centre(), -phi);
-    for (int k = 0; k <= Z; ++k) {
-      const Vec2 q = k < Z ? rotors.inner().point(rotors.contact_parameter_rad(k, phi)) : Vec2{};
-      to_inner[static_cast<std::size_t>(k)] = k < Z ? norm_squared(q) : to_inner[0];
-      to_outer[static_cast<std::size_t>(k)] = k < Z ? norm_squared(q - c) : to_outer[0];
+    for (std::size_t k = 0; k <= z; ++k) {
+      const Vec2 q = same_angles ? revolution.contact_point_inner_frame_m[j * z + k % z]
+                                 : rotors.inner().point(rotors.contact_parameter_rad(static_cast<int>(k % z), phi));
+      to_inner[k] = norm_squared(q);
+      to_outer[k] = norm_squared(q - c);
     }
     double inner_moment = 0, outer_moment = 0;
     for (int k = 0; k < Z; ++k) {

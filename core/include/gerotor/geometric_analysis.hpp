@@ -32,6 +32,8 @@ struct RevolutionTable {
   std::vector<double> chamber_volume_m3;         ///< row-major [j][k], V_k(φ_j) = H·A_k(φ_j)
   std::vector<double> ideal_flow_m3_s;           ///< theoretical flow with ideal ports at φ_j
   std::vector<double> chamber_area_rate_m2_per_rad;  ///< row-major [j][k], dA_k/dφ at φ_j (rate formula)
+  /// row-major [j][k], the contact point on lobe k at φ_j, Q_k = P(θ_k), in the inner rotor's frame
+  std::vector<Vec2> contact_point_inner_frame_m;
   [[nodiscard]] double volume(std::size_t angle_index, int chamber) const {
     return chamber_volume_m3[angle_index * static_cast<std::size_t>(chamber_count) + static_cast<std::size_t>(chamber)];
   }

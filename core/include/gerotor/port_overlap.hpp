@@ -65,6 +65,10 @@ class ExactPortOverlap {
   [[nodiscard]] double overlap_m2(int chamber, double shaft_angle_rad, const PortRegion& port) const;
   /// The same for several ports at once (the chamber's boundary built once): areas[i] for ports[i].
   void overlaps_m2(int chamber, double shaft_angle_rad, const PortRegion* ports, double* areas, int port_count) const;
+  /// The same with the chamber's contact samples given: `contact_a` at θ_k(φ) and `contact_b` at
+  /// θ_{k+1}(φ) (RotorPair::contact_parameter_rad), e.g. from a ContactGrid.
+  void overlaps_m2(int chamber, double shaft_angle_rad, const InnerProfile::ContactSample& contact_a,
+                   const InnerProfile::ContactSample& contact_b, const PortRegion* ports, double* areas, int port_count) const;
 
   /// Area of chamber k at φ by Green's theorem about c over its exact boundary pieces: equals
   /// RotorPair::chamber_area (which integrates about the inner centre in the inner frame) to rounding.

@@ -57,6 +57,9 @@ class RotorPair {
   /// Chamber areas (exact) and their rates dA_k/dφ (rate formula) at φ, Z values each, written into
   /// caller-owned buffers so that the revolution loop allocates nothing.
   void chamber_areas_and_rates(double shaft_angle_rad, std::vector<double>& areas, std::vector<double>& rates) const;
+  /// The same from the Z contact samples at φ (contacts[k] at θ_k(φ), e.g. from a ContactGrid).
+  void chamber_areas_and_rates(double shaft_angle_rad, const InnerProfile::ContactSample* contacts, double* areas,
+                               double* rates) const;
   void chamber_areas(double shaft_angle_rad, std::vector<double>& areas) const;
   /// Rate dA_k/dφ of chamber k from its two contact points.
   [[nodiscard]] double chamber_area_rate(int chamber, double shaft_angle_rad) const;
@@ -93,6 +96,38 @@ class RotorPair {
   // take their inner boundary from it.
   std::vector<double> inner_grid_theta_;
   std::vector<Vec2> inner_grid_points_;
+};
+
+}  // namespace gerotor
+
+namespace gerotor {
+
+/// Contact samples on the uniform grid of a revolution table. With φ_j = 2πj/N, the contact on lobe k
+/// is at θ = (2πk − φ_j)/Z = n·δ with n = kN − j and δ = 2π/(NZ). The inner profile repeats every
+/// 2π/(Z−1), turned by that angle, its area primitive F up by A/(Z−1): when that period is a whole
+/// number p = NZ/(Z−1) of grid steps (Z−1 divides N), p samples serve every contact at every angle,
+/// and every phase of a chamber the port table visits; otherwise each sample is evaluated when asked.
+class ContactGrid {
+ public:
+  /// Keeps a pointer to `rotors`, which must outlive the grid.
+  ContactGrid(const RotorPair& rotors, std::size_t angle_count);
+  /// The sample at θ = n·δ.
+  [[nodiscard]] InnerProfile::ContactSample at(long long n) const;
+  /// n of the contact on lobe k at angle φ_j (j may exceed N: φ beyond a turn).
+  [[nodiscard]] long long index(int lobe, long long angle_index) const {
+    return static_cast<long long>(lobe) * static_cast<long long>(angle_count_) - angle_index;
+  }
+  [[nodiscard]] bool periodic() const { return period_ > 0; }
+
+ private:
+  const InnerProfile* inner_;
+  std::size_t angle_count_;
+  int tooth_count_;
+  double step_rad_;          ///< δ
+  long long period_ = 0;     ///< p, or 0 when not whole
+  double area_per_tooth_m2_ = 0;
+  std::vector<InnerProfile::ContactSample> samples_;  ///< θ = r·δ, r = 0 … p−1
+  std::vector<Vec2> turns_;  ///< (cos, sin) of m·2π/(Z−1), m = 0 … Z−2
 };
 
 }  // namespace gerotor

@@ -112,7 +112,7 @@ struct FaceGeometry {
   std::vector<double> inner_outlet_moment_m2;
   std::vector<double> outer_outlet_moment_m2;
 };
-FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& flow);
+FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& flow, const RevolutionTable& revolution);
 
 /// Equivalent ring of a face (Sect. 3.3.1): the ring of half its area, from a fixed inner radius
 /// outwards (inner rotor) or from a fixed outer radius inwards (outer rotor).
