@@ -139,7 +139,7 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
     }
     flow.leak_path_radius_index.push_back(std::move(indices));
   }
-  // Z−1 inner teeth, Z outer lobes; the inner grid is inner().polyline(samples per tooth).
+  // Z−1 inner teeth, Z outer lobes; the inner grid samples each tooth alike.
   flow.inner_profile_mean_radius_m = mean_polar_radius(rotors.inner_grid_points(), {0, 0}, static_cast<std::size_t>(Z - 1));
   flow.outer_profile_mean_radius_m = mean_polar_radius(rotors.outer().polyline(rotors.resolution().profile_samples_per_tooth),
                                                        {0, 0}, static_cast<std::size_t>(Z));

@@ -161,13 +161,13 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   table.contact_point_inner_frame_m.resize(count * static_cast<std::size_t>(Z));
   std::vector<double> areas(static_cast<std::size_t>(Z)), rates(static_cast<std::size_t>(Z));
   std::vector<InnerProfile::ContactSample> contacts(static_cast<std::size_t>(Z));
-  const ContactGrid grid(rotors, count);  // one sample per inner-tooth phase, when the step allows
+  const ContactGrid& grid = rotors.contact_grid();  // one sample per inner-tooth phase, when the step allows
   std::size_t min_index = 0, max_index = 0;
   for (std::size_t j = 0; j < count; ++j) {
     const double phi = 2 * pi * static_cast<double>(j) / static_cast<double>(count);
     table.shaft_angle_rad[j] = phi;
     for (int k = 0; k < Z; ++k) {
-      contacts[static_cast<std::size_t>(k)] = grid.at(grid.index(k, static_cast<long long>(j)));
+      contacts[static_cast<std::size_t>(k)] = rotors.grid_contact(grid.index(k, static_cast<long long>(j)));
       table.contact_point_inner_frame_m[j * static_cast<std::size_t>(Z) + static_cast<std::size_t>(k)] =
           contacts[static_cast<std::size_t>(k)].point;
     }

@@ -250,12 +250,13 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   };
   if (commensurate) {
     // Chamber 0 at φ_m = m·Δφ has its contacts at grid indices −m and N − m (θ_0 and θ_1).
-    const ContactGrid grid(rotors, count);
+    const ContactGrid& grid = rotors.contact_grid();
     std::vector<double> inlet(cycle), outlet(cycle);
     for (std::size_t m = 0; m < cycle; ++m) {
       double areas[2];
       const auto phase = static_cast<long long>(m);
-      exact.overlaps_m2(0, static_cast<double>(m) * step, grid.at(grid.index(0, phase)), grid.at(grid.index(1, phase)),
+      exact.overlaps_m2(0, static_cast<double>(m) * step, rotors.grid_contact(grid.index(0, phase)),
+                        rotors.grid_contact(grid.index(1, phase)),
                         regions.data(), areas, 2);
       inlet[m] = areas[0], outlet[m] = areas[1];
     }

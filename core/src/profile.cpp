@@ -47,10 +47,11 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
   }
   enclosed_area_ = area_primitive(2 * pi);
   // Polar moment: ¼∮|P|²·(P × P') dθ, 5-point Gauss–Legendre on 32 panels per tooth (m has a sharp
-  // minimum when k² → 1).
+  // minimum when k² → 1). The integrand repeats every tooth (|P| and P × P' do not change when the
+  // profile turns onto itself): one tooth, Z−1 times.
   {
-    const int panels = 32 * (Z_ - 1);
-    const double width = 2 * pi / panels;
+    const int panels = 32;
+    const double width = 2 * pi / (Z_ - 1) / panels;
     double sum = 0;
     for (int p = 0; p < panels; ++p) {
       for (int q = 0; q < 5; ++q) {
@@ -65,7 +66,7 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
         sum += gauss_weights[q] * norm_squared(P) * cross(P, dP);
       }
     }
-    polar_moment_ = 0.25 * 0.5 * width * sum;
+    polar_moment_ = (Z_ - 1) * 0.25 * 0.5 * width * sum;
   }
   // Tabulate the sampling weight over one tooth: |P'| = |m − S·ψ'| (offset curves share the tangent
   // direction ψ of C), profile curvature κ = ψ'/|P'|; density sqrt(|κ| + 1/R2)·|P'| per unit θ.
@@ -81,10 +82,12 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
   weight_table_.resize(table_size + 1);
   weight_table_[0] = 0;
   const double cell = tooth_pitch / table_size;
-  for (int i = 0; i < table_size; ++i) {  // Simpson on each cell
-    const double a = i * cell;
+  double at_start = density(0);
+  for (int i = 0; i < table_size; ++i) {  // Simpson on each cell (its end is the next cell's start)
+    const double a = i * cell, at_end = density(a + cell);
     weight_table_[static_cast<std::size_t>(i) + 1] =
-        weight_table_[static_cast<std::size_t>(i)] + cell / 6 * (density(a) + 4 * density(a + 0.5 * cell) + density(a + cell));
+        weight_table_[static_cast<std::size_t>(i)] + cell / 6 * (at_start + 4 * density(a + 0.5 * cell) + at_end);
+    at_start = at_end;
   }
 }
 

@@ -42,13 +42,53 @@ Result<RotorPair> RotorPair::build(const Design& design) {
   return rotors;
 }
 
+ContactGrid::ContactGrid(const InnerProfile& inner, int tooth_count, std::size_t angle_count)
+    : angle_count_(angle_count), tooth_count_(tooth_count),
+      step_rad_(2 * pi / (static_cast<double>(angle_count) * tooth_count)) {
+  const auto teeth = static_cast<std::size_t>(tooth_count - 1);  // of the inner rotor
+  if (angle_count == 0 || teeth == 0 || angle_count % teeth != 0) return;
+  period_ = static_cast<long long>(angle_count / teeth * static_cast<std::size_t>(tooth_count));
+  area_per_tooth_m2_ = inner.enclosed_area_m2() / static_cast<double>(teeth);
+  samples_.reserve(static_cast<std::size_t>(period_));
+  for (long long r = 0; r < period_; ++r) samples_.push_back(inner.contact_sample(static_cast<double>(r) * step_rad_));
+  for (std::size_t m = 0; m < teeth; ++m) turns_.push_back(polar(1, 2 * pi * static_cast<double>(m) / static_cast<double>(teeth)));
+}
+
+InnerProfile::ContactSample ContactGrid::at(long long n, const InnerProfile& inner) const {
+  if (period_ == 0) return inner.contact_sample(static_cast<double>(n) * step_rad_);
+  const long long teeth = tooth_count_ - 1;
+  long long m = n / period_;  // floor division: n = m·p + r, 0 ≤ r < p
+  if (m * period_ > n) --m;
+  InnerProfile::ContactSample sample = samples_[static_cast<std::size_t>(n - m * period_)];
+  const Vec2 turn = turns_[static_cast<std::size_t>(((m % teeth) + teeth) % teeth)];
+  sample.point = rotate(sample.point, turn.x, turn.y);
+  sample.primitive += static_cast<double>(m) * area_per_tooth_m2_;
+  return sample;
+}
+
 RotorPair::RotorPair(const Design& design, InnerProfile inner, OuterProfile outer)
-    : geometry_(design.geometry), resolution_(design.resolution), inner_(std::move(inner)), outer_(std::move(outer)) {
-  const int count = resolution_.profile_samples_per_tooth * (tooth_count() - 1);
-  inner_grid_theta_ = inner_.sampling_parameters(0, 2 * pi, count);
-  inner_grid_theta_.pop_back();  // 2π repeats 0
-  inner_grid_points_.reserve(inner_grid_theta_.size());
-  for (double theta : inner_grid_theta_) inner_grid_points_.push_back(inner_.point(theta));
+    : geometry_(design.geometry), resolution_(design.resolution), inner_(std::move(inner)), outer_(std::move(outer)),
+      contact_grid_(inner_, geometry_.tooth_count,
+                    static_cast<std::size_t>(std::llround(2 * pi / resolution_.angular_step_rad))) {
+  // One tooth sampled, the others by the profile's symmetry: P(θ + 2π/(Z−1)) is P(θ) turned by 2π/(Z−1).
+  const int teeth = tooth_count() - 1, per_tooth = resolution_.profile_samples_per_tooth;
+  const double tooth_pitch = 2 * pi / teeth;
+  std::vector<double> first = inner_.sampling_parameters(0, tooth_pitch, per_tooth);
+  first.pop_back();  // the next tooth's first sample
+  const auto count = static_cast<std::size_t>(teeth) * first.size();
+  inner_grid_theta_.reserve(count);
+  inner_grid_points_.reserve(count);
+  for (double theta : first) {
+    inner_grid_theta_.push_back(theta);
+    inner_grid_points_.push_back(inner_.point(theta));
+  }
+  for (int t = 1; t < teeth; ++t) {
+    const double turn = tooth_pitch * t, cos_turn = std::cos(turn), sin_turn = std::sin(turn);
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      inner_grid_theta_.push_back(first[i] + turn);
+      inner_grid_points_.push_back(rotate(inner_grid_points_[i], cos_turn, sin_turn));
+    }
+  }
 }
 
 double RotorPair::outer_angle_rad(double shaft_angle_rad) const {
@@ -227,30 +267,3 @@ double RotorPair::chamber_area_sum_m2() const { return outer_.enclosed_area_m2()
 
 }  // namespace gerotor
 
-namespace gerotor {
-
-ContactGrid::ContactGrid(const RotorPair& rotors, std::size_t angle_count)
-    : inner_(&rotors.inner()), angle_count_(angle_count), tooth_count_(rotors.tooth_count()),
-      step_rad_(2 * pi / (static_cast<double>(angle_count) * rotors.tooth_count())) {
-  const auto teeth = static_cast<std::size_t>(tooth_count_ - 1);  // of the inner rotor
-  if (angle_count == 0 || angle_count % teeth != 0) return;
-  period_ = static_cast<long long>(angle_count / teeth * static_cast<std::size_t>(tooth_count_));
-  area_per_tooth_m2_ = inner_->enclosed_area_m2() / static_cast<double>(teeth);
-  samples_.reserve(static_cast<std::size_t>(period_));
-  for (long long r = 0; r < period_; ++r) samples_.push_back(inner_->contact_sample(static_cast<double>(r) * step_rad_));
-  for (std::size_t m = 0; m < teeth; ++m) turns_.push_back(polar(1, 2 * pi * static_cast<double>(m) / static_cast<double>(teeth)));
-}
-
-InnerProfile::ContactSample ContactGrid::at(long long n) const {
-  if (period_ == 0) return inner_->contact_sample(static_cast<double>(n) * step_rad_);
-  const long long teeth = tooth_count_ - 1;
-  long long m = n / period_;  // floor division: n = m·p + r, 0 ≤ r < p
-  if (m * period_ > n) --m;
-  InnerProfile::ContactSample sample = samples_[static_cast<std::size_t>(n - m * period_)];
-  const Vec2 turn = turns_[static_cast<std::size_t>(((m % teeth) + teeth) % teeth)];
-  sample.point = rotate(sample.point, turn.x, turn.y);
-  sample.primitive += static_cast<double>(m) * area_per_tooth_m2_;
-  return sample;
-}
-
-}  // namespace gerotor

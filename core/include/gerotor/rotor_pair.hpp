@@ -31,6 +31,35 @@ struct MeshState {
   std::vector<double> chamber_area_rate_m2_per_rad;
 };
 
+/// Contact samples on the uniform grid of a revolution table. With φ_j = 2πj/N, the contact on lobe k
+/// is at θ = (2πk − φ_j)/Z = n·δ with n = kN − j and δ = 2π/(NZ). The inner profile repeats every
+/// 2π/(Z−1), turned by that angle, its area primitive F up by A/(Z−1): when that period is a whole
+/// number p = NZ/(Z−1) of grid steps (Z−1 divides N), p samples serve every contact at every angle,
+/// and every phase of a chamber the port table visits; otherwise each sample is evaluated when asked.
+/// A plain value (no pointer to the profile it samples: pass that profile to at()).
+class ContactGrid {
+ public:
+  ContactGrid() = default;
+  ContactGrid(const InnerProfile& inner, int tooth_count, std::size_t angle_count);
+  /// The sample at θ = n·δ of `inner`, the profile the grid was built from.
+  [[nodiscard]] InnerProfile::ContactSample at(long long n, const InnerProfile& inner) const;
+  /// n of the contact on lobe k at angle φ_j (j may exceed N: φ beyond a turn).
+  [[nodiscard]] long long index(int lobe, long long angle_index) const {
+    return static_cast<long long>(lobe) * static_cast<long long>(angle_count_) - angle_index;
+  }
+  [[nodiscard]] std::size_t angle_count() const { return angle_count_; }
+  [[nodiscard]] bool periodic() const { return period_ > 0; }
+
+ private:
+  std::size_t angle_count_ = 0;
+  int tooth_count_ = 0;
+  double step_rad_ = 0;      ///< δ
+  long long period_ = 0;     ///< p, or 0 when not whole
+  double area_per_tooth_m2_ = 0;
+  std::vector<InnerProfile::ContactSample> samples_;  ///< θ = r·δ, r = 0 … p−1
+  std::vector<Vec2> turns_;  ///< (cos, sin) of m·2π/(Z−1), m = 0 … Z−2
+};
+
 class RotorPair {
  public:
   /// Validates the design (all rules) and builds both profiles.
@@ -82,6 +111,12 @@ class RotorPair {
   [[nodiscard]] const std::vector<Vec2>& inner_grid_points() const { return inner_grid_points_; }
   /// Sum of all chamber areas, constant over the angle: outer enclosed area − inner enclosed area.
   [[nodiscard]] double chamber_area_sum_m2() const;
+  /// The number of steps of the revolution table, round(2π/Δφ) of the resolution.
+  [[nodiscard]] std::size_t revolution_angle_count() const { return contact_grid_.angle_count(); }
+  /// Contact samples on the revolution table's grid (ContactGrid): the contact on lobe k at φ_j is
+  /// grid_contact(contact_grid().index(k, j)).
+  [[nodiscard]] const ContactGrid& contact_grid() const { return contact_grid_; }
+  [[nodiscard]] InnerProfile::ContactSample grid_contact(long long n) const { return contact_grid_.at(n, inner_); }
 
  private:
   RotorPair(const Design& design, InnerProfile inner, OuterProfile outer);
@@ -96,38 +131,8 @@ class RotorPair {
   // take their inner boundary from it.
   std::vector<double> inner_grid_theta_;
   std::vector<Vec2> inner_grid_points_;
+  ContactGrid contact_grid_;
 };
 
 }  // namespace gerotor
 
-namespace gerotor {
-
-/// Contact samples on the uniform grid of a revolution table. With φ_j = 2πj/N, the contact on lobe k
-/// is at θ = (2πk − φ_j)/Z = n·δ with n = kN − j and δ = 2π/(NZ). The inner profile repeats every
-/// 2π/(Z−1), turned by that angle, its area primitive F up by A/(Z−1): when that period is a whole
-/// number p = NZ/(Z−1) of grid steps (Z−1 divides N), p samples serve every contact at every angle,
-/// and every phase of a chamber the port table visits; otherwise each sample is evaluated when asked.
-class ContactGrid {
- public:
-  /// Keeps a pointer to `rotors`, which must outlive the grid.
-  ContactGrid(const RotorPair& rotors, std::size_t angle_count);
-  /// The sample at θ = n·δ.
-  [[nodiscard]] InnerProfile::ContactSample at(long long n) const;
-  /// n of the contact on lobe k at angle φ_j (j may exceed N: φ beyond a turn).
-  [[nodiscard]] long long index(int lobe, long long angle_index) const {
-    return static_cast<long long>(lobe) * static_cast<long long>(angle_count_) - angle_index;
-  }
-  [[nodiscard]] bool periodic() const { return period_ > 0; }
-
- private:
-  const InnerProfile* inner_;
-  std::size_t angle_count_;
-  int tooth_count_;
-  double step_rad_;          ///< δ
-  long long period_ = 0;     ///< p, or 0 when not whole
-  double area_per_tooth_m2_ = 0;
-  std::vector<InnerProfile::ContactSample> samples_;  ///< θ = r·δ, r = 0 … p−1
-  std::vector<Vec2> turns_;  ///< (cos, sin) of m·2π/(Z−1), m = 0 … Z−2
-};
-
-}  // namespace gerotor
