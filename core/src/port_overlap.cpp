@@ -649,11 +649,12 @@ class PolarChamber {
         const double level = cross(u_local, p.point - c_local), slope = cross(u_local, p.derivative);
         if (level == 0) break;
         (level < 0 ? low : high) = theta;
+        const double tolerance = 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(theta));
         double next = slope > 0 ? theta - level / slope : 0.5 * (low + high);
+        if (std::abs(next - theta) <= tolerance) break;  // the step is below rounding: θ is the root
         if (!(next > low && next < high)) next = 0.5 * (low + high);
-        const bool converged = std::abs(next - theta) <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(theta));
         theta = next;
-        if (converged || high - low <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(theta))) break;
+        if (high - low <= tolerance) break;
       }
     } else {
       auto level = [&](double t) {
