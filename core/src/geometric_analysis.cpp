@@ -78,6 +78,69 @@ double golden_max(const std::function<double(double)>& f, double a, double b) {
   return 0.5 * (a + b);
 }
 
+/// Root of f on [a, b] with f(a)·f(b) < 0 by the Illinois method (modified regula falsi), to rounding.
+template <typename F>
+double illinois(F&& f, double a, double fa, double b, double fb) {
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const double x = (a * fb - b * fa) / (fb - fa);
+    const double fx = f(x);
+    if (fx == 0 || std::abs(b - a) <= 4e-16 * std::max(1.0, std::abs(x))) return x;
+    if ((fx > 0) != (fb > 0)) {
+      a = b, fa = fb;
+    } else {
+      fa *= 0.5;
+    }
+    b = x, fb = fx;
+  }
+  return b;
+}
+
+/// Argument of the maximum of f on [a, b] by Brent's method (parabolic steps, golden-section ones
+/// when they do not make progress), to 1e-12 of the bracket's scale.
+template <typename F>
+double brent_max(F&& f, double a, double b) {
+  const double golden = 0.5 * (3 - std::sqrt(5.0));
+  double x = a + golden * (b - a), w = x, v = x;
+  double fx = -f(x), fw = fx, fv = fx;
+  double d = 0, e = 0;
+  for (int iteration = 0; iteration < 100; ++iteration) {
+    const double m = 0.5 * (a + b), tol = 1e-12 * (1 + std::abs(x)), tol2 = 2 * tol;
+    if (std::abs(x - m) <= tol2 - 0.5 * (b - a)) break;
+    bool parabolic = false;
+    if (std::abs(e) > tol) {
+      double r = (x - w) * (fx - fv), q = (x - v) * (fx - fw), p = (x - v) * q - (x - w) * r;
+      q = 2 * (q - r);
+      if (q > 0) p = -p;
+      q = std::abs(q);
+      if (std::abs(p) < std::abs(0.5 * q * e) && p > q * (a - x) && p < q * (b - x)) {
+        e = d;
+        d = p / q;
+        const double u = x + d;
+        if (u - a < tol2 || b - u < tol2) d = x < m ? tol : -tol;
+        parabolic = true;
+      }
+    }
+    if (!parabolic) {
+      e = (x < m ? b : a) - x;
+      d = golden * e;
+    }
+    const double u = std::abs(d) >= tol ? x + d : x + (d > 0 ? tol : -tol);
+    const double fu = -f(u);
+    if (fu <= fx) {
+      (u < x ? b : a) = x;
+      v = w, fv = fw, w = x, fw = fx, x = u, fx = fu;
+    } else {
+      (u < x ? a : b) = u;
+      if (fu <= fw || w == x) {
+        v = w, fv = fw, w = u, fw = fu;
+      } else if (fu <= fv || v == x || v == w) {
+        v = u, fv = fu;
+      }
+    }
+  }
+  return x;
+}
+
 /// Refines a sampled extreme of chamber k near φ0: the rate dA_k/dφ changes sign there.
 ChamberExtreme refine_extreme(const RotorPair& rotors, int chamber, double phi0, double step, bool is_minimum) {
   auto rate = [&](double phi) { return rotors.chamber_area_rate(chamber, phi); };
@@ -198,14 +261,27 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   sum.mean_theoretical_flow_m3_s = sum.displacement_m3_per_rev * operating.speed_rad_s / (2 * pi);
   sum.flow_period_rad = 2 * pi / (Z - 1);
 
-  // Ripple: refine the sampled flow extremes (the minimum sits at a port switch, a kink).
+  // Ripple: refine the sampled flow extremes. The maximum is smooth: Brent's parabolic steps. The
+  // minimum sits at a kink, where a chamber's rate crosses zero and it stops (or starts) delivering:
+  // that chamber's rate root (the rate formula, Illinois) near the sampled minimum, else golden search.
   const auto [low, high] = std::minmax_element(table.ideal_flow_m3_s.begin(), table.ideal_flow_m3_s.end());
   auto flow = [&](double phi) { return ideal_theoretical_flow_m3_s(rotors, operating.speed_rad_s, phi); };
   const double phi_high = table.shaft_angle_rad[static_cast<std::size_t>(high - table.ideal_flow_m3_s.begin())];
-  const double phi_low = table.shaft_angle_rad[static_cast<std::size_t>(low - table.ideal_flow_m3_s.begin())];
-  sum.ideal_flow_max_m3_s = std::max(*high, flow(golden_max(flow, phi_high - step, phi_high + step)));
-  sum.ideal_flow_min_m3_s =
-      std::min(*low, flow(golden_max([&](double x) { return -flow(x); }, phi_low - step, phi_low + step)));
+  const auto j_low = static_cast<std::size_t>(low - table.ideal_flow_m3_s.begin());
+  const double phi_low = table.shaft_angle_rad[j_low];
+  sum.ideal_flow_max_m3_s = std::max(*high, flow(brent_max(flow, phi_high - step, phi_high + step)));
+  double kink_flow = *low;
+  bool at_kink = false;
+  for (int k = 0; k < Z; ++k) {  // every chamber whose rate changes sign near the sampled minimum
+    auto rate = [&](double phi) { return rotors.chamber_area_rate(k, phi); };
+    const double r0 = rate(phi_low - step), r1 = rate(phi_low + step);
+    if ((r0 < 0) == (r1 < 0) || r0 == 0 || r1 == 0) continue;
+    const double phi = illinois(rate, phi_low - step, r0, phi_low + step, r1);
+    kink_flow = std::min(kink_flow, flow(phi));
+    at_kink = true;
+  }
+  if (!at_kink) kink_flow = std::min(kink_flow, flow(golden_max([&](double x) { return -flow(x); }, phi_low - step, phi_low + step)));
+  sum.ideal_flow_min_m3_s = kink_flow;
   sum.flow_irregularity = (sum.ideal_flow_max_m3_s - sum.ideal_flow_min_m3_s) / sum.mean_theoretical_flow_m3_s;
   return analysis;
 }
