@@ -97,6 +97,10 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
   if (revolution.angle_count() != t.angle_count() || revolution.chamber_count != Z) {
     return Result<FlowGeometry>::failure(rule::internal_error, "revolution table and port table differ in size");
   }
+  flow.outlet_area_rate_real_ports.reserve(t.angle_count());
+  flow.outlet_area_rate_ideal_ports.reserve(t.angle_count());
+  flow.leak_path_begin.reserve(t.angle_count() + 1);
+  flow.leak_path_equivalent_radius_m.reserve(2 * t.angle_count());
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     const double phi = t.shaft_angle_rad[j];
     const double* rates = &revolution.chamber_area_rate_m2_per_rad[j * static_cast<std::size_t>(Z)];
@@ -113,31 +117,27 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
     flow.outlet_area_rate_real_ports.push_back(real);
     flow.outlet_area_rate_ideal_ports.push_back(ideal);
     // Contact k separates chamber k−1 (behind) from chamber k: a leak path where their sides differ.
-    std::vector<double> radii;
+    flow.leak_path_begin.push_back(flow.leak_path_equivalent_radius_m.size());
     for (int k = 0; k < Z; ++k) {
       const PortSide behind = t.pressure_side[t.index(j, (k + Z - 1) % Z)], ahead = t.pressure_side[t.index(j, k)];
       if (behind == ahead) continue;
       const double inverse = 1.0 / S + rotors.inner().curvature(rotors.contact_parameter_rad(k, phi));
-      radii.push_back(inverse > 1.0 / radius_cap ? 1.0 / inverse : radius_cap);
+      flow.leak_path_equivalent_radius_m.push_back(inverse > 1.0 / radius_cap ? 1.0 / inverse : radius_cap);
     }
-    flow.leak_path_equivalent_radius_m.push_back(std::move(radii));
   }
+  flow.leak_path_begin.push_back(flow.leak_path_equivalent_radius_m.size());
   // Distinct radii (relative tolerance 1e-9) and each path's index among them.
-  std::vector<double> all;
-  for (const auto& radii : flow.leak_path_equivalent_radius_m) all.insert(all.end(), radii.begin(), radii.end());
+  std::vector<double> all = flow.leak_path_equivalent_radius_m;
   std::sort(all.begin(), all.end());
   for (double r : all) {
     if (flow.distinct_leak_radius_m.empty() || r > flow.distinct_leak_radius_m.back() * (1 + 1e-9)) {
       flow.distinct_leak_radius_m.push_back(r);
     }
   }
-  for (const auto& radii : flow.leak_path_equivalent_radius_m) {
-    std::vector<std::size_t> indices;
-    for (double r : radii) {
-      auto it = std::upper_bound(flow.distinct_leak_radius_m.begin(), flow.distinct_leak_radius_m.end(), r * (1 + 1e-9));
-      indices.push_back(static_cast<std::size_t>(it - flow.distinct_leak_radius_m.begin()) - 1);
-    }
-    flow.leak_path_radius_index.push_back(std::move(indices));
+  flow.leak_path_radius_index.reserve(flow.leak_path_equivalent_radius_m.size());
+  for (double r : flow.leak_path_equivalent_radius_m) {
+    auto it = std::upper_bound(flow.distinct_leak_radius_m.begin(), flow.distinct_leak_radius_m.end(), r * (1 + 1e-9));
+    flow.leak_path_radius_index.push_back(static_cast<std::size_t>(it - flow.distinct_leak_radius_m.begin()) - 1);
   }
   // Z−1 inner teeth, Z outer lobes; the inner grid samples each tooth alike.
   flow.inner_profile_mean_radius_m = mean_polar_radius(rotors.inner_grid_points(), {0, 0}, static_cast<std::size_t>(Z - 1));
@@ -196,11 +196,12 @@ VolumetricResult evaluate_volumetric(const FlowGeometry& flow, const RotorGeomet
   }
   for (std::size_t j = 0; j < n; ++j) {
     double refined_here = 0;
-    for (std::size_t index : flow.leak_path_radius_index[j]) {
+    for (std::size_t path = flow.leak_path_begin[j]; path < flow.leak_path_begin[j + 1]; ++path) {
+      const std::size_t index = flow.leak_path_radius_index[path];
       refined_here += refined_by_radius[index];
       radius_sum += flow.distinct_leak_radius_m[index];
     }
-    const double paths_here = static_cast<double>(flow.leak_path_radius_index[j].size());
+    const double paths_here = static_cast<double>(flow.leak_path_count(j));
     const double paper_here = paths_here * vena_contracta;
     paths += paths_here;
     paper_ip += paper_here;

@@ -47,13 +47,19 @@ struct FlowGeometry {
   /// Σ over chambers open to the outlet of −dA/dφ (m²/rad): multiply by ω·H for the flow (Eq. 3).
   std::vector<double> outlet_area_rate_real_ports;
   std::vector<double> outlet_area_rate_ideal_ports;
-  /// Equivalent radii (m) of the contacts that separate chambers of different pressure sides, per
-  /// angle (normally two: one at each land); the paper counts each as one vena contracta.
-  std::vector<std::vector<double>> leak_path_equivalent_radius_m;
-  /// The distinct values among those radii (the pattern repeats every 2π/(Z−1)) and, per angle, the
-  /// index of each path's radius in it: the refined model solves once per distinct radius.
+  /// Leak paths: the contacts that separate chambers of different pressure sides (normally two per
+  /// angle, one at each land; the paper counts each as one vena contracta). Those of angle j are
+  /// entries leak_path_begin[j] … leak_path_begin[j+1] − 1 of the two arrays below (N + 1 offsets).
+  std::vector<std::size_t> leak_path_begin;
+  /// Each path's equivalent radius (m).
+  std::vector<double> leak_path_equivalent_radius_m;
+  /// The distinct values among those radii (the pattern repeats every 2π/(Z−1)) and each path's
+  /// index in it: the refined model solves once per distinct radius.
   std::vector<double> distinct_leak_radius_m;
-  std::vector<std::vector<std::size_t>> leak_path_radius_index;
+  std::vector<std::size_t> leak_path_radius_index;
+  [[nodiscard]] std::size_t leak_path_count(std::size_t angle_index) const {
+    return leak_path_begin[angle_index + 1] - leak_path_begin[angle_index];
+  }
   PortGeometry ports;
   PortTable port_table;
   /// Σ over sealed chambers and angles of |dV| per shaft revolution (m³): volume squeezed or expanded
