@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "gerotor/ports.hpp"
+#include "gerotor/validation.hpp"
 
 namespace gerotor {
 namespace {
@@ -768,6 +769,63 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
     } else {
       if (!workspace) workspace.emplace();
       areas[i] = overlap_with_boundary(at, boundary, port, *workspace);
+    }
+  }
+}
+
+}  // namespace gerotor
+
+namespace gerotor {
+
+void ExactPortOverlap::overlaps_at_angle(double shaft_angle_rad, const InnerProfile::ContactSample* contacts,
+                                         const PortRegion* ports, int port_count, double* areas) const {
+  const int Z = rotors_->tooth_count();
+  const double inner_root = rotors_->inner().root_radius_m(), outer_root = rotors_->outer().root_radius_m();
+  bool polar = polar_ && Z <= max_tooth_count;
+  for (int i = 0; i < port_count && polar; ++i) polar = !radial_bounds_cut(ports[i], inner_root, outer_root);
+  if (!polar) {
+    for (int k = 0; k < Z; ++k) overlaps_m2(k, shaft_angle_rad, contacts[k], contacts[k + 1], ports, areas + k * port_count, port_count);
+    return;
+  }
+  // Every chamber's span about c from its contacts' polar angles; the boundary only for a chamber an
+  // edge cuts (PolarChamber): one placement for all.
+  const Placement at(*rotors_, shaft_angle_rad, {&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()});
+  const Vec2 c = rotors_->outer_centre();
+  std::array<double, max_tooth_count + 1> alpha{};
+  for (int k = 0; k <= Z; ++k) {
+    const Vec2 q = at.to_fixed(contacts[k].point) - c;
+    alpha[static_cast<std::size_t>(k)] = std::atan2(q.y, q.x);
+  }
+  std::array<double, max_tooth_count> chamber_area{}, rate{};
+  rotors_->chamber_areas_and_rates(shaft_angle_rad, contacts, chamber_area.data(), rate.data());
+  const PolarChamber::LobeTangent tangent{lobe_tangent_angle_rad_, tangent_polar_offset_rad_, tangent_point_from_c_m_};
+  const double pitch = two_pi / Z, outer_angle = rotors_->outer_angle_rad(shaft_angle_rad);
+  for (int k = 0; k < Z; ++k) {
+    const double middle = outer_angle + pitch * k + 0.5 * pitch;  // the gap's centre (ChamberBoundary::gap_centre)
+    const double alpha_a = unwrap_near(alpha[static_cast<std::size_t>(k)], middle);
+    const double alpha_b = unwrap_near(alpha[static_cast<std::size_t>(k) + 1], middle);
+    std::optional<ChamberBoundary> boundary;
+    std::optional<PolarChamber> chamber;
+    for (int i = 0; i < port_count; ++i) {
+      double& area = areas[k * port_count + i];
+      area = 0;
+      if (!(alpha_b > alpha_a)) continue;  // an empty chamber
+      const double open = unwrap_near(ports[i].open_rad, middle), span = ports[i].close_rad - ports[i].open_rad;
+      bool cut = false;
+      for (const double shift : {0.0, -two_pi}) {
+        const double low = open + shift, high = low + span;
+        if (low <= alpha_a && high >= alpha_b) {
+          area += chamber_area[static_cast<std::size_t>(k)];
+        } else if (high > alpha_a && low < alpha_b) {
+          cut = true;
+        }
+      }
+      if (!cut) continue;
+      if (!chamber) {
+        boundary.emplace(chamber_boundary(at, junction_polar_angle_rad_, k, shaft_angle_rad, contacts[k], contacts[k + 1]));
+        chamber.emplace(at, *boundary, tangent);
+      }
+      area = chamber->overlap(ports[i].open_rad, span);
     }
   }
 }

@@ -243,11 +243,6 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   // Exact overlaps (port_overlap.hpp): Green's theorem on the chamber's true boundary, no polygons.
   const ExactPortOverlap exact(rotors);
   const std::array<PortRegion, 2> regions = port_regions(ports);
-  auto overlaps_of_chamber_0 = [&](double phi, double& inlet, double& outlet) {
-    double areas[2];
-    exact.overlaps_m2(0, phi, regions.data(), areas, 2);
-    inlet = areas[0], outlet = areas[1];
-  };
   if (commensurate) {
     // Chamber 0 at φ_m = m·Δφ has its contacts at grid indices −m and N − m (θ_0 and θ_1).
     const ContactGrid& grid = rotors.contact_grid();
@@ -268,10 +263,16 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
       }
     }
   } else {
+    // Every chamber at every angle, all of one angle at once from the grid's contacts.
+    const ContactGrid& grid = rotors.contact_grid();
+    std::vector<InnerProfile::ContactSample> contacts(static_cast<std::size_t>(Z) + 1);
+    std::vector<double> areas(2 * static_cast<std::size_t>(Z));
     for (std::size_t j = 0; j < count; ++j) {
+      for (int k = 0; k <= Z; ++k) contacts[static_cast<std::size_t>(k)] = rotors.grid_contact(grid.index(k, static_cast<long long>(j)));
+      exact.overlaps_at_angle(table.shaft_angle_rad[j], contacts.data(), regions.data(), 2, areas.data());
       for (int k = 0; k < Z; ++k) {
-        overlaps_of_chamber_0(table.shaft_angle_rad[j] + 2 * pi * k / (Z - 1), table.inlet_overlap_m2[table.index(j, k)],
-                              table.outlet_overlap_m2[table.index(j, k)]);
+        table.inlet_overlap_m2[table.index(j, k)] = areas[2 * static_cast<std::size_t>(k)];
+        table.outlet_overlap_m2[table.index(j, k)] = areas[2 * static_cast<std::size_t>(k) + 1];
       }
     }
   }

@@ -181,11 +181,15 @@ double InnerProfile::arc_centre_path_length(double theta) const {
 }
 
 InnerProfile::ContactSample InnerProfile::contact_sample(double theta) const {
+  const double u = (Z_ - 1) * theta;
+  return contact_sample(theta, {std::cos(theta), std::sin(theta)}, {std::cos(u), std::sin(u)});
+}
+
+InnerProfile::ContactSample InnerProfile::contact_sample(double theta, Vec2 turn_theta, Vec2 turn_u) const {
   // P × P' = Re(C̄·N) − S·[d/dθ (C × n) + 2m] + S²·ψ',  with N = R2e^{iθ}+r2e^{iZθ} = m·n and ψ = arg N.
   // Integrating from 0 to θ term by term gives this closed form (derivation in docs/geometry.md).
-  const double u = (Z_ - 1) * theta;
-  const double c1 = std::cos(theta), s1 = std::sin(theta);
-  const double cos_u = std::cos(u), sin_u = std::sin(u);
+  const double c1 = turn_theta.x, s1 = turn_theta.y;
+  const double cos_u = turn_u.x, sin_u = turn_u.y;
   const double cz = c1 * cos_u - s1 * sin_u, sz = s1 * cos_u + c1 * sin_u;  // e^{iZθ} = e^{iθ}·e^{iu}
   const Vec2 C{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz};
   const Vec2 N{R2_ * c1 + r2_ * cz, R2_ * s1 + r2_ * sz};
@@ -198,6 +202,23 @@ InnerProfile::ContactSample InnerProfile::contact_sample(double theta) const {
   // docs/geometry.md §Area primitive of the inner profile.
   const double twice_area = term_polar - S_ * cross(C, n) - 2.0 * S_ * arc_centre_path_length(theta) + S_ * S_ * psi;
   return {C - S_ * n, 0.5 * twice_area, pi + turn, -r2_ * sin_u / m};
+}
+
+void InnerProfile::contact_samples(double theta_0, double step, std::size_t count, ContactSample* out) const {
+  // e^{iθ} and e^{iu} by one complex product per step, from sin/cos afresh every 32 steps (the
+  // products' rounding, ~1e-16 per step, stays below 4e-15).
+  constexpr std::size_t reseed = 32;
+  const Vec2 step_theta = polar(1, step), step_u = polar(1, (Z_ - 1) * step);
+  Vec2 turn_theta{}, turn_u{};
+  for (std::size_t i = 0; i < count; ++i) {
+    const double theta = theta_0 + step * static_cast<double>(i);
+    if (i % reseed == 0) {
+      turn_theta = polar(1, theta), turn_u = polar(1, (Z_ - 1) * theta);
+    } else {
+      turn_theta = rotate(turn_theta, step_theta.x, step_theta.y), turn_u = rotate(turn_u, step_u.x, step_u.y);
+    }
+    out[i] = contact_sample(theta, turn_theta, turn_u);
+  }
 }
 
 double InnerProfile::curvature(double theta) const {

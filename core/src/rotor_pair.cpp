@@ -44,18 +44,32 @@ Result<RotorPair> RotorPair::build(const Design& design) {
 
 ContactGrid::ContactGrid(const InnerProfile& inner, int tooth_count, std::size_t angle_count)
     : angle_count_(angle_count), tooth_count_(tooth_count),
-      step_rad_(2 * pi / (static_cast<double>(angle_count) * tooth_count)) {
+      step_rad_(angle_count > 0 ? 2 * pi / (static_cast<double>(angle_count) * tooth_count) : 0.0) {
   const auto teeth = static_cast<std::size_t>(tooth_count - 1);  // of the inner rotor
-  if (angle_count == 0 || teeth == 0 || angle_count % teeth != 0) return;
-  period_ = static_cast<long long>(angle_count / teeth * static_cast<std::size_t>(tooth_count));
-  area_per_tooth_m2_ = inner.enclosed_area_m2() / static_cast<double>(teeth);
-  samples_.reserve(static_cast<std::size_t>(period_));
-  for (long long r = 0; r < period_; ++r) samples_.push_back(inner.contact_sample(static_cast<double>(r) * step_rad_));
-  for (std::size_t m = 0; m < teeth; ++m) turns_.push_back(polar(1, 2 * pi * static_cast<double>(m) / static_cast<double>(teeth)));
+  if (angle_count == 0 || teeth == 0) return;
+  if (angle_count % teeth == 0) {
+    period_ = static_cast<long long>(angle_count / teeth * static_cast<std::size_t>(tooth_count));
+    area_per_tooth_m2_ = inner.enclosed_area_m2() / static_cast<double>(teeth);
+    samples_.resize(static_cast<std::size_t>(period_));
+    inner.contact_samples(0, step_rad_, samples_.size(), samples_.data());
+    for (std::size_t m = 0; m < teeth; ++m) turns_.push_back(polar(1, 2 * pi * static_cast<double>(m) / static_cast<double>(teeth)));
+    return;
+  }
+  // No whole period: every contact of the table, n = kN − j for k = 0 … Z, j = 0 … N−1, unless that is
+  // too many to keep (then each is evaluated when asked).
+  const auto count = static_cast<std::size_t>(tooth_count + 1) * angle_count;
+  if (count > max_kept_samples) return;
+  first_index_ = -static_cast<long long>(angle_count) + 1;
+  samples_.resize(count);
+  inner.contact_samples(static_cast<double>(first_index_) * step_rad_, step_rad_, count, samples_.data());
 }
 
 InnerProfile::ContactSample ContactGrid::at(long long n, const InnerProfile& inner) const {
-  if (period_ == 0) return inner.contact_sample(static_cast<double>(n) * step_rad_);
+  if (period_ == 0) {
+    const long long i = n - first_index_;
+    if (!samples_.empty() && i >= 0 && i < static_cast<long long>(samples_.size())) return samples_[static_cast<std::size_t>(i)];
+    return inner.contact_sample(static_cast<double>(n) * step_rad_);
+  }
   const long long teeth = tooth_count_ - 1;
   long long m = n / period_;  // floor division: n = m·p + r, 0 ≤ r < p
   if (m * period_ > n) --m;

@@ -70,6 +70,13 @@ class ExactPortOverlap {
   void overlaps_m2(int chamber, double shaft_angle_rad, const InnerProfile::ContactSample& contact_a,
                    const InnerProfile::ContactSample& contact_b, const PortRegion* ports, double* areas, int port_count) const;
 
+  /// Every chamber at φ at once: `contacts` holds the Z + 1 contact samples at θ_0(φ) … θ_Z(φ) (e.g.
+  /// from the rotor pair's ContactGrid), areas[k·port_count + i] receives chamber k's overlap with
+  /// ports[i]. On the polar path a chamber no edge cuts costs its span's two polar angles (shared
+  /// with its neighbours) and its area is the rotor pair's (RotorPair::chamber_areas_and_rates).
+  void overlaps_at_angle(double shaft_angle_rad, const InnerProfile::ContactSample* contacts, const PortRegion* ports,
+                         int port_count, double* areas) const;
+
   /// Area of chamber k at φ by Green's theorem about c over its exact boundary pieces: equals
   /// RotorPair::chamber_area (which integrates about the inner centre in the inner frame) to rounding.
   [[nodiscard]] double chamber_area_by_pieces_m2(int chamber, double shaft_angle_rad) const;

@@ -54,6 +54,10 @@ class InnerProfile {
     double sin_lobe_angle;  ///< sin t = −r2·sin u / m
   };
   [[nodiscard]] ContactSample contact_sample(double theta) const;
+  /// The same from e^{iθ} and e^{iu}, u = (Z−1)θ, known already.
+  [[nodiscard]] ContactSample contact_sample(double theta, Vec2 turn_theta, Vec2 turn_u) const;
+  /// Samples at θ_0 + i·step, i = 0 … count−1, into out[i] (the angles by recurrence: no sin/cos per sample).
+  void contact_samples(double theta_0, double step, std::size_t count, ContactSample* out) const;
   /// Signed curvature of the inner profile at θ (1/m): positive where convex (tips), negative where
   /// concave. κ = ψ'/(m − S·ψ'), ψ' = 1 + (Z−1)·r2·(r2 + R2·cos u)/m² (offset curves share tangents).
   [[nodiscard]] double curvature(double theta) const;

@@ -35,8 +35,10 @@ struct MeshState {
 /// is at θ = (2πk − φ_j)/Z = n·δ with n = kN − j and δ = 2π/(NZ). The inner profile repeats every
 /// 2π/(Z−1), turned by that angle, its area primitive F up by A/(Z−1): when that period is a whole
 /// number p = NZ/(Z−1) of grid steps (Z−1 divides N), p samples serve every contact at every angle,
-/// and every phase of a chamber the port table visits; otherwise each sample is evaluated when asked.
-/// A plain value (no pointer to the profile it samples: pass that profile to at()).
+/// and every phase of a chamber the port table visits. Otherwise the grid keeps every contact of the
+/// table (k = 0 … Z, j = 0 … N−1) unless they exceed max_kept_samples, and evaluates any other when
+/// asked. The samples come by trigonometric recurrence along the grid. A plain value (no pointer to
+/// the profile it samples: pass that profile to at()).
 class ContactGrid {
  public:
   ContactGrid() = default;
@@ -49,12 +51,14 @@ class ContactGrid {
   }
   [[nodiscard]] std::size_t angle_count() const { return angle_count_; }
   [[nodiscard]] bool periodic() const { return period_ > 0; }
+  static constexpr std::size_t max_kept_samples = 1 << 18;  ///< 12 MB
 
  private:
   std::size_t angle_count_ = 0;
   int tooth_count_ = 0;
   double step_rad_ = 0;      ///< δ
   long long period_ = 0;     ///< p, or 0 when not whole
+  long long first_index_ = 0;  ///< n of samples_[0] when not periodic
   double area_per_tooth_m2_ = 0;
   std::vector<InnerProfile::ContactSample> samples_;  ///< θ = r·δ, r = 0 … p−1
   std::vector<Vec2> turns_;  ///< (cos, sin) of m·2π/(Z−1), m = 0 … Z−2
