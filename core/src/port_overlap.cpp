@@ -529,8 +529,9 @@ class PolarChamber {
     alpha_b_ = unwrap_near(std::atan2(qb.y, qb.x), middle_);
   }
 
-  /// Overlap with the sector [open, open + span] about c (span ≤ 2π).
-  [[nodiscard]] double overlap(double open, double span) {
+  /// Overlap with the sector [open, open + span] about c (span ≤ 2π); `tracks` (optional): the
+  /// open and the close edge's EdgeTrack.
+  [[nodiscard]] double overlap(double open, double span, EdgeTrack* tracks = nullptr) {
     if (!(alpha_b_ > alpha_a_)) return 0.0;  // an empty chamber
     const double o = unwrap_near(open, middle_);
     double area = 0;
@@ -539,7 +540,11 @@ class PolarChamber {
       if (low <= alpha_a_ && high >= alpha_b_) {
         area += b_.area;
       } else if (high > alpha_a_ && low < alpha_b_) {
-        area += between(std::max(low, alpha_a_), std::min(high, alpha_b_));
+        const InnerPoint q1 = low > alpha_a_ ? inner_at(low, tracks) : inner_at(alpha_a_, nullptr);
+        const InnerPoint q2 = high < alpha_b_ ? inner_at(high, tracks ? tracks + 1 : nullptr) : inner_at(alpha_b_, nullptr);
+        const double beta1 = std::max(low, alpha_a_), beta2 = std::min(high, alpha_b_);
+        // The outer boundary forward, the inner one back.
+        area += outer_green(beta1, beta2) + (q1.primitive - q2.primitive) - 0.5 * cross(c_, q1.point - q2.point);
       }
     }
     return area;
@@ -635,7 +640,7 @@ class PolarChamber {
   /// level u × (P(θ) − c) by Newton steps from the angle's proportion of the span, kept in the bracket
   /// (the level rises through the one root when the span is below π; beyond, the level is the angle
   /// difference and the bracket is bisected instead).
-  [[nodiscard]] InnerPoint inner_at(double beta) const {
+  [[nodiscard]] InnerPoint inner_at(double beta, EdgeTrack* track) const {
     const Curve& inner = b_.curves[3];  // from θ_b (at α_b) back to θ_a (at α_a)
     if (beta == alpha_a_) return {b_.primitive_a, inner.last};
     if (beta == alpha_b_) return {b_.primitive_b, inner.first};
@@ -644,6 +649,11 @@ class PolarChamber {
     const InnerProfile& profile = at_.inner();
     double low = inner.end, high = inner.begin;  // θ_a, θ_b
     double theta = low + (beta - alpha_a_) / (alpha_b_ - alpha_a_) * (high - low);
+    double predicted = 0;
+    if (track && track->predict(predicted)) {  // the same crossing one step on, perhaps a turn of θ away
+      predicted = unwrap_near(predicted, 0.5 * (low + high));
+      if (predicted > low && predicted < high) theta = predicted;
+    }
     if (alpha_b_ - alpha_a_ < 0.9 * pi) {
       for (int iteration = 0; iteration < 60; ++iteration) {
         const InnerProfile::PointAndDerivative p = profile.point_and_derivative(theta);
@@ -654,7 +664,11 @@ class PolarChamber {
         double next = slope > 0 ? theta - level / slope : 0.5 * (low + high);
         if (std::abs(next - theta) <= tolerance) break;  // the step is below rounding: θ is the root
         if (!(next > low && next < high)) next = 0.5 * (low + high);
+        // A Newton step this small leaves an error of the order of its square (the level is smooth,
+        // |P''| ~ |P'|): below rounding, so the next evaluation would only confirm it.
+        const bool last = std::abs(next - theta) <= 1e-9 && next == theta - level / slope;
         theta = next;
+        if (last) break;
         if (high - low <= tolerance) break;
       }
     } else {
@@ -665,14 +679,9 @@ class PolarChamber {
       auto level_of = [&](Vec2 fixed) { return std::atan2(cross(u, fixed - c_), dot(u, fixed - c_)); };
       theta = illinois_root(level, low, level_of(inner.last), high, level_of(inner.first));
     }
+    if (track) track->record(theta);
     const InnerProfile::ContactSample sample = profile.contact_sample(theta);
     return {sample.primitive, at_.to_fixed(sample.point)};
-  }
-
-  /// The chamber's part between polar angles β1 < β2: the outer boundary forward, the inner one back.
-  [[nodiscard]] double between(double beta1, double beta2) {
-    const InnerPoint q1 = inner_at(beta1), q2 = inner_at(beta2);
-    return outer_green(beta1, beta2) + (q1.primitive - q2.primitive) - 0.5 * cross(c_, q1.point - q2.point);
   }
 
   const Placement& at_;
@@ -754,7 +763,7 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const Po
 
 void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const InnerProfile::ContactSample& contact_a,
                                    const InnerProfile::ContactSample& contact_b, const PortRegion* ports, double* areas,
-                                   int port_count) const {
+                                   int port_count, EdgeTrack* tracks) const {
   const Placement at(*rotors_, shaft_angle_rad, {&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()});
   const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad, contact_a, contact_b);
   std::optional<Workspace> workspace;
@@ -765,7 +774,7 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
     const PortRegion& port = ports[i];
     if (polar_ && !radial_bounds_cut(port, inner_root, outer_root)) {
       if (!polar) polar.emplace(at, boundary, tangent);
-      areas[i] = polar->overlap(port.open_rad, port.close_rad - port.open_rad);
+      areas[i] = polar->overlap(port.open_rad, port.close_rad - port.open_rad, tracks ? tracks + 2 * i : nullptr);
     } else {
       if (!workspace) workspace.emplace();
       areas[i] = overlap_with_boundary(at, boundary, port, *workspace);
@@ -778,13 +787,15 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
 namespace gerotor {
 
 void ExactPortOverlap::overlaps_at_angle(double shaft_angle_rad, const InnerProfile::ContactSample* contacts,
-                                         const PortRegion* ports, int port_count, double* areas) const {
+                                         const PortRegion* ports, int port_count, double* areas, EdgeTrack* tracks) const {
   const int Z = rotors_->tooth_count();
   const double inner_root = rotors_->inner().root_radius_m(), outer_root = rotors_->outer().root_radius_m();
   bool polar = polar_ && Z <= max_tooth_count;
   for (int i = 0; i < port_count && polar; ++i) polar = !radial_bounds_cut(ports[i], inner_root, outer_root);
   if (!polar) {
-    for (int k = 0; k < Z; ++k) overlaps_m2(k, shaft_angle_rad, contacts[k], contacts[k + 1], ports, areas + k * port_count, port_count);
+    for (int k = 0; k < Z; ++k) {
+      overlaps_m2(k, shaft_angle_rad, contacts[k], contacts[k + 1], ports, areas + k * port_count, port_count, tracks);
+    }
     return;
   }
   // Every chamber's span about c from its contacts' polar angles; the boundary only for a chamber an
@@ -825,7 +836,7 @@ void ExactPortOverlap::overlaps_at_angle(double shaft_angle_rad, const InnerProf
         boundary.emplace(chamber_boundary(at, junction_polar_angle_rad_, k, shaft_angle_rad, contacts[k], contacts[k + 1]));
         chamber.emplace(at, *boundary, tangent);
       }
-      area = chamber->overlap(ports[i].open_rad, span);
+      area = chamber->overlap(ports[i].open_rad, span, tracks ? tracks + 2 * i : nullptr);
     }
   }
 }

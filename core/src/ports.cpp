@@ -247,12 +247,13 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
     // Chamber 0 at φ_m = m·Δφ has its contacts at grid indices −m and N − m (θ_0 and θ_1).
     const ContactGrid& grid = rotors.contact_grid();
     std::vector<double> inlet(cycle), outlet(cycle);
+    std::array<EdgeTrack, 4> tracks{};  // each edge's crossing, step to step
     for (std::size_t m = 0; m < cycle; ++m) {
       double areas[2];
       const auto phase = static_cast<long long>(m);
+      for (EdgeTrack& track : tracks) track.current = phase;
       exact.overlaps_m2(0, static_cast<double>(m) * step, rotors.grid_contact(grid.index(0, phase)),
-                        rotors.grid_contact(grid.index(1, phase)),
-                        regions.data(), areas, 2);
+                        rotors.grid_contact(grid.index(1, phase)), regions.data(), areas, 2, tracks.data());
       inlet[m] = areas[0], outlet[m] = areas[1];
     }
     for (std::size_t j = 0; j < count; ++j) {
@@ -267,9 +268,11 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
     const ContactGrid& grid = rotors.contact_grid();
     std::vector<InnerProfile::ContactSample> contacts(static_cast<std::size_t>(Z) + 1);
     std::vector<double> areas(2 * static_cast<std::size_t>(Z));
+    std::array<EdgeTrack, 4> tracks{};  // each edge's crossing, step to step
     for (std::size_t j = 0; j < count; ++j) {
       for (int k = 0; k <= Z; ++k) contacts[static_cast<std::size_t>(k)] = rotors.grid_contact(grid.index(k, static_cast<long long>(j)));
-      exact.overlaps_at_angle(table.shaft_angle_rad[j], contacts.data(), regions.data(), 2, areas.data());
+      for (EdgeTrack& track : tracks) track.current = static_cast<long long>(j);
+      exact.overlaps_at_angle(table.shaft_angle_rad[j], contacts.data(), regions.data(), 2, areas.data(), tracks.data());
       for (int k = 0; k < Z; ++k) {
         table.inlet_overlap_m2[table.index(j, k)] = areas[2 * static_cast<std::size_t>(k)];
         table.outlet_overlap_m2[table.index(j, k)] = areas[2 * static_cast<std::size_t>(k) + 1];
@@ -313,21 +316,25 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
     }
     return table;
   }
-  const double cycle_length = 2 * pi * Z / (Z - 1);
-  std::vector<std::pair<double, std::size_t>> by_phase;
-  by_phase.reserve(cells);
+  // In units of Δφ/(Z−1) the phase is the integer j·(Z−1) + k·N modulo N·Z (chamber 0's cycle): a
+  // counting sort orders the cells by it, cells of equal phase (the same state) in index order.
+  const std::size_t z1 = static_cast<std::size_t>(Z - 1), cycle_units = count * static_cast<std::size_t>(Z);
+  std::vector<std::size_t> start(cycle_units + 1, 0), phase_of(cells);
   for (std::size_t j = 0; j < count; ++j) {
     for (int k = 0; k < Z; ++k) {
-      by_phase.emplace_back(std::fmod(table.shaft_angle_rad[j] + 2 * pi * k / (Z - 1), cycle_length), table.index(j, k));
+      const std::size_t phase = (j * z1 + static_cast<std::size_t>(k) * count) % cycle_units;
+      phase_of[table.index(j, k)] = phase;
+      ++start[phase + 1];
     }
   }
-  std::sort(by_phase.begin(), by_phase.end());
+  for (std::size_t p = 0; p < cycle_units; ++p) start[p + 1] += start[p];
+  std::vector<std::size_t> by_phase(cells);
+  for (std::size_t i = 0; i < cells; ++i) by_phase[start[phase_of[i]]++] = i;
   for (std::size_t position = 0; position < cells; ++position) {
-    const std::size_t i = by_phase[position].second;
+    const std::size_t i = by_phase[position];
     if (table.connection[i] != PortSide::none) continue;
     table.pressure_side[i] = pressure_side(
-        [&](std::size_t back) { return table.connection[by_phase[(position + cells - back % cells) % cells].second]; },
-        cells - 1);
+        [&](std::size_t back) { return table.connection[by_phase[(position + cells - back % cells) % cells]]; }, cells - 1);
   }
   return table;
 }

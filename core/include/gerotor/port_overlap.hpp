@@ -46,6 +46,27 @@ struct PortRegion {
   Vec2 open_direction{}, close_direction{};
 };
 
+/// Where one port edge last met the inner profile, for tables that walk the angles in order: the next
+/// step's root-find starts from the linear extrapolation of the last two (the crossing moves smoothly
+/// with the shaft angle), and falls back to its own start when that leaves the chamber's bracket.
+/// Only the starting point: the result is the same root to rounding.
+struct EdgeTrack {
+  long long step[2] = {-2, -2};  ///< the last two steps at which the edge met the profile (latest first)
+  double theta[2] = {0, 0};
+  long long current = -1;        ///< the step being evaluated (set by the table)
+  /// The extrapolated parameter for `current`, when the last two steps precede it.
+  [[nodiscard]] bool predict(double& theta_out) const {
+    if (step[0] != current - 1) return false;
+    theta_out = step[1] == current - 2 ? 2 * theta[0] - theta[1] : theta[0];
+    return true;
+  }
+  void record(double found) {
+    if (step[0] == current) return;
+    step[1] = step[0], theta[1] = theta[0];
+    step[0] = current, theta[0] = found;
+  }
+};
+
 /// Exact chamber–port overlaps for one rotor pair. Brackets crossings with the inner profile on the
 /// rotor pair's own sample grid of it; keeps a pointer to `rotors`, which must outlive it. Cheap to
 /// build; thread-safe for concurrent calls (no mutable state).
@@ -67,15 +88,18 @@ class ExactPortOverlap {
   void overlaps_m2(int chamber, double shaft_angle_rad, const PortRegion* ports, double* areas, int port_count) const;
   /// The same with the chamber's contact samples given: `contact_a` at θ_k(φ) and `contact_b` at
   /// θ_{k+1}(φ) (RotorPair::contact_parameter_rad), e.g. from a ContactGrid.
+  /// `tracks` (optional): 2·port_count EdgeTracks, the open and close edge of each port, whose
+  /// `current` the caller sets to the table step.
   void overlaps_m2(int chamber, double shaft_angle_rad, const InnerProfile::ContactSample& contact_a,
-                   const InnerProfile::ContactSample& contact_b, const PortRegion* ports, double* areas, int port_count) const;
+                   const InnerProfile::ContactSample& contact_b, const PortRegion* ports, double* areas, int port_count,
+                   EdgeTrack* tracks = nullptr) const;
 
   /// Every chamber at φ at once: `contacts` holds the Z + 1 contact samples at θ_0(φ) … θ_Z(φ) (e.g.
   /// from the rotor pair's ContactGrid), areas[k·port_count + i] receives chamber k's overlap with
   /// ports[i]. On the polar path a chamber no edge cuts costs its span's two polar angles (shared
   /// with its neighbours) and its area is the rotor pair's (RotorPair::chamber_areas_and_rates).
   void overlaps_at_angle(double shaft_angle_rad, const InnerProfile::ContactSample* contacts, const PortRegion* ports,
-                         int port_count, double* areas) const;
+                         int port_count, double* areas, EdgeTrack* tracks = nullptr) const;
 
   /// Area of chamber k at φ by Green's theorem about c over its exact boundary pieces: equals
   /// RotorPair::chamber_area (which integrates about the inner centre in the inner frame) to rounding.
