@@ -12,6 +12,7 @@
 #include "gerotor/optimize.hpp"
 #include "gerotor/study.hpp"
 #include "gerotor/sweep.hpp"
+#include "test_designs.hpp"  // the tests' family of valid designs over Z
 
 namespace {
 
@@ -109,6 +110,19 @@ void full_pump_analysis(benchmark::State& state, const char* file) {
 }
 BENCHMARK_CAPTURE(full_pump_analysis, aerospace_fuel_pump_Z9_arcs, "aerospace-fuel-pump.json")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(full_pump_analysis, coolant_pump_Z6_conjugate, "conjugate-coolant-pump.json")->Unit(benchmark::kMicrosecond);
+
+/// Issue 13: the cost in Z at the default 1° step, where 360°/(Z−1) is a whole number of steps (Z = 5,
+/// 7, 9, 13, 16, 19, 21, 25: the port table and the contacts repeat with chamber 0's cycle) and where it
+/// is not (Z = 8, 12, 15, 20, 24: every chamber at every angle). The tests' family design for each Z.
+void full_pump_analysis_by_tooth_count(benchmark::State& state) {
+  const gerotor::Design design = gerotor::testing::family_design(static_cast<int>(state.range(0)), gerotor::OuterRotorKind::circular_arc);
+  for (auto _ : state) {
+    auto analysis = gerotor::analyze(design);
+    if (!analysis) state.SkipWithError("invalid design");
+    benchmark::DoNotOptimize(analysis);
+  }
+}
+BENCHMARK(full_pump_analysis_by_tooth_count)->ArgName("Z")->Arg(5)->Arg(7)->Arg(8)->Arg(9)->Arg(12)->Arg(13)->Arg(15)->Arg(16)->Arg(20)->Arg(21)->Arg(24)->Arg(25)->Unit(benchmark::kMicrosecond);
 
 /// Issue 11: no valid design may take more than a second; a small S/R2 used to make the root circle,
 /// and with it every chamber polygon and port overlap, ∝ G/S points long.
