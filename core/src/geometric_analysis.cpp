@@ -39,22 +39,6 @@ double wrap_two_pi(double angle) {
   return wrapped;
 }
 
-/// Root of f in [a, b] by bisection (f(a), f(b) of opposite signs); 80 halvings reach double precision.
-double bisect(const std::function<double(double)>& f, double a, double b) {
-  double fa = f(a);
-  for (int i = 0; i < 80 && b - a > 1e-15 * (1 + std::abs(a)); ++i) {
-    const double mid = 0.5 * (a + b);
-    const double fm = f(mid);
-    if ((fm <= 0) == (fa <= 0)) {
-      a = mid;
-      fa = fm;
-    } else {
-      b = mid;
-    }
-  }
-  return 0.5 * (a + b);
-}
-
 /// Argument of the maximum of a unimodal f on [a, b] by golden-section search.
 double golden_max(const std::function<double(double)>& f, double a, double b) {
   const double ratio = 0.5 * (std::sqrt(5.0) - 1.0);
@@ -148,8 +132,8 @@ ChamberExtreme refine_extreme(const RotorPair& rotors, int chamber, double phi0,
   double phi = phi0;
   const double ra = rate(a), rb = rate(b);
   const bool bracketed = is_minimum ? (ra <= 0 && rb >= 0) : (ra >= 0 && rb <= 0);
-  if (bracketed) {
-    phi = bisect(rate, a, b);
+  if (bracketed) {  // the rate's root by the Illinois method (superlinear; bisection took ~50 halvings)
+    phi = ra == 0 ? a : (rb == 0 ? b : illinois(rate, a, ra, b, rb));
   } else {
     const double sign = is_minimum ? -1.0 : 1.0;
     phi = golden_max([&](double x) { return sign * rotors.chamber_area(chamber, x); }, a, b);

@@ -3,6 +3,7 @@
 #include "gerotor/profile.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -13,6 +14,23 @@ namespace gerotor {
 namespace {
 
 constexpr double pi = std::numbers::pi;
+
+/// e^{i(start + j·step)} for j = 0, 1, 2, …: one complex product per step, afresh from sin and cos
+/// every 32 steps (the products' rounding, ~1e-16 each, stays below 4e-15).
+class AngleWalk {
+ public:
+  AngleWalk(double start, double step) : start_(start), step_(step), turn_(polar(1, step)) {}
+  Vec2 next() {
+    value_ = j_ % 32 == 0 ? polar(1, start_ + step_ * static_cast<double>(j_)) : rotate(value_, turn_.x, turn_.y);
+    ++j_;
+    return value_;
+  }
+
+ private:
+  double start_, step_;
+  Vec2 turn_, value_{};
+  long long j_ = 0;
+};
 
 }  // namespace
 
@@ -34,15 +52,23 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
   path_length_table_.assign(cells + 1, 0.0);
   speed_table_.resize(cells + 1);
   speed_rate_table_.resize(cells + 1);
+  // m = sqrt(R2² + r2² + 2·R2·r2·cos u), u = (Z−1)θ (Eq. 2, corrected): e^{iu} walked along the cell
+  // starts and along each Gauss node's offset.
+  auto speed_at = [&](Vec2 turn_u) { return std::sqrt(R2_ * R2_ + r2_ * r2_ + 2 * R2_ * r2_ * turn_u.x); };
+  AngleWalk at_start(0, (Z_ - 1) * h);
+  std::array<AngleWalk, 5> at_node{AngleWalk((Z_ - 1) * 0.5 * h * (1 + gauss_nodes[0]), (Z_ - 1) * h),
+                                   AngleWalk((Z_ - 1) * 0.5 * h * (1 + gauss_nodes[1]), (Z_ - 1) * h),
+                                   AngleWalk((Z_ - 1) * 0.5 * h * (1 + gauss_nodes[2]), (Z_ - 1) * h),
+                                   AngleWalk((Z_ - 1) * 0.5 * h * (1 + gauss_nodes[3]), (Z_ - 1) * h),
+                                   AngleWalk((Z_ - 1) * 0.5 * h * (1 + gauss_nodes[4]), (Z_ - 1) * h)};
   for (int i = 0; i <= cells; ++i) {
-    const double theta = i * h;
-    const double u = (Z_ - 1) * theta;
-    const double m = arc_centre_speed(theta);
+    const Vec2 turn_u = at_start.next();
+    const double m = speed_at(turn_u);
     speed_table_[static_cast<std::size_t>(i)] = m;
-    speed_rate_table_[static_cast<std::size_t>(i)] = -(Z_ - 1) * R2_ * r2_ * std::sin(u) / m;  // dm/dθ
+    speed_rate_table_[static_cast<std::size_t>(i)] = -(Z_ - 1) * R2_ * r2_ * turn_u.y / m;  // dm/dθ
     if (i == cells) break;
     double cell_integral = 0;
-    for (int q = 0; q < 5; ++q) cell_integral += gauss_weights[q] * arc_centre_speed(theta + 0.5 * h * (1 + gauss_nodes[q]));
+    for (std::size_t q = 0; q < 5; ++q) cell_integral += gauss_weights[q] * speed_at(at_node[q].next());
     path_length_table_[static_cast<std::size_t>(i) + 1] = path_length_table_[static_cast<std::size_t>(i)] + 0.5 * h * cell_integral;
   }
   enclosed_area_ = area_primitive(2 * pi);
@@ -72,22 +98,22 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
   // direction ψ of C), profile curvature κ = ψ'/|P'|; density sqrt(|κ| + 1/R2)·|P'| per unit θ.
   constexpr int table_size = 512;
   const double tooth_pitch = 2 * pi / (Z_ - 1);
-  auto density = [&](double theta) {
-    const double u = (Z_ - 1) * theta;
-    const double m2 = R2_ * R2_ + r2_ * r2_ + 2 * R2_ * r2_ * std::cos(u);
-    const double psi_rate = 1.0 + (Z_ - 1) * r2_ * (r2_ + R2_ * std::cos(u)) / m2;  // d(arg N)/dθ
+  auto density = [&](double cos_u) {
+    const double m2 = R2_ * R2_ + r2_ * r2_ + 2 * R2_ * r2_ * cos_u;
+    const double psi_rate = 1.0 + (Z_ - 1) * r2_ * (r2_ + R2_ * cos_u) / m2;  // d(arg N)/dθ
     const double speed = std::abs(std::sqrt(m2) - S_ * psi_rate);
     return std::sqrt(speed * (std::abs(psi_rate) + speed / R2_));
   };
   weight_table_.resize(table_size + 1);
   weight_table_[0] = 0;
   const double cell = tooth_pitch / table_size;
-  double at_start = density(0);
+  AngleWalk half_cells(0, (Z_ - 1) * 0.5 * cell);  // u at every half cell
+  double cell_start = density(half_cells.next().x);
   for (int i = 0; i < table_size; ++i) {  // Simpson on each cell (its end is the next cell's start)
-    const double a = i * cell, at_end = density(a + cell);
+    const double middle = density(half_cells.next().x), cell_end = density(half_cells.next().x);
     weight_table_[static_cast<std::size_t>(i) + 1] =
-        weight_table_[static_cast<std::size_t>(i)] + cell / 6 * (at_start + 4 * density(a + 0.5 * cell) + at_end);
-    at_start = at_end;
+        weight_table_[static_cast<std::size_t>(i)] + cell / 6 * (cell_start + 4 * middle + cell_end);
+    cell_start = cell_end;
   }
 }
 
@@ -205,19 +231,10 @@ InnerProfile::ContactSample InnerProfile::contact_sample(double theta, Vec2 turn
 }
 
 void InnerProfile::contact_samples(double theta_0, double step, std::size_t count, ContactSample* out) const {
-  // e^{iθ} and e^{iu} by one complex product per step, from sin/cos afresh every 32 steps (the
-  // products' rounding, ~1e-16 per step, stays below 4e-15).
-  constexpr std::size_t reseed = 32;
-  const Vec2 step_theta = polar(1, step), step_u = polar(1, (Z_ - 1) * step);
-  Vec2 turn_theta{}, turn_u{};
+  AngleWalk turn_theta(theta_0, step), turn_u((Z_ - 1) * theta_0, (Z_ - 1) * step);
   for (std::size_t i = 0; i < count; ++i) {
-    const double theta = theta_0 + step * static_cast<double>(i);
-    if (i % reseed == 0) {
-      turn_theta = polar(1, theta), turn_u = polar(1, (Z_ - 1) * theta);
-    } else {
-      turn_theta = rotate(turn_theta, step_theta.x, step_theta.y), turn_u = rotate(turn_u, step_u.x, step_u.y);
-    }
-    out[i] = contact_sample(theta, turn_theta, turn_u);
+    const Vec2 a = turn_theta.next(), b = turn_u.next();
+    out[i] = contact_sample(theta_0 + step * static_cast<double>(i), a, b);
   }
 }
 
