@@ -9,6 +9,8 @@
 #include <numbers>
 #include <random>
 
+#include <polyclipping/clipper.hpp>
+
 #include "gerotor/ports.hpp"
 #include "gerotor/rotor_pair.hpp"
 #include "test_designs.hpp"
@@ -191,8 +193,116 @@ TEST(ExactPortOverlap, ClipperOnFinePolygonsConvergesToTheExactOverlap) {
                   file.c_str(), cut_radially ? " (radial bounds cut)" : "", a.at_coarse, a.at_fine, a.extrapolated);
       EXPECT_LT(a.at_fine, 1e-5) << file;
       EXPECT_LT(a.at_fine, a.at_coarse / 10) << file;  // 4× finer chords: ~16× closer
-      EXPECT_LT(a.extrapolated, 3e-7) << file;  // limited by the chords' uneven phase at the cut
+      EXPECT_LT(a.extrapolated, 3e-7) << file;  // limited by Clipper's 1 nm grid at the cut points (see below)
     }
+  }
+}
+
+/// Chamber k at φ as a polygon of the true curves, `per_radian` points per radian of each lobe arc,
+/// root circle and inner-profile parameter (the conjugate root: its own polyline, which the exact
+/// overlaps integrate as it is). Built here from the profiles, not by RotorPair::chamber_polygon.
+std::vector<Vec2> dense_chamber_polygon(const RotorPair& rotors, int k, double phi, double per_radian) {
+  const InnerProfile& inner = rotors.inner();
+  const OuterProfile& outer = rotors.outer();
+  const double theta_a = rotors.contact_parameter_rad(k, phi), theta_b = rotors.contact_parameter_rad(k + 1, phi);
+  const double t_a = inner.contact_sample(theta_a).lobe_angle, t_b = inner.contact_sample(theta_b).lobe_angle;
+  const double t_j = outer.junction_angle_rad();
+  std::vector<Vec2> polygon;
+  auto stretch = [&](double from, double to, auto&& point_at) {  // `from` included, `to` not
+    const int n = std::max(2, static_cast<int>(std::ceil(std::abs(to - from) * per_radian)));
+    for (int i = 0; i < n; ++i) polygon.push_back(point_at(from + (to - from) * i / n));
+  };
+  stretch(t_a, t_j, [&](double t) { return rotors.outer_to_fixed(outer.lobe_point(k, t), phi); });
+  if (outer.kind() == OuterRotorKind::circular_arc) {
+    const Vec2 junction = outer.lobe_point(0, t_j);
+    const double beta_j = std::atan2(junction.y, junction.x), gap = 2 * pi * k / rotors.tooth_count();
+    stretch(gap + beta_j, gap + 2 * pi / rotors.tooth_count() - beta_j,
+            [&](double beta) { return rotors.outer_to_fixed(polar(outer.root_radius_m(), beta), phi); });
+  } else {
+    const std::vector<Vec2>& root = outer.root_piece();
+    for (std::size_t i = 0; i + 1 < root.size(); ++i) {
+      polygon.push_back(rotors.outer_to_fixed(rotate(root[i], 2 * pi * k / rotors.tooth_count()), phi));
+    }
+  }
+  stretch(2 * pi - t_j, t_b, [&](double t) { return rotors.outer_to_fixed(outer.lobe_point(k + 1, t), phi); });
+  stretch(theta_b, theta_a, [&](double theta) { return rotors.inner_to_fixed(inner.point(theta), phi); });
+  return polygon;
+}
+
+/// Clipper's intersection area on a 1e-12 m grid (ports.cpp's 1 nm grid rounds the cut points by up to
+/// 0.5 nm along a port edge ~5 mm long: ~1e-8 of a chamber).
+double fine_grid_intersection_area_m2(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  constexpr double scale = 1e12;
+  auto path = [&](const std::vector<Vec2>& polygon) {
+    ClipperLib::Path p;
+    for (const Vec2 q : polygon) p.emplace_back(std::llround(q.x * scale), std::llround(q.y * scale));
+    return p;
+  };
+  ClipperLib::Clipper clipper;
+  clipper.AddPath(path(a), ClipperLib::ptSubject, true);
+  clipper.AddPath(path(b), ClipperLib::ptClip, true);
+  ClipperLib::Paths result;
+  clipper.Execute(ClipperLib::ctIntersection, result, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  double area = 0;
+  for (const auto& p : result) area += ClipperLib::Area(p);
+  return std::abs(area) / (scale * scale);
+}
+
+/// The port as a polygon with `per_radian` chords per radian of its circles (inscribed).
+std::vector<Vec2> port_polygon(Vec2 c, const PortRegion& port, double per_radian) {
+  std::vector<Vec2> polygon;
+  const int n = std::max(8, static_cast<int>((port.close_rad - port.open_rad) * per_radian));
+  for (int i = 0; i <= n; ++i) polygon.push_back(c + polar(port.outer_radius_m, port.open_rad + (port.close_rad - port.open_rad) * i / n));
+  const Vec2 a = ray_exit_from_circle(c, port.close_rad, port.inner_radius_m);
+  const Vec2 b = ray_exit_from_circle(c, port.open_rad, port.inner_radius_m);
+  const double start = std::atan2(a.y, a.x);
+  double end = std::atan2(b.y, b.x);
+  while (end > start) end -= 2 * pi;
+  const int m = std::max(8, static_cast<int>((start - end) * per_radian));
+  for (int i = 0; i <= m; ++i) polygon.push_back(polar(port.inner_radius_m, start + (end - start) * i / m));
+  return polygon;
+}
+
+// The evidence: where an edge cuts a chamber, Clipper (on a 1e-12 m grid) on polygons of the
+// true curves (chamber and port alike, 10⁴ and 2·10⁴ points per radian; their error is the chords'
+// sag, ∝ h², which the Richardson extrapolation (4·fine − coarse)/3 removes) meets the exact overlap
+// within 1e-9 of the largest chamber, on every example, both ports, with and without radial bounds
+// that cut.
+TEST(ExactPortOverlap, ClipperOnVeryFinePolygonsMeetsTheExactOverlapTo1e9) {
+  for (const std::string& file : example_file_names()) {
+    const RotorPair rotors = build(example_design(file));
+    auto ports = build_ports(rotors, example_design(file).ports);
+    ASSERT_TRUE(ports.ok());
+    const ExactPortOverlap exact(rotors);
+    const double scale = largest_chamber_area(rotors);
+    double worst = 0, worst_fine = 0;
+    int cut_cells = 0;
+    for (const bool cut_radially : {false, true}) {
+      for (const bool outlet : {false, true}) {
+        PortRegion port = region(*ports, outlet);
+        if (cut_radially) {
+          port.inner_radius_m = 0.5 * (rotors.inner().root_radius_m() + rotors.inner().tip_radius_m());
+          port.outer_radius_m = rotors.outer().root_radius_m() - 0.25 * (rotors.outer().root_radius_m() - rotors.inner().tip_radius_m());
+        }
+        const auto coarse_port = port_polygon(rotors.outer_centre(), port, 1e4), fine_port = port_polygon(rotors.outer_centre(), port, 2e4);
+        int here = 0;
+        for (double phi = 0.05; phi < 2 * pi && here < 2; phi += 7 * units::degree) {
+          for (int k = 0; k < rotors.tooth_count() && here < 2; ++k) {
+            const double value = exact.overlap_m2(k, phi, port), area = rotors.chamber_area(k, phi);
+            if (!(value > 1e-3 * area && value < (1 - 1e-3) * area)) continue;  // a cut cell
+            const double coarse = fine_grid_intersection_area_m2(dense_chamber_polygon(rotors, k, phi, 1e4), coarse_port);
+            const double fine = fine_grid_intersection_area_m2(dense_chamber_polygon(rotors, k, phi, 2e4), fine_port);
+            worst_fine = std::max(worst_fine, std::abs(value - fine) / scale);
+            worst = std::max(worst, std::abs(value - (4 * fine - coarse) / 3) / scale);
+            ++here, ++cut_cells;
+          }
+        }
+      }
+    }
+    std::printf("%s: %d cut cells, largest |exact - Clipper| / A_max = %.3g at 2e4 points per radian, %.3g extrapolated\n",
+                file.c_str(), cut_cells, worst_fine, worst);
+    EXPECT_EQ(cut_cells, 8) << file;
+    EXPECT_LT(worst, 1e-9) << file;
   }
 }
 
