@@ -9,8 +9,6 @@
 #include <numbers>
 #include <random>
 
-#include <polyclipping/clipper.hpp>
-
 #include "gerotor/ports.hpp"
 #include "gerotor/rotor_pair.hpp"
 #include "test_designs.hpp"
@@ -229,25 +227,6 @@ std::vector<Vec2> dense_chamber_polygon(const RotorPair& rotors, int k, double p
   return polygon;
 }
 
-/// Clipper's intersection area on a 1e-12 m grid (ports.cpp's 1 nm grid rounds the cut points by up to
-/// 0.5 nm along a port edge ~5 mm long: ~1e-8 of a chamber).
-double fine_grid_intersection_area_m2(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  constexpr double scale = 1e12;
-  auto path = [&](const std::vector<Vec2>& polygon) {
-    ClipperLib::Path p;
-    for (const Vec2 q : polygon) p.emplace_back(std::llround(q.x * scale), std::llround(q.y * scale));
-    return p;
-  };
-  ClipperLib::Clipper clipper;
-  clipper.AddPath(path(a), ClipperLib::ptSubject, true);
-  clipper.AddPath(path(b), ClipperLib::ptClip, true);
-  ClipperLib::Paths result;
-  clipper.Execute(ClipperLib::ctIntersection, result, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  double area = 0;
-  for (const auto& p : result) area += ClipperLib::Area(p);
-  return std::abs(area) / (scale * scale);
-}
-
 /// The port as a polygon with `per_radian` chords per radian of its circles (inscribed).
 std::vector<Vec2> port_polygon(Vec2 c, const PortRegion& port, double per_radian) {
   std::vector<Vec2> polygon;
@@ -263,7 +242,8 @@ std::vector<Vec2> port_polygon(Vec2 c, const PortRegion& port, double per_radian
   return polygon;
 }
 
-// The evidence: where an edge cuts a chamber, Clipper (on a 1e-12 m grid) on polygons of the
+// The evidence: where an edge cuts a chamber, Clipper (on a 1e-12 m grid: the default 1 nm
+// rounds the cut points by up to 0.5 nm along a port edge ~5 mm long, ~1e-8 of a chamber) on polygons of the
 // true curves (chamber and port alike, 10⁴ and 2·10⁴ points per radian; their error is the chords'
 // sag, ∝ h², which the Richardson extrapolation (4·fine − coarse)/3 removes) meets the exact overlap
 // within 1e-9 of the largest chamber, on every example, both ports, with and without radial bounds
@@ -290,8 +270,8 @@ TEST(ExactPortOverlap, ClipperOnVeryFinePolygonsMeetsTheExactOverlapTo1e9) {
           for (int k = 0; k < rotors.tooth_count() && here < 2; ++k) {
             const double value = exact.overlap_m2(k, phi, port), area = rotors.chamber_area(k, phi);
             if (!(value > 1e-3 * area && value < (1 - 1e-3) * area)) continue;  // a cut cell
-            const double coarse = fine_grid_intersection_area_m2(dense_chamber_polygon(rotors, k, phi, 1e4), coarse_port);
-            const double fine = fine_grid_intersection_area_m2(dense_chamber_polygon(rotors, k, phi, 2e4), fine_port);
+            const double coarse = intersection_area_m2(dense_chamber_polygon(rotors, k, phi, 1e4), coarse_port, 1e-12);
+            const double fine = intersection_area_m2(dense_chamber_polygon(rotors, k, phi, 2e4), fine_port, 1e-12);
             worst_fine = std::max(worst_fine, std::abs(value - fine) / scale);
             worst = std::max(worst, std::abs(value - (4 * fine - coarse) / 3) / scale);
             ++here, ++cut_cells;

@@ -17,14 +17,11 @@ namespace gerotor {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-constexpr double clipper_scale = 1e9;  // 1 nm grid
-
-ClipperLib::Path to_path(const std::vector<Vec2>& polygon) {
+ClipperLib::Path to_path(const std::vector<Vec2>& polygon, double scale) {
   ClipperLib::Path path;
   path.reserve(polygon.size());
   for (const Vec2 p : polygon) {
-    path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * clipper_scale)),
-                      static_cast<ClipperLib::cInt>(std::llround(p.y * clipper_scale)));
+    path.emplace_back(static_cast<ClipperLib::cInt>(std::llround(p.x * scale)), static_cast<ClipperLib::cInt>(std::llround(p.y * scale)));
   }
   return path;
 }
@@ -97,11 +94,12 @@ Vec2 ray_exit_from_circle(Vec2 origin, double angle, double r) {
   return origin + (-ou + std::sqrt(ou * ou - norm_squared(origin) + r * r)) * u;
 }
 
-double intersection_area_m2(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+double intersection_area_m2(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double grid_m) {
   if (a.size() < 3 || b.size() < 3 || disjoint(bounds(a), bounds(b))) return 0.0;
+  const double clipper_scale = 1 / grid_m;
   ClipperLib::Clipper clipper;
-  clipper.AddPath(to_path(a), ClipperLib::ptSubject, true);
-  clipper.AddPath(to_path(b), ClipperLib::ptClip, true);
+  clipper.AddPath(to_path(a, clipper_scale), ClipperLib::ptSubject, true);
+  clipper.AddPath(to_path(b, clipper_scale), ClipperLib::ptClip, true);
   ClipperLib::Paths result;
   clipper.Execute(ClipperLib::ctIntersection, result, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
   double area = 0;

@@ -102,7 +102,8 @@ struct PortTable {
 Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports);
 
 /// Area of the intersection of two simple polygons, by Clipper (integer coordinates, 1 nm grid).
-double intersection_area_m2(const std::vector<Vec2>& a, const std::vector<Vec2>& b);
+/// `grid_m`: Clipper's integer grid (default 1 nm; the tests' fine checks use 1e-12 m).
+double intersection_area_m2(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double grid_m = 1e-9);
 /// Least distance between two polylines (closed polygons), restricted to points with x > x_split
 /// (side = +1) or x < x_split (side = −1).
 double least_distance_m(const std::vector<Vec2>& a, const std::vector<Vec2>& b, double x_split, int side);
