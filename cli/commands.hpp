@@ -1,4 +1,5 @@
-// The `gerotor` command line over gerotor_core (and gerotor_cad): the commands of command_table.hpp.
+// The `gerotor` command line over gerotor_core (and gerotor_cad, through the CAD module that `export`
+// loads): the commands of command_table.hpp.
 // Exit codes: 0 success; 1 I/O or internal error; 2 invalid design, design file or arguments.
 #pragma once
 

@@ -1,5 +1,6 @@
-// gerotor analyze | check | profile | export | sweep: thin faces over the core (and gerotor_cad). Each
-// handler checks its arguments, loads the design, calls the core and writes and prints what it returns.
+// gerotor analyze | check | profile | export | sweep: thin faces over the core (and, for export, the CAD
+// module over gerotor_cad). Each handler checks its arguments, loads the design, calls the core and
+// writes and prints what it returns.
 #include "design_commands.hpp"
 
 #include <cmath>
@@ -25,8 +26,7 @@
 #include "support.hpp"
 
 #ifdef GEROTOR_HAVE_CAD
-#include "gerotor_cad/part_set.hpp"
-#include "gerotor_cad/rotor_solids.hpp"
+#include "cad_export_module.hpp"
 #endif
 
 namespace gerotor::cli {
@@ -204,55 +204,26 @@ int run_export(ExportArguments& a, std::ostream& out, std::ostream& err) {
     return exit_invalid;
   }
 #ifdef GEROTOR_HAVE_CAD
-  const auto print_cad_failure = [&err](const Diagnostics& diagnostics) {
-    for (const Diagnostic& d : diagnostics) err << "error: " << d.rule << ": " << d.message << '\n';
-    return exit_io_error;
-  };
-  const double angle = reduced_angle_deg(a.angle_deg);
-  auto solids = cad::build_rotor_solids(*rotors, angle * units::degree);
-  if (!solids) return print_cad_failure(solids.diagnostics());
-  std::optional<cad::HousingParts> housing;
+  CadExportRequest request;
+  request.design = &loaded->design;
+  request.rotors = &*rotors;
+  std::optional<Analysis> analysis;
   if (parts->needs_housing_parts()) {
-    auto analysis = analyze_loaded(*loaded, err, exit_code);  // the ports: the port rules too
+    analysis = analyze_loaded(*loaded, err, exit_code);  // the ports: the port rules too
     if (!analysis) return exit_code;
-    auto built = cad::build_housing_parts(*analysis);
-    if (!built) return print_cad_failure(built.diagnostics());
-    housing = std::move(built).value();
+    request.analysis = &*analysis;
   }
-  const std::vector<TopoDS_Shape> shapes = cad::part_shapes(*parts, *solids, housing ? &*housing : nullptr);
-  // The STL's deviation and triangle count are checked before any file is written.
-  double chordal_mm = a.chordal_mm;
-  if (!a.stl.empty()) {
-    const auto plan = cad::plan_stl_mesh(shapes, a.chordal->count() > 0 ? std::optional(a.chordal_mm) : std::nullopt);
-    if (!plan) return print_cad_failure(plan.diagnostics());
-    chordal_mm = plan->chordal_mm;
-  }
-  std::string text;
-  if (!a.step.empty()) {
-    cad::write_step(a.step, shapes);
-    text += "Wrote " + a.step + " (STEP, mm: " + a.parts + ")\n";
-  }
-  if (!a.iges.empty()) {
-    cad::write_iges(a.iges, shapes);
-    text += "Wrote " + a.iges + " (IGES, mm: " + a.parts + ")\n";
-  }
-  if (!a.stl.empty()) {
-    cad::write_stl(a.stl, shapes, chordal_mm);
-    text += "Wrote " + a.stl + strprintf(" (binary STL, mm, chordal deviation %g mm: %s)\n", chordal_mm, a.parts.c_str());
-  }
-  if (!a.dxf.empty()) {
-    write_text_file(a.dxf, cad::profiles_dxf(*rotors, angle * units::degree));
-    text += "Wrote " + a.dxf + " (DXF AC1015, mm: the rotors' profiles with true arcs and B-splines)\n";
-  }
-  if (!a.svg.empty()) {
-    write_text_file(a.svg, cad::profiles_svg(*rotors, angle * units::degree));
-    text += "Wrote " + a.svg + " (SVG, mm: the rotors' profiles with true arcs and Bezier pieces)\n";
-  }
-  text += strprintf("Shaft angle %g deg; inner profile: periodic B-spline, %d poles, largest deviation from the analytic "
-                    "curve %.3g um; outer rotor: true circular arcs%s\n",
-                    angle, solids->inner_spline_poles, solids->inner_spline_deviation_mm * 1e3,
-                    loaded->design.geometry.outer_kind == OuterRotorKind::conjugate ? " and B-spline roots" : "");
-  return emit(out, err, text);
+  request.parts = *parts;
+  request.parts_text = a.parts;
+  request.step = a.step;
+  request.iges = a.iges;
+  request.stl = a.stl;
+  request.dxf = a.dxf;
+  request.svg = a.svg;
+  request.angle_deg = reduced_angle_deg(a.angle_deg);
+  if (a.chordal->count() > 0) request.chordal_mm = a.chordal_mm;
+  // The solids, the files and the summary: in the CAD module, so that only this command loads OpenCASCADE.
+  return run_cad_export(request, out, err);
 #else
   err << "error: this gerotor was built without OpenCASCADE (GEROTOR_BUILD_CAD=OFF)\n";
   return exit_io_error;

@@ -1,6 +1,7 @@
-// The design commands of `gerotor`: analyze, check, profile, export (with gerotor_cad) and sweep. Each
-// has a setup (its options) and a handler for the command table (command_table.hpp): check the
-// arguments, call the core (or gerotor_cad), write and print what it returns.
+// The design commands of `gerotor`: analyze, check, profile, export (with gerotor_cad, in the CAD module
+// loaded at run time: cad_export_module.hpp) and sweep. Each has a setup (its options) and a handler for
+// the command table (command_table.hpp): check the arguments, call the core (or the CAD module), write
+// and print what it returns.
 #pragma once
 
 #include <iosfwd>
