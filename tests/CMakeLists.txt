@@ -40,6 +40,17 @@ target_compile_definitions(gerotor_tests PRIVATE
 target_include_directories(gerotor_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 gtest_discover_tests(gerotor_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+if(TARGET gerotor_cad_export)
+  # The CLI's export runs in its CAD module: test_cli.cpp runs it in-process, loads the module itself,
+  # and offers the command a stand-in module of another interface version.
+  add_library(gerotor_fake_cad_module MODULE fake_cad_module.cpp)
+  add_dependencies(gerotor_tests gerotor_fake_cad_module)
+  target_compile_definitions(gerotor_tests PRIVATE GEROTOR_HAVE_CAD=1
+    GEROTOR_CAD_MODULE_FILE="$<TARGET_FILE:gerotor_cad_export>"
+    GEROTOR_FAKE_CAD_MODULE="$<TARGET_FILE:gerotor_fake_cad_module>")
+  target_link_libraries(gerotor_tests PRIVATE ${CMAKE_DL_LIBS})
+endif()
+
 if(TARGET gerotor_cad)
   add_executable(gerotor_cad_tests test_cad.cpp)
   target_link_libraries(gerotor_cad_tests PRIVATE gerotor_cad GTest::gtest_main)
@@ -75,9 +86,24 @@ if(TARGET gerotor_cad)
                             if ls \"$d\" | grep saving; then status=1; fi
                           done; exit $status"
                    $<TARGET_FILE:gerotor> ${CMAKE_CURRENT_BINARY_DIR}/export-failed-write)
+  # The CAD module not found (here: named by GEROTOR_CAD_MODULE, not there) is a message and exit 1, no
+  # crash and no file; the binary's own look-up (next to it) is what every export test above uses.
+  add_test(NAME cli_export_without_module_exit_1
+           COMMAND sh -c "rm -f \"$1\"; out=$(GEROTOR_CAD_MODULE=/nonexistent/module.so \"$0\" export --svg \"$1\" 2>&1); rc=$?
+                          echo \"$out\"; echo \"exit $rc\"; test $rc -eq 1 && test ! -e \"$1\" &&
+                          echo \"$out\" | grep -q '^error: export: the CAD module /nonexistent/module.so could not be loaded: '"
+                   $<TARGET_FILE:gerotor> ${CMAKE_CURRENT_BINARY_DIR}/export-without-module.svg)
   set_tests_properties(cli_export_tiny_chordal_refused cli_export_huge_design_default_chordal
-                       cli_export_failed_write_keeps_old_file PROPERTIES LABELS cli)
+                       cli_export_failed_write_keeps_old_file cli_export_without_module_exit_1 PROPERTIES LABELS cli)
 endif()
+
+# Every command but export starts without OpenCASCADE and TBB: the gerotor binary links none of their
+# libraries (export loads them with its CAD module). ldd must have listed the C library.
+add_test(NAME cli_gerotor_links_no_opencascade
+         COMMAND sh -c "libraries=$(ldd \"$0\") || exit 1; echo \"$libraries\"; echo \"$libraries\" | grep -q 'libc\\.so' || exit 1
+                        ! echo \"$libraries\" | grep -E 'libTK|libtbb'"
+                 $<TARGET_FILE:gerotor>)
+set_tests_properties(cli_gerotor_links_no_opencascade PROPERTIES LABELS cli)
 
 # The CLI binary itself, as a user runs it: the exact exit code and what it prints.
 add_test(NAME cli_analyze_default COMMAND gerotor analyze)

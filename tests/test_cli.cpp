@@ -14,6 +14,14 @@
 #include "commands.hpp"
 #include "test_designs.hpp"
 
+#ifdef GEROTOR_HAVE_CAD
+#include <dlfcn.h>
+
+#include <cstdlib>
+
+#include "cad_export_module.hpp"
+#endif
+
 namespace gerotor {
 namespace {
 
@@ -194,6 +202,85 @@ TEST(Cli, ProfileWritesAnSvgWithEveryChamberAndContact) {
   EXPECT_FALSE(std::regex_search(svg, std::regex("(^|[^a-z])(nan|inf)([^a-z]|$)"))) << "a NaN or infinity in the drawing";
   EXPECT_NE(svg.find("shaft angle 12.50 deg"), std::string::npos);
 }
+
+// `gerotor export` runs its CAD part in a module it loads at run time (cli/cad_export_module.hpp); these
+// run it in this process, which finds the module where the build put it.
+#ifdef GEROTOR_HAVE_CAD
+struct ScopedEnvironment {
+  ScopedEnvironment(const char* name, const std::string& value) : name_(name) { ::setenv(name, value.c_str(), 1); }
+  ~ScopedEnvironment() { ::unsetenv(name_); }
+  ScopedEnvironment(const ScopedEnvironment&) = delete;
+  ScopedEnvironment& operator=(const ScopedEnvironment&) = delete;
+
+ private:
+  const char* name_;
+};
+
+TEST(CliExport, WritesEveryFormatThroughTheCadModule) {
+  const auto step = scratch("module.step"), dxf = scratch("module.dxf"), svg = scratch("module.svg");
+  const CliRun r = run({"export", "--step", step.string(), "--dxf", dxf.string(), "--svg", svg.string(), "--parts",
+                        "inner,outer,ports,housing", "--angle", "-350"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  EXPECT_EQ(r.out.rfind("Wrote " + step.string() + " (STEP, mm: inner,outer,ports,housing)\nWrote " + dxf.string() +
+                            " (DXF AC1015, mm: the rotors' profiles with true arcs and B-splines)\nWrote " + svg.string() +
+                            " (SVG, mm: the rotors' profiles with true arcs and Bezier pieces)\nShaft angle 10 deg; inner profile: "
+                            "periodic B-spline, ",
+                        0),
+            0U)
+      << r.out;
+  EXPECT_NE(r.out.find("outer rotor: true circular arcs\n"), std::string::npos) << r.out;
+  for (const auto& path : {step, dxf, svg}) EXPECT_GT(std::filesystem::file_size(path), 1000U) << path;
+}
+
+TEST(CliExport, AModuleThatCannotBeLoadedIsAnIoErrorAfterTheChecks) {
+  const ScopedEnvironment module(cli::cad_module_environment_variable, "/nonexistent/gerotor-cad.so");
+  const auto svg = scratch("no-module.svg");
+  std::filesystem::remove(svg);
+  CliRun r = run({"export", "--svg", svg.string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(r.err.rfind("error: export: the CAD module /nonexistent/gerotor-cad.so could not be loaded: /nonexistent/gerotor-cad.so: ", 0), 0U)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(svg));
+  // The arguments and the design are checked before the module is looked for: their own messages and codes.
+  r = run({"export", data("invalid-overlapping-arcs.json"), "--svg", svg.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err.find("CAD module"), std::string::npos) << r.err;
+  r = run({"export"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("export needs at least one of"), std::string::npos) << r.err;
+}
+
+TEST(CliExport, AModuleOfAnotherInterfaceVersionIsRefusedOnBothSides) {
+  {  // the CLI's side: a module that answers with another version
+    const ScopedEnvironment module(cli::cad_module_environment_variable, GEROTOR_FAKE_CAD_MODULE);
+    const CliRun r = run({"export", "--svg", scratch("fake-module.svg").string()});
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err, std::string("error: export: the CAD module ") + GEROTOR_FAKE_CAD_MODULE +
+                         " has interface version 0, this gerotor needs version 1 (a module of another build?)\n");
+  }
+  // The module's side: a request of another version is not read, and the reply is left as it was.
+  void* handle = ::dlopen(GEROTOR_CAD_MODULE_FILE, RTLD_NOW | RTLD_LOCAL);
+  ASSERT_NE(handle, nullptr) << ::dlerror();
+  const auto entry = reinterpret_cast<decltype(&gerotor_cad_export_entry)>(::dlsym(handle, cli::cad_export_entry_name));
+  ASSERT_NE(entry, nullptr);
+  cli::CadExportRequest request;  // no design, no rotors: reading them would crash
+  request.interface_version = cli::cad_export_interface_version + 1;
+  cli::CadExportReply reply;
+  reply.exit_code = 42;
+  EXPECT_EQ(entry(&request, &reply), cli::cad_export_interface_version);
+  EXPECT_EQ(reply.exit_code, 42);
+  EXPECT_TRUE(reply.out.empty() && reply.err.empty());
+}
+#else
+TEST(CliExport, WithoutOpenCascadeTheExportSaysSo) {
+  const CliRun r = run({"export", "--svg", scratch("no-cad.svg").string()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "error: this gerotor was built without OpenCASCADE (GEROTOR_BUILD_CAD=OFF)\n");
+}
+#endif
 
 }  // namespace
 }  // namespace gerotor
