@@ -19,6 +19,7 @@ add_library(gerotor_core
   src/nsga2.cpp
   src/optimize.cpp
   src/parameters.cpp
+  src/process.cpp
   src/units.cpp
   src/strict_json.cpp
   src/study.cpp

@@ -18,6 +18,7 @@
 #include <Message_PrinterOStream.hxx>
 
 #include "controller.hpp"
+#include "gerotor/process.hpp"
 #include "gerotor/file_io.hpp"
 #include "gerotor/units.hpp"
 #include "main_window.hpp"
@@ -26,6 +27,7 @@
 #include "plots_panel.hpp"
 
 int main(int argc, char** argv) {
+  gerotor::keep_freed_memory_for_reuse();  // every edit re-analyses the design
   // Before QApplication (STACK.md): the 3D view needs depth and stencil buffers.
   gerotor::gui::OcctView::setDefaultSurfaceFormat();
   QApplication app(argc, argv);
