@@ -3,6 +3,7 @@
 // Run: build/release/bench/gerotor_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
 #include <string>
 
 #include "gerotor/geometric_analysis.hpp"
@@ -10,6 +11,7 @@
 #include "gerotor/profile_svg.hpp"
 #include "gerotor/analyze.hpp"
 #include "gerotor/optimize.hpp"
+#include "gerotor/process.hpp"
 #include "gerotor/study.hpp"
 #include "gerotor/sweep.hpp"
 #include "test_designs.hpp"  // the tests' family of valid designs over Z
@@ -198,4 +200,14 @@ BENCHMARK_CAPTURE(design_evaluation, aerospace_Z9_arcs_default, "aerospace-fuel-
 BENCHMARK_CAPTURE(design_evaluation, automotive_Z7_arcs_exploration, "automotive-lube-pump.json", true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(design_evaluation, coolant_Z6_conjugate_exploration, "conjugate-coolant-pump.json", true)->Unit(benchmark::kMicrosecond);
 
-BENCHMARK_MAIN();
+// The allocator as the CLI, the GUI and the Python module set it (process.hpp), unless
+// GEROTOR_BENCH_DEFAULT_ALLOCATOR=1 asks for glibc's defaults (to measure what that setting saves).
+int main(int argc, char** argv) {
+  const char* defaults = std::getenv("GEROTOR_BENCH_DEFAULT_ALLOCATOR");
+  if (defaults == nullptr || std::string(defaults) != "1") gerotor::keep_freed_memory_for_reuse();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

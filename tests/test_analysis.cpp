@@ -209,6 +209,35 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
   EXPECT_GT(invalid, 300);
 }
 
+TEST(RevolutionTable, EveryCellFromChamberZerosCycleEqualsItsOwnEvaluation) {
+  // The table fills chamber k at φ_j from chamber 0 at phase j + k·N/(Z−1) (and the contact points
+  // by a tooth's turn, one tooth less after a wrap of the cycle). Each cell against the chamber's own
+  // area, rate and contact point at that angle: every test design, at 1° and at a step the table
+  // shortens for most Z (7°: 360/7 is not whole).
+  for (const double step_deg : {1.0, 7.5}) {
+    for (Design d : testing::all_test_designs()) {
+      d.resolution.angular_step_rad = step_deg * units::degree;
+      const auto rotors = RotorPair::build(d).value();
+      const auto table = analyze_geometry(rotors, d.operating).revolution;
+      const int Z = rotors.tooth_count();
+      const double scale = rotors.chamber_area(0, 0) * d.geometry.width_m, length = d.geometry.lobe_centre_radius_m;
+      double worst_volume = 0, worst_rate = 0, worst_point = 0;
+      for (std::size_t j = 0; j < table.angle_count(); ++j) {
+        const double phi = table.shaft_angle_rad[j];
+        for (int k = 0; k < Z; ++k) {
+          const std::size_t i = j * static_cast<std::size_t>(Z) + static_cast<std::size_t>(k);
+          worst_volume = std::max(worst_volume, std::abs(table.chamber_volume_m3[i] - d.geometry.width_m * rotors.chamber_area(k, phi)));
+          worst_rate = std::max(worst_rate, std::abs(table.chamber_area_rate_m2_per_rad[i] - rotors.chamber_area_rate(k, phi)));
+          worst_point = std::max(worst_point, norm(table.contact_point_inner_frame_m[i] - rotors.inner().point(rotors.contact_parameter_rad(k, phi))));
+        }
+      }
+      EXPECT_LT(worst_volume, 1e-12 * scale) << testing::label(d) << " at " << step_deg << " deg";
+      EXPECT_LT(worst_rate, 1e-12 * length * length) << testing::label(d);
+      EXPECT_LT(worst_point, 1e-12 * length) << testing::label(d);
+    }
+  }
+}
+
 TEST(RevolutionTable, HasOneRowPerStepAndZColumns) {
   Design d = testing::example_design("automotive-lube-pump.json");
   d.resolution.angular_step_rad = 2.5 * units::degree;

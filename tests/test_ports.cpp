@@ -6,7 +6,12 @@
 #include <numbers>
 
 #include "gerotor/geometric_analysis.hpp"
+#include <nlohmann/json.hpp>
+
+#include "gerotor/analyze.hpp"
 #include "gerotor/polygon.hpp"
+#include "gerotor/port_overlap.hpp"
+#include "gerotor/results_io.hpp"
 #include "gerotor/ports.hpp"
 #include "small_lobe_design.hpp"
 #include "test_designs.hpp"
@@ -74,6 +79,59 @@ TEST(Ports, TableOverlapsAgreeWithClipperOnEveryChamberAndAngle) {
       }
     }
   }
+}
+
+TEST(Ports, TheRevolutionStepMakesTheFlowPeriodAWholeNumberOfSteps) {
+  // revolution_step_rad: the largest step ≤ the requested one with Z−1 dividing the step count; the
+  // requested step itself, to the bit, when it already does.
+  for (int Z = 3; Z <= 25; ++Z) {
+    for (const double requested_deg : {0.25, 0.5, 1.0, 2.0, 2.5, 3.0, 10.0}) {
+      const double requested = requested_deg * units::degree;
+      const double step = revolution_step_rad(requested, Z);
+      const long long n = std::llround(2 * pi / step), n_requested = std::llround(2 * pi / requested);
+      EXPECT_NEAR(2 * pi / step, static_cast<double>(n), 1e-9 * static_cast<double>(n));
+      EXPECT_EQ(n % (Z - 1), 0) << Z << " " << requested_deg;
+      EXPECT_GE(n, n_requested);
+      EXPECT_LT(n, n_requested + (Z - 1)) << "not the least such count";
+      if (n_requested % (Z - 1) == 0) EXPECT_EQ(step, requested) << "a whole step must stay as given";
+    }
+  }
+  EXPECT_EQ(std::llround(2 * pi / revolution_step_rad(1.0 * units::degree, 8)), 364);
+}
+
+TEST(Ports, AShortenedStepGivesEveryChamberItsExactOverlapAtEveryAngle) {
+  // Z = 8 at 1°: 360 steps are not a whole number per flow period (360/7), the table has 364. Each
+  // cell must be the exact overlap of that chamber at that angle, computed on its own (contacts
+  // evaluated directly, not from the grid), and each chamber must repeat chamber 0 one period on.
+  Design d = testing::family_design(8, OuterRotorKind::circular_arc);
+  d.resolution.angular_step_rad = 1.0 * units::degree;
+  const auto rotors = RotorPair::build(d).value();
+  ASSERT_EQ(rotors.revolution_angle_count(), 364u);
+  const auto ports = build_ports(rotors, d.ports).value();
+  const auto table = port_table(rotors, ports).value();
+  ASSERT_EQ(table.angle_count(), 364u);
+  const ExactPortOverlap exact(rotors);
+  const std::array<PortRegion, 2> regions = port_regions(ports);
+  const double largest = rotors.chamber_area(0, -pi / 7);
+  double worst = 0;
+  for (std::size_t j = 0; j < table.angle_count(); ++j) {
+    for (int k = 0; k < 8; ++k) {
+      double areas[2];
+      exact.overlaps_m2(k, table.shaft_angle_rad[j], regions.data(), areas, 2);
+      worst = std::max({worst, std::abs(areas[0] - table.inlet_overlap_m2[table.index(j, k)]),
+                        std::abs(areas[1] - table.outlet_overlap_m2[table.index(j, k)])});
+      const std::size_t later = (j + 52 * static_cast<std::size_t>(k)) % table.angle_count();  // 52 steps a period
+      if (j + 52 * static_cast<std::size_t>(k) < table.angle_count()) {
+        EXPECT_EQ(table.connection[table.index(j, k)], table.connection[table.index(later, 0)]);
+      }
+    }
+  }
+  EXPECT_LT(worst, 1e-12 * largest);
+  // The results say which step they used and which was asked for.
+  const auto json = nlohmann::json::parse(analysis_to_json(analyze(d).value()));
+  EXPECT_NEAR(json["revolution"]["angular_step_deg"].get<double>(), 360.0 / 364, 1e-12);
+  EXPECT_EQ(json["revolution"]["requested_angular_step_deg"].get<double>(), 1.0);
+  EXPECT_EQ(json["revolution"]["shaft_angle_deg"].size(), 364u);
 }
 
 TEST(Ports, SmallLobeRadiusTableAgreesWithClipperAndFollowsTheRates) {

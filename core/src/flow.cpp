@@ -12,9 +12,11 @@ constexpr double pi = std::numbers::pi;
 
 /// Mean polar radius of a closed polyline about `centre`, weighted by polar angle (∮ r dβ / 2π). The
 /// polyline repeats `periods` times round the centre (turned), each period the same number of points:
-/// one period's edges give the mean.
+/// one period's edges give the mean. `polygon` may hold just one period and the next period's first
+/// point (periods = 0: its edges in order, no closing edge).
 double mean_polar_radius(const std::vector<Vec2>& polygon, Vec2 centre, std::size_t periods) {
-  const std::size_t edges = polygon.size() % periods == 0 ? polygon.size() / periods : polygon.size();
+  const std::size_t edges = periods == 0 ? polygon.size() - 1
+                                         : (polygon.size() % periods == 0 ? polygon.size() / periods : polygon.size());
   double weighted = 0, turned = 0;
   for (std::size_t i = 0; i < edges; ++i) {
     const Vec2 a = polygon[i] - centre, b = polygon[(i + 1) % polygon.size()] - centre;
@@ -23,6 +25,19 @@ double mean_polar_radius(const std::vector<Vec2>& polygon, Vec2 centre, std::siz
     turned += d_beta;
   }
   return turned != 0 ? weighted / turned : 0.0;
+}
+
+/// The first period of OuterProfile::polyline (lobe 0's arc, the root piece of gap 0) and the first
+/// point of the next: the same points, without the other Z−1 periods.
+std::vector<Vec2> outer_period_points(const OuterProfile& outer, int samples_per_arc) {
+  const double t_j = outer.junction_angle_rad();
+  const std::vector<Vec2>& root = outer.root_piece();
+  std::vector<Vec2> points;
+  points.reserve(static_cast<std::size_t>(samples_per_arc) + root.size());
+  for (int i = 0; i < samples_per_arc; ++i) points.push_back(outer.lobe_point(0, (2 * pi - t_j) + (2 * t_j - 2 * pi) * i / samples_per_arc));
+  for (std::size_t i = 0; i + 1 < root.size(); ++i) points.push_back(root[i]);
+  points.push_back(outer.lobe_point(1, 2 * pi - t_j));
+  return points;
 }
 
 double irregularity(const std::vector<double>& values) {
@@ -141,8 +156,8 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
   }
   // Z−1 inner teeth, Z outer lobes; the inner grid samples each tooth alike.
   flow.inner_profile_mean_radius_m = mean_polar_radius(rotors.inner_grid_points(), {0, 0}, static_cast<std::size_t>(Z - 1));
-  flow.outer_profile_mean_radius_m = mean_polar_radius(rotors.outer().polyline(rotors.resolution().profile_samples_per_tooth),
-                                                       {0, 0}, static_cast<std::size_t>(Z));
+  flow.outer_profile_mean_radius_m = mean_polar_radius(outer_period_points(rotors.outer(), rotors.resolution().profile_samples_per_tooth),
+                                                       {0, 0}, 0);
   return flow;
 }
 

@@ -206,23 +206,41 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   table.ideal_flow_m3_s.resize(count);
   table.chamber_area_rate_m2_per_rad.resize(count * static_cast<std::size_t>(Z));
   table.contact_point_inner_frame_m.resize(count * static_cast<std::size_t>(Z));
-  std::vector<double> areas(static_cast<std::size_t>(Z)), rates(static_cast<std::size_t>(Z));
-  std::vector<InnerProfile::ContactSample> contacts(static_cast<std::size_t>(Z));
-  const ContactGrid& grid = rotors.contact_grid();  // one sample per inner-tooth phase, when the step allows
+  // Chamber k at φ_j is chamber 0 at phase j + k·s steps, s = N/(Z−1) a whole number
+  // (revolution_step_rad): chamber 0's areas and rates over its cycle of s·Z steps serve every cell.
+  const auto z = static_cast<std::size_t>(Z);
+  const std::size_t shift = count / (z - 1), cycle = shift * z;
+  const ContactGrid& grid = rotors.contact_grid();  // one sample per inner-tooth phase
+  std::vector<double> cycle_area(cycle), cycle_rate(cycle);
+  std::vector<Vec2> cycle_contact(cycle);  // chamber 0's first contact, inner frame
+  for (std::size_t m = 0; m < cycle; ++m) {
+    const auto phase = static_cast<long long>(m);
+    const double phi = step * static_cast<double>(m);
+    const InnerProfile::ContactSample a = rotors.grid_contact(grid.index(0, phase)), b = rotors.grid_contact(grid.index(1, phase));
+    cycle_contact[m] = a.point;
+    cycle_area[m] = rotors.chamber_area_between(phi, a, b);
+    // Rate formula (docs/geometry.md §Rate formula): dA/dφ = (|Q_1 − I|² − |Q_0 − I|²)/(2Z), inner frame.
+    const Vec2 pitch = rotate(Vec2{-g.inner_pitch_radius_m(), 0}, -phi);
+    cycle_rate[m] = (norm_squared(b.point - pitch) - norm_squared(a.point - pitch)) / (2.0 * Z);
+  }
+  // The contact on lobe k at φ_j is at θ = (2πk − φ_j)/Z, chamber 0's first contact at phase
+  // m = j + k·s (θ = −φ_m/Z) plus 2πk/(Z−1): that point turned by 2πk/(Z−1) about the inner centre
+  // (j + k·s < 2·cycle: at most one wrap).
+  std::vector<Vec2> tooth_turn(z);
+  for (std::size_t k = 0; k < z; ++k) tooth_turn[k] = polar(1, 2 * pi * static_cast<double>(k) / static_cast<double>(z - 1));
   std::size_t min_index = 0, max_index = 0;
   for (std::size_t j = 0; j < count; ++j) {
-    const double phi = 2 * pi * static_cast<double>(j) / static_cast<double>(count);
-    table.shaft_angle_rad[j] = phi;
-    for (int k = 0; k < Z; ++k) {
-      contacts[static_cast<std::size_t>(k)] = rotors.grid_contact(grid.index(k, static_cast<long long>(j)));
-      table.contact_point_inner_frame_m[j * static_cast<std::size_t>(Z) + static_cast<std::size_t>(k)] =
-          contacts[static_cast<std::size_t>(k)].point;
-    }
-    rotors.chamber_areas_and_rates(phi, contacts.data(), areas.data(), rates.data());
-    for (int k = 0; k < Z; ++k) {
-      const std::size_t index = j * static_cast<std::size_t>(Z) + static_cast<std::size_t>(k);
-      table.chamber_volume_m3[index] = g.width_m * areas[static_cast<std::size_t>(k)];
-      table.chamber_area_rate_m2_per_rad[index] = rates[static_cast<std::size_t>(k)];
+    table.shaft_angle_rad[j] = 2 * pi * static_cast<double>(j) / static_cast<double>(count);
+    double shrinking = 0;
+    for (std::size_t k = 0; k < z; ++k) {
+      const std::size_t index = j * z + k, unwrapped = j + k * shift;
+      const bool wrapped = unwrapped >= cycle;  // a cycle later: one tooth further round (θ − 2π/(Z−1))
+      const std::size_t m = wrapped ? unwrapped - cycle : unwrapped;
+      const Vec2 turn = tooth_turn[wrapped ? k - 1 : k];
+      table.contact_point_inner_frame_m[index] = rotate(cycle_contact[m], turn.x, turn.y);
+      table.chamber_volume_m3[index] = g.width_m * cycle_area[m];
+      table.chamber_area_rate_m2_per_rad[index] = cycle_rate[m];
+      shrinking += std::max(0.0, -cycle_rate[m]);
       // Extremes recur by symmetry (every chamber, every 360°/(Z−1)); ties within rounding keep the
       // first, so the reported shaft angle is the smallest one in [0, 2π) and the chamber the lowest.
       const double tie = 1e-12 * table.chamber_volume_m3[max_index];
@@ -230,13 +248,10 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
       if (table.chamber_volume_m3[index] > table.chamber_volume_m3[max_index] + tie) max_index = index;
     }
     // Eq. 3 with ideal ports: every shrinking chamber delivers (docs/flow-models.md §Theoretical flow).
-    double shrinking = 0;
-    for (double rate : rates) shrinking += std::max(0.0, -rate);
     table.ideal_flow_m3_s[j] = operating.speed_rad_s * g.width_m * shrinking;
   }
 
   GeometricSummary& sum = analysis.summary;
-  const auto z = static_cast<std::size_t>(Z);
   sum.minimum = refine_extreme(rotors, static_cast<int>(min_index % z), table.shaft_angle_rad[min_index / z], step, true);
   sum.maximum = refine_extreme(rotors, static_cast<int>(max_index % z), table.shaft_angle_rad[max_index / z], step, false);
   // Z chambers, each (Z−1)/Z of a cycle per shaft turn (docs/geometry.md §Displacement).

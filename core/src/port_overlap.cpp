@@ -765,11 +765,39 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
                                    const InnerProfile::ContactSample& contact_b, const PortRegion* ports, double* areas,
                                    int port_count, EdgeTrack* tracks) const {
   const Placement at(*rotors_, shaft_angle_rad, {&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()});
+  const double inner_root = rotors_->inner().root_radius_m(), outer_root = rotors_->outer().root_radius_m();
+  bool polar_for_all = polar_;
+  for (int i = 0; i < port_count && polar_for_all; ++i) polar_for_all = !radial_bounds_cut(ports[i], inner_root, outer_root);
+  if (polar_for_all) {
+    // The chamber's span about c from its contacts' polar angles, as in overlaps_at_angle: a chamber
+    // that no edge cuts is wholly inside or outside each port, and needs no boundary.
+    const Vec2 c = rotors_->outer_centre();
+    const Vec2 qa = at.to_fixed(contact_a.point) - c, qb = at.to_fixed(contact_b.point) - c;
+    const double pitch = two_pi / rotors_->tooth_count();
+    const double middle = rotors_->outer_angle_rad(shaft_angle_rad) + pitch * chamber + 0.5 * pitch;
+    const double alpha_a = unwrap_near(std::atan2(qa.y, qa.x), middle), alpha_b = unwrap_near(std::atan2(qb.y, qb.x), middle);
+    bool cut = false;
+    double whole = std::numeric_limits<double>::quiet_NaN();
+    for (int i = 0; i < port_count && !cut; ++i) {
+      areas[i] = 0;
+      if (!(alpha_b > alpha_a)) continue;  // an empty chamber
+      const double open = unwrap_near(ports[i].open_rad, middle), span = ports[i].close_rad - ports[i].open_rad;
+      for (const double shift : {0.0, -two_pi}) {
+        const double low = open + shift, high = low + span;
+        if (low <= alpha_a && high >= alpha_b) {
+          if (std::isnan(whole)) whole = rotors_->chamber_area_between(shaft_angle_rad, contact_a, contact_b);
+          areas[i] += whole;
+        } else if (high > alpha_a && low < alpha_b) {
+          cut = true;
+        }
+      }
+    }
+    if (!cut) return;
+  }
   const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad, contact_a, contact_b);
   std::optional<Workspace> workspace;
   std::optional<PolarChamber> polar;
   const PolarChamber::LobeTangent tangent{lobe_tangent_angle_rad_, tangent_polar_offset_rad_, tangent_point_from_c_m_};
-  const double inner_root = rotors_->inner().root_radius_m(), outer_root = rotors_->outer().root_radius_m();
   for (int i = 0; i < port_count; ++i) {
     const PortRegion& port = ports[i];
     if (polar_ && !radial_bounds_cut(port, inner_root, outer_root)) {

@@ -232,49 +232,36 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   table.inlet_overlap_m2.assign(cells, 0.0);
   table.outlet_overlap_m2.assign(cells, 0.0);
 
-  // Chamber k at φ is chamber 0 at φ + 2πk/(Z−1) (one inner and one outer pitch on): when that shift
-  // is a whole number of steps, one pass of chamber 0 over its cycle serves every chamber.
+  // Chamber k at φ is chamber 0 at φ + 2πk/(Z−1) (one inner and one outer pitch on), a whole number
+  // of steps (revolution_step_rad): one pass of chamber 0 over its cycle serves every chamber.
   const double shift_steps = 2 * pi / (Z - 1) / step;
-  const bool commensurate = std::abs(shift_steps - std::round(shift_steps)) < 1e-9;
-  const auto shift = commensurate ? static_cast<std::size_t>(std::llround(shift_steps)) : std::size_t{0};
+  if (std::abs(shift_steps - std::round(shift_steps)) > 1e-9 || shift_steps < 0.5) {
+    return Result<PortTable>::failure(rule::internal_error,
+                                      strprintf("the angular step %.6g deg is not a whole fraction of the flow period",
+                                                step / units::degree));
+  }
+  const auto shift = static_cast<std::size_t>(std::llround(shift_steps));
   const std::size_t cycle = shift * static_cast<std::size_t>(Z);  // chamber 0's cycle in steps
   // Exact overlaps (port_overlap.hpp): Green's theorem on the chamber's true boundary, no polygons.
   const ExactPortOverlap exact(rotors);
   const std::array<PortRegion, 2> regions = port_regions(ports);
-  if (commensurate) {
-    // Chamber 0 at φ_m = m·Δφ has its contacts at grid indices −m and N − m (θ_0 and θ_1).
-    const ContactGrid& grid = rotors.contact_grid();
-    std::vector<double> inlet(cycle), outlet(cycle);
-    std::array<EdgeTrack, 4> tracks{};  // each edge's crossing, step to step
-    for (std::size_t m = 0; m < cycle; ++m) {
-      double areas[2];
-      const auto phase = static_cast<long long>(m);
-      for (EdgeTrack& track : tracks) track.current = phase;
-      exact.overlaps_m2(0, static_cast<double>(m) * step, rotors.grid_contact(grid.index(0, phase)),
-                        rotors.grid_contact(grid.index(1, phase)), regions.data(), areas, 2, tracks.data());
-      inlet[m] = areas[0], outlet[m] = areas[1];
-    }
-    for (std::size_t j = 0; j < count; ++j) {
-      for (int k = 0; k < Z; ++k) {
-        const std::size_t m = (j + static_cast<std::size_t>(k) * shift) % cycle;
-        table.inlet_overlap_m2[table.index(j, k)] = inlet[m];
-        table.outlet_overlap_m2[table.index(j, k)] = outlet[m];
-      }
-    }
-  } else {
-    // Every chamber at every angle, all of one angle at once from the grid's contacts.
-    const ContactGrid& grid = rotors.contact_grid();
-    std::vector<InnerProfile::ContactSample> contacts(static_cast<std::size_t>(Z) + 1);
-    std::vector<double> areas(2 * static_cast<std::size_t>(Z));
-    std::array<EdgeTrack, 4> tracks{};  // each edge's crossing, step to step
-    for (std::size_t j = 0; j < count; ++j) {
-      for (int k = 0; k <= Z; ++k) contacts[static_cast<std::size_t>(k)] = rotors.grid_contact(grid.index(k, static_cast<long long>(j)));
-      for (EdgeTrack& track : tracks) track.current = static_cast<long long>(j);
-      exact.overlaps_at_angle(table.shaft_angle_rad[j], contacts.data(), regions.data(), 2, areas.data(), tracks.data());
-      for (int k = 0; k < Z; ++k) {
-        table.inlet_overlap_m2[table.index(j, k)] = areas[2 * static_cast<std::size_t>(k)];
-        table.outlet_overlap_m2[table.index(j, k)] = areas[2 * static_cast<std::size_t>(k) + 1];
-      }
+  // Chamber 0 at φ_m = m·Δφ has its contacts at grid indices −m and N − m (θ_0 and θ_1).
+  const ContactGrid& grid = rotors.contact_grid();
+  std::vector<double> inlet(cycle), outlet(cycle);
+  std::array<EdgeTrack, 4> tracks{};  // each edge's crossing, step to step
+  for (std::size_t m = 0; m < cycle; ++m) {
+    double areas[2];
+    const auto phase = static_cast<long long>(m);
+    for (EdgeTrack& track : tracks) track.current = phase;
+    exact.overlaps_m2(0, static_cast<double>(m) * step, rotors.grid_contact(grid.index(0, phase)),
+                      rotors.grid_contact(grid.index(1, phase)), regions.data(), areas, 2, tracks.data());
+    inlet[m] = areas[0], outlet[m] = areas[1];
+  }
+  for (std::size_t j = 0; j < count; ++j) {
+    for (int k = 0; k < Z; ++k) {
+      const std::size_t m = (j + static_cast<std::size_t>(k) * shift) % cycle;
+      table.inlet_overlap_m2[table.index(j, k)] = inlet[m];
+      table.outlet_overlap_m2[table.index(j, k)] = outlet[m];
     }
   }
 
@@ -300,39 +287,16 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   // ψ = φ_j + 2πk/(Z−1) of chamber 0's cycle 2πZ/(Z−1); in phase order, the cell before a cell is the
   // chamber one step earlier (cyclically: the cycle repeats).
   table.pressure_side = table.connection;
-  if (commensurate) {
-    // Phase m = j + k·shift (steps of chamber 0's cycle): cell (m mod shift, m div shift) has it, and
-    // one step back in phase is one step back in time. No sort: index arithmetic.
-    std::vector<PortSide> by_phase(cycle);
-    for (std::size_t m = 0; m < cycle; ++m) by_phase[m] = table.connection[table.index(m % shift, static_cast<int>(m / shift))];
-    std::vector<PortSide> side_by_phase(cycle);
-    for (std::size_t m = 0; m < cycle; ++m) {
-      side_by_phase[m] = pressure_side([&](std::size_t back) { return by_phase[(m + cycle - back % cycle) % cycle]; }, cycle - 1);
-    }
-    for (std::size_t j = 0; j < count; ++j) {
-      for (int k = 0; k < Z; ++k) table.pressure_side[table.index(j, k)] = side_by_phase[(j + static_cast<std::size_t>(k) * shift) % cycle];
-    }
-    return table;
+  // Phase m = j + k·shift (steps of chamber 0's cycle): cell (m mod shift, m div shift) has it, and
+  // one step back in phase is one step back in time. No sort: index arithmetic.
+  std::vector<PortSide> by_phase(cycle);
+  for (std::size_t m = 0; m < cycle; ++m) by_phase[m] = table.connection[table.index(m % shift, static_cast<int>(m / shift))];
+  std::vector<PortSide> side_by_phase(cycle);
+  for (std::size_t m = 0; m < cycle; ++m) {
+    side_by_phase[m] = pressure_side([&](std::size_t back) { return by_phase[(m + cycle - back % cycle) % cycle]; }, cycle - 1);
   }
-  // In units of Δφ/(Z−1) the phase is the integer j·(Z−1) + k·N modulo N·Z (chamber 0's cycle): a
-  // counting sort orders the cells by it, cells of equal phase (the same state) in index order.
-  const std::size_t z1 = static_cast<std::size_t>(Z - 1), cycle_units = count * static_cast<std::size_t>(Z);
-  std::vector<std::size_t> start(cycle_units + 1, 0), phase_of(cells);
   for (std::size_t j = 0; j < count; ++j) {
-    for (int k = 0; k < Z; ++k) {
-      const std::size_t phase = (j * z1 + static_cast<std::size_t>(k) * count) % cycle_units;
-      phase_of[table.index(j, k)] = phase;
-      ++start[phase + 1];
-    }
-  }
-  for (std::size_t p = 0; p < cycle_units; ++p) start[p + 1] += start[p];
-  std::vector<std::size_t> by_phase(cells);
-  for (std::size_t i = 0; i < cells; ++i) by_phase[start[phase_of[i]]++] = i;
-  for (std::size_t position = 0; position < cells; ++position) {
-    const std::size_t i = by_phase[position];
-    if (table.connection[i] != PortSide::none) continue;
-    table.pressure_side[i] = pressure_side(
-        [&](std::size_t back) { return table.connection[by_phase[(position + cells - back % cells) % cells]]; }, cells - 1);
+    for (int k = 0; k < Z; ++k) table.pressure_side[table.index(j, k)] = side_by_phase[(j + static_cast<std::size_t>(k) * shift) % cycle];
   }
   return table;
 }

@@ -147,7 +147,12 @@ std::string analysis_to_json(const Analysis& analysis) {
   root["headline_leakage_model"] = to_string(design.leakage.model);
   const RevolutionTable& t = a.revolution;
   nlohmann::ordered_json revolution;
-  revolution["angular_step_deg"] = design.resolution.angular_step_rad / units::degree;
+  // The table's step (revolution_step_rad), and the requested one where that had to be shortened.
+  const double step_rad = analysis.rotors().resolution().angular_step_rad;
+  revolution["angular_step_deg"] = step_rad / units::degree;
+  if (step_rad != design.resolution.angular_step_rad) {
+    revolution["requested_angular_step_deg"] = design.resolution.angular_step_rad / units::degree;
+  }
   std::vector<double> angles;
   std::vector<std::vector<double>> volumes;
   std::vector<double> flows, theoretical, real;

@@ -80,8 +80,24 @@ InnerProfile::ContactSample ContactGrid::at(long long n, const InnerProfile& inn
   return sample;
 }
 
+double revolution_step_rad(double requested_step_rad, int tooth_count) {
+  const long long teeth = std::max(1, tooth_count - 1);
+  const long long requested = std::max(1LL, std::llround(2 * pi / requested_step_rad));
+  if (requested % teeth == 0) return requested_step_rad;  // already whole: the step as given, to the bit
+  const long long steps = (requested + teeth - 1) / teeth * teeth;
+  return 2 * pi / static_cast<double>(steps);
+}
+
+namespace {
+Resolution with_revolution_step(Resolution resolution, int tooth_count) {
+  resolution.angular_step_rad = revolution_step_rad(resolution.angular_step_rad, tooth_count);
+  return resolution;
+}
+}  // namespace
+
 RotorPair::RotorPair(const Design& design, InnerProfile inner, OuterProfile outer)
-    : geometry_(design.geometry), resolution_(design.resolution), inner_(std::move(inner)), outer_(std::move(outer)),
+    : geometry_(design.geometry), resolution_(with_revolution_step(design.resolution, design.geometry.tooth_count)),
+      inner_(std::move(inner)), outer_(std::move(outer)),
       contact_grid_(inner_, geometry_.tooth_count,
                     static_cast<std::size_t>(std::llround(2 * pi / resolution_.angular_step_rad))) {
   // One tooth sampled, the others by the profile's symmetry: P(θ + 2π/(Z−1)) is P(θ) turned by 2π/(Z−1).

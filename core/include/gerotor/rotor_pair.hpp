@@ -64,12 +64,22 @@ class ContactGrid {
   std::vector<Vec2> turns_;  ///< (cos, sin) of m·2π/(Z−1), m = 0 … Z−2
 };
 
+/// The revolution table's angular step for a requested step (which divides 360°): the largest step
+/// no longer than it that makes a flow period 360°/(Z−1) a whole number of steps, 2π/N with N the
+/// least multiple of Z−1 not below round(2π/requested). Chamber k at φ is then chamber 0 at φ plus a
+/// whole number of steps, so every chamber passes through the same sampled phases (its openings,
+/// closings and extremes at the same points of its cycle) and one pass of chamber 0 over its cycle
+/// serves the whole table. Z = 8 at 1°: 364 steps of 0.989°; Z = 9 at 1°: 360 steps, unchanged.
+[[nodiscard]] double revolution_step_rad(double requested_step_rad, int tooth_count);
+
 class RotorPair {
  public:
   /// Validates the design (all rules) and builds both profiles.
   static Result<RotorPair> build(const Design& design);
 
   [[nodiscard]] const RotorGeometry& geometry() const { return geometry_; }
+  /// The design's resolution with the revolution table's step (revolution_step_rad) in place of the
+  /// requested one.
   [[nodiscard]] const Resolution& resolution() const { return resolution_; }
   [[nodiscard]] const InnerProfile& inner() const { return inner_; }
   [[nodiscard]] const OuterProfile& outer() const { return outer_; }
@@ -96,6 +106,12 @@ class RotorPair {
   void chamber_areas(double shaft_angle_rad, std::vector<double>& areas) const;
   /// Rate dA_k/dφ of chamber k from its two contact points.
   [[nodiscard]] double chamber_area_rate(int chamber, double shaft_angle_rad) const;
+  /// Area (exact) of the chamber between two contact samples at φ: `start` on lobe k, `end` on lobe
+  /// k+1 (its area primitive continued past a turn for the last chamber, as the ContactGrid gives it).
+  [[nodiscard]] double chamber_area_between(double shaft_angle_rad, const InnerProfile::ContactSample& start,
+                                            const InnerProfile::ContactSample& end) const {
+    return chamber_area_from(rotate(outer_centre(), -shaft_angle_rad), start, end);
+  }
   /// Area of chamber k at φ (exact).
   [[nodiscard]] double chamber_area(int chamber, double shaft_angle_rad) const;
 
@@ -115,7 +131,7 @@ class RotorPair {
   [[nodiscard]] const std::vector<Vec2>& inner_grid_points() const { return inner_grid_points_; }
   /// Sum of all chamber areas, constant over the angle: outer enclosed area − inner enclosed area.
   [[nodiscard]] double chamber_area_sum_m2() const;
-  /// The number of steps of the revolution table, round(2π/Δφ) of the resolution.
+  /// The number of steps of the revolution table, 2π/revolution_step_rad: a multiple of Z−1.
   [[nodiscard]] std::size_t revolution_angle_count() const { return contact_grid_.angle_count(); }
   /// Contact samples on the revolution table's grid (ContactGrid): the contact on lobe k at φ_j is
   /// grid_contact(contact_grid().index(k, j)).
