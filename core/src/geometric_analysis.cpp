@@ -8,6 +8,7 @@
 #include <functional>
 #include <numbers>
 
+#include "gerotor/angle_walk.hpp"
 #include "gerotor/validation.hpp"
 
 namespace gerotor {
@@ -213,14 +214,15 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   const ContactGrid& grid = rotors.contact_grid();  // one sample per inner-tooth phase
   std::vector<double> cycle_area(cycle), cycle_rate(cycle);
   std::vector<Vec2> cycle_contact(cycle);  // chamber 0's first contact, inner frame
+  AngleWalk turn_back(0, -step);  // e^{−iφ_m}
   for (std::size_t m = 0; m < cycle; ++m) {
     const auto phase = static_cast<long long>(m);
-    const double phi = step * static_cast<double>(m);
+    const Vec2 back = turn_back.next();
     const InnerProfile::ContactSample a = rotors.grid_contact(grid.index(0, phase)), b = rotors.grid_contact(grid.index(1, phase));
     cycle_contact[m] = a.point;
-    cycle_area[m] = rotors.chamber_area_between(phi, a, b);
+    cycle_area[m] = rotors.chamber_area_between(back, a, b);
     // Rate formula (docs/geometry.md §Rate formula): dA/dφ = (|Q_1 − I|² − |Q_0 − I|²)/(2Z), inner frame.
-    const Vec2 pitch = rotate(Vec2{-g.inner_pitch_radius_m(), 0}, -phi);
+    const Vec2 pitch = -g.inner_pitch_radius_m() * back;
     cycle_rate[m] = (norm_squared(b.point - pitch) - norm_squared(a.point - pitch)) / (2.0 * Z);
   }
   // The contact on lobe k at φ_j is at θ = (2πk − φ_j)/Z, chamber 0's first contact at phase

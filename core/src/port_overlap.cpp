@@ -522,11 +522,15 @@ class PolarChamber {
     Vec2 point_from_c{};  ///< for the + sign
   };
 
-  PolarChamber(const Placement& at, const ChamberBoundary& b, const LobeTangent& tangent)
-      : at_(at), b_(b), tangent_(tangent), c_(at.outer_centre()), middle_(b.gap_centre) {
-    const Vec2 qa = b.curves[0].first - c_, qb = b.curves[2].last - c_;
-    alpha_a_ = unwrap_near(std::atan2(qa.y, qa.x), middle_);
-    alpha_b_ = unwrap_near(std::atan2(qb.y, qb.x), middle_);
+  /// `alpha_a`, `alpha_b`: the contacts' polar angles about c unwrapped near the gap's centre, when
+  /// known already (else NaN: from the boundary).
+  PolarChamber(const Placement& at, const ChamberBoundary& b, const LobeTangent& tangent, double alpha_a, double alpha_b)
+      : at_(at), b_(b), tangent_(tangent), c_(at.outer_centre()), middle_(b.gap_centre), alpha_a_(alpha_a), alpha_b_(alpha_b) {
+    if (std::isnan(alpha_a_) || std::isnan(alpha_b_)) {
+      const Vec2 qa = b.curves[0].first - c_, qb = b.curves[2].last - c_;
+      alpha_a_ = unwrap_near(std::atan2(qa.y, qa.x), middle_);
+      alpha_b_ = unwrap_near(std::atan2(qb.y, qb.x), middle_);
+    }
   }
 
   /// Overlap with the sector [open, open + span] about c (span ≤ 2π); `tracks` (optional): the
@@ -650,6 +654,8 @@ class PolarChamber {
     double low = inner.end, high = inner.begin;  // θ_a, θ_b
     double theta = low + (beta - alpha_a_) / (alpha_b_ - alpha_a_) * (high - low);
     double predicted = 0;
+    double evaluated_theta = std::numeric_limits<double>::quiet_NaN();  // the last Newton evaluation
+    Vec2 evaluated_turn_theta{}, evaluated_turn_u{};
     if (track && track->predict(predicted)) {  // the same crossing one step on, perhaps a turn of θ away
       predicted = unwrap_near(predicted, 0.5 * (low + high));
       if (predicted > low && predicted < high) theta = predicted;
@@ -657,6 +663,7 @@ class PolarChamber {
     if (alpha_b_ - alpha_a_ < 0.9 * pi) {
       for (int iteration = 0; iteration < 60; ++iteration) {
         const InnerProfile::PointAndDerivative p = profile.point_and_derivative(theta);
+        evaluated_theta = theta, evaluated_turn_theta = p.turn_theta, evaluated_turn_u = p.turn_u;
         const double level = cross(u_local, p.point - c_local), slope = cross(u_local, p.derivative);
         if (level == 0) break;
         (level < 0 ? low : high) = theta;
@@ -680,8 +687,23 @@ class PolarChamber {
       theta = illinois_root(level, low, level_of(inner.last), high, level_of(inner.first));
     }
     if (track) track->record(theta);
-    const InnerProfile::ContactSample sample = profile.contact_sample(theta);
+    // The last Newton step is small: e^{iθ} and e^{iu} from the last evaluation's, turned by the step
+    // (its sine and cosine by their series, exact to rounding below 1e-3), not afresh.
+    const double delta = theta - evaluated_theta;
+    const int teeth = at_.rotors().tooth_count() - 1;
+    const InnerProfile::ContactSample sample =
+        std::abs(delta) * teeth < 1e-3 ? profile.contact_sample(theta, small_turn(evaluated_turn_theta, delta),
+                                                                small_turn(evaluated_turn_u, teeth * delta))
+                                       : profile.contact_sample(theta);
     return {sample.primitive, at_.to_fixed(sample.point)};
+  }
+
+  /// e^{i(a + δ)} from e^{ia} for |δ| < 1e-3: cos δ and sin δ by their series to δ⁷ (error < 1e-24).
+  static Vec2 small_turn(Vec2 turn, double delta) {
+    const double d2 = delta * delta;
+    const double cos_delta = 1 - d2 / 2 * (1 - d2 / 12 * (1 - d2 / 30));
+    const double sin_delta = delta * (1 - d2 / 6 * (1 - d2 / 20 * (1 - d2 / 42)));
+    return rotate(turn, cos_delta, sin_delta);
   }
 
   const Placement& at_;
@@ -768,6 +790,7 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
   const double inner_root = rotors_->inner().root_radius_m(), outer_root = rotors_->outer().root_radius_m();
   bool polar_for_all = polar_;
   for (int i = 0; i < port_count && polar_for_all; ++i) polar_for_all = !radial_bounds_cut(ports[i], inner_root, outer_root);
+  double alpha_a = std::numeric_limits<double>::quiet_NaN(), alpha_b = alpha_a;
   if (polar_for_all) {
     // The chamber's span about c from its contacts' polar angles, as in overlaps_at_angle: a chamber
     // that no edge cuts is wholly inside or outside each port, and needs no boundary.
@@ -775,7 +798,7 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
     const Vec2 qa = at.to_fixed(contact_a.point) - c, qb = at.to_fixed(contact_b.point) - c;
     const double pitch = two_pi / rotors_->tooth_count();
     const double middle = rotors_->outer_angle_rad(shaft_angle_rad) + pitch * chamber + 0.5 * pitch;
-    const double alpha_a = unwrap_near(std::atan2(qa.y, qa.x), middle), alpha_b = unwrap_near(std::atan2(qb.y, qb.x), middle);
+    alpha_a = unwrap_near(std::atan2(qa.y, qa.x), middle), alpha_b = unwrap_near(std::atan2(qb.y, qb.x), middle);
     bool cut = false;
     double whole = std::numeric_limits<double>::quiet_NaN();
     for (int i = 0; i < port_count && !cut; ++i) {
@@ -785,7 +808,7 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
       for (const double shift : {0.0, -two_pi}) {
         const double low = open + shift, high = low + span;
         if (low <= alpha_a && high >= alpha_b) {
-          if (std::isnan(whole)) whole = rotors_->chamber_area_between(shaft_angle_rad, contact_a, contact_b);
+          if (std::isnan(whole)) whole = rotors_->chamber_area_between(at.to_inner({1, 0}), contact_a, contact_b);
           areas[i] += whole;
         } else if (high > alpha_a && low < alpha_b) {
           cut = true;
@@ -801,7 +824,7 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
   for (int i = 0; i < port_count; ++i) {
     const PortRegion& port = ports[i];
     if (polar_ && !radial_bounds_cut(port, inner_root, outer_root)) {
-      if (!polar) polar.emplace(at, boundary, tangent);
+      if (!polar) polar.emplace(at, boundary, tangent, alpha_a, alpha_b);
       areas[i] = polar->overlap(port.open_rad, port.close_rad - port.open_rad, tracks ? tracks + 2 * i : nullptr);
     } else {
       if (!workspace) workspace.emplace();
@@ -862,7 +885,7 @@ void ExactPortOverlap::overlaps_at_angle(double shaft_angle_rad, const InnerProf
       if (!cut) continue;
       if (!chamber) {
         boundary.emplace(chamber_boundary(at, junction_polar_angle_rad_, k, shaft_angle_rad, contacts[k], contacts[k + 1]));
-        chamber.emplace(at, *boundary, tangent);
+        chamber.emplace(at, *boundary, tangent, alpha_a, alpha_b);
       }
       area = chamber->overlap(ports[i].open_rad, span, tracks ? tracks + 2 * i : nullptr);
     }

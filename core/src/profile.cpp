@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gerotor/angle_walk.hpp"
 #include "gerotor/text.hpp"
 #include "gerotor/validation.hpp"
 
@@ -14,23 +15,6 @@ namespace gerotor {
 namespace {
 
 constexpr double pi = std::numbers::pi;
-
-/// e^{i(start + j·step)} for j = 0, 1, 2, …: one complex product per step, afresh from sin and cos
-/// every 32 steps (the products' rounding, ~1e-16 each, stays below 4e-15).
-class AngleWalk {
- public:
-  AngleWalk(double start, double step) : start_(start), step_(step), turn_(polar(1, step)) {}
-  Vec2 next() {
-    value_ = j_ % 32 == 0 ? polar(1, start_ + step_ * static_cast<double>(j_)) : rotate(value_, turn_.x, turn_.y);
-    ++j_;
-    return value_;
-  }
-
- private:
-  double start_, step_;
-  Vec2 turn_, value_{};
-  long long j_ = 0;
-};
 
 }  // namespace
 
@@ -79,15 +63,22 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
     const int panels = 32;
     const double width = 2 * pi / (Z_ - 1) / panels;
     double sum = 0;
+    std::array<AngleWalk, 5> node_theta{AngleWalk(0, 0), AngleWalk(0, 0), AngleWalk(0, 0), AngleWalk(0, 0), AngleWalk(0, 0)};
+    std::array<AngleWalk, 5> node_u = node_theta;  // e^{iθ} and e^{iu} at each node, panel after panel
+    for (std::size_t q = 0; q < 5; ++q) {
+      const double first = width * 0.5 * (1 + gauss_nodes[q]);
+      node_theta[q] = AngleWalk(first, width);
+      node_u[q] = AngleWalk((Z_ - 1) * first, (Z_ - 1) * width);
+    }
     for (int p = 0; p < panels; ++p) {
-      for (int q = 0; q < 5; ++q) {
-        const double theta = width * (p + 0.5 * (1 + gauss_nodes[q]));
-        const double u = (Z_ - 1) * theta;
-        const Vec2 N = polar(R2_, theta) + polar(r2_, Z_ * theta);
+      for (std::size_t q = 0; q < 5; ++q) {
+        const Vec2 turn_theta = node_theta[q].next(), turn_u = node_u[q].next();
+        const Vec2 turn_z = rotate(turn_theta, turn_u.x, turn_u.y);  // e^{iZθ} = e^{iθ}·e^{iu}
+        const Vec2 N = R2_ * turn_theta + r2_ * turn_z;
         const double m = norm(N);
         const Vec2 n = (1.0 / m) * N;
-        const double psi_rate = 1.0 + (Z_ - 1) * r2_ * (r2_ + R2_ * std::cos(u)) / (m * m);
-        const Vec2 P = polar(R2_, theta) + polar(e_, Z_ * theta) - S_ * n;
+        const double psi_rate = 1.0 + (Z_ - 1) * r2_ * (r2_ + R2_ * turn_u.x) / (m * m);
+        const Vec2 P = R2_ * turn_theta + e_ * turn_z - S_ * n;
         const Vec2 dP = (m - S_ * psi_rate) * Vec2{-n.y, n.x};  // P' = i·n·(m − S·ψ')
         sum += gauss_weights[q] * norm_squared(P) * cross(P, dP);
       }
@@ -183,7 +174,7 @@ InnerProfile::PointAndDerivative InnerProfile::point_and_derivative(double theta
   const double m2 = norm_squared(N), m = std::sqrt(m2);
   const Vec2 n = (1.0 / m) * N;
   const double psi_rate = 1.0 + (Z_ - 1) * r2_ * (r2_ + R2_ * cos_u) / m2;  // d(arg N)/dθ
-  return {Vec2{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz} - S_ * n, (m - S_ * psi_rate) * Vec2{-n.y, n.x}};
+  return {Vec2{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz} - S_ * n, (m - S_ * psi_rate) * Vec2{-n.y, n.x}, {c1, s1}, {cos_u, sin_u}};
 }
 
 double InnerProfile::area_primitive(double theta) const { return contact_sample(theta).primitive; }

@@ -33,6 +33,7 @@ class InnerProfile {
   /// P(θ) and P'(θ) = (m − S·ψ')·i·n together (one set of trigonometric values), for Newton steps.
   struct PointAndDerivative {
     Vec2 point, derivative;
+    Vec2 turn_theta, turn_u;  ///< e^{iθ} and e^{iu}, u = (Z−1)θ, for a contact_sample nearby
   };
   [[nodiscard]] PointAndDerivative point_and_derivative(double theta) const;
 

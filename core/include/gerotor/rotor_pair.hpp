@@ -112,6 +112,11 @@ class RotorPair {
                                             const InnerProfile::ContactSample& end) const {
     return chamber_area_from(rotate(outer_centre(), -shaft_angle_rad), start, end);
   }
+  /// The same with e^{−iφ} given (a loop over uniform angles walks it without sin and cos).
+  [[nodiscard]] double chamber_area_between(Vec2 inverse_turn, const InnerProfile::ContactSample& start,
+                                            const InnerProfile::ContactSample& end) const {
+    return chamber_area_from(geometry_.eccentricity_m * inverse_turn, start, end);
+  }
   /// Area of chamber k at φ (exact).
   [[nodiscard]] double chamber_area(int chamber, double shaft_angle_rad) const;
 
