@@ -112,6 +112,8 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
   if (revolution.angle_count() != t.angle_count() || revolution.chamber_count != Z) {
     return Result<FlowGeometry>::failure(rule::internal_error, "revolution table and port table differ in size");
   }
+  const std::size_t shift = t.angle_count() / static_cast<std::size_t>(Z - 1), cycle = shift * static_cast<std::size_t>(Z);
+  std::vector<double> radius_by_phase(cycle, -1.0);  // a leak path's equivalent radius, by chamber-0 phase
   flow.outlet_area_rate_real_ports.reserve(t.angle_count());
   flow.outlet_area_rate_ideal_ports.reserve(t.angle_count());
   flow.leak_path_begin.reserve(t.angle_count() + 1);
@@ -136,13 +138,22 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
     for (int k = 0; k < Z; ++k) {
       const PortSide behind = t.pressure_side[t.index(j, (k + Z - 1) % Z)], ahead = t.pressure_side[t.index(j, k)];
       if (behind == ahead) continue;
-      const double inverse = 1.0 / S + rotors.inner().curvature(rotors.contact_parameter_rad(k, phi));
-      flow.leak_path_equivalent_radius_m.push_back(inverse > 1.0 / radius_cap ? 1.0 / inverse : radius_cap);
+      // Contact k at φ_j is chamber 0's first contact at phase j + k·shift, turned by whole teeth:
+      // its curvature once per phase.
+      const std::size_t unwrapped = j + static_cast<std::size_t>(k) * shift, m = unwrapped >= cycle ? unwrapped - cycle : unwrapped;
+      if (radius_by_phase[m] < 0) {
+        const double inverse = 1.0 / S + rotors.inner().curvature(rotors.contact_parameter_rad(k, phi));
+        radius_by_phase[m] = inverse > 1.0 / radius_cap ? 1.0 / inverse : radius_cap;
+      }
+      flow.leak_path_equivalent_radius_m.push_back(radius_by_phase[m]);
     }
   }
   flow.leak_path_begin.push_back(flow.leak_path_equivalent_radius_m.size());
   // Distinct radii (relative tolerance 1e-9) and each path's index among them.
-  std::vector<double> all = flow.leak_path_equivalent_radius_m;
+  std::vector<double> all;
+  for (double r : radius_by_phase) {
+    if (r >= 0) all.push_back(r);
+  }
   std::sort(all.begin(), all.end());
   for (double r : all) {
     if (flow.distinct_leak_radius_m.empty() || r > flow.distinct_leak_radius_m.back() * (1 + 1e-9)) {

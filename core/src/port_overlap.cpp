@@ -9,6 +9,7 @@
 #include <numbers>
 #include <optional>
 
+#include "gerotor/angle_walk.hpp"
 #include "gerotor/ports.hpp"
 #include "gerotor/validation.hpp"
 
@@ -725,8 +726,9 @@ ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors, Method method) : rot
   // one period, with 5 % to spare (the samples miss the true maximum by O(h²), far less).
   const RotorGeometry& g = rotors.geometry();
   const double R2 = g.lobe_centre_radius_m, r2 = g.tooth_count * g.eccentricity_m, S = g.lobe_radius_m;
+  AngleWalk samples_64(0, two_pi / 64), samples_256(0, two_pi / 256);
   for (int i = 0; i < 64; ++i) {
-    const double cos_u = std::cos(two_pi * i / 64), m2 = R2 * R2 + r2 * r2 + 2 * R2 * r2 * cos_u;
+    const double cos_u = samples_64.next().x, m2 = R2 * R2 + r2 * r2 + 2 * R2 * r2 * cos_u;
     const double turn_rate = 1.0 + (g.tooth_count - 1) * r2 * (r2 + R2 * cos_u) / m2;  // ψ', as InnerProfile::curvature
     profile_speed_bound_ = std::max(profile_speed_bound_, std::abs(std::sqrt(m2) - S * turn_rate));
   }
@@ -739,7 +741,7 @@ ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors, Method method) : rot
     const double e = g.eccentricity_m;
     double least_support = std::numeric_limits<double>::infinity();
     for (int i = 0; i < 256; ++i) {
-      const double cos_u = std::cos(two_pi * i / 256);
+      const double cos_u = samples_256.next().x;
       const double m = std::sqrt(R2 * R2 + r2 * r2 + 2 * R2 * r2 * cos_u);
       least_support = std::min(least_support, (R2 * R2 + e * r2 + R2 * (e + r2) * cos_u) / m - S);
     }

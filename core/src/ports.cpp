@@ -229,8 +229,6 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   table.shaft_angle_rad.resize(count);
   for (std::size_t j = 0; j < count; ++j) table.shaft_angle_rad[j] = 2 * pi * static_cast<double>(j) / static_cast<double>(count);
   const std::size_t cells = count * static_cast<std::size_t>(Z);
-  table.inlet_overlap_m2.assign(cells, 0.0);
-  table.outlet_overlap_m2.assign(cells, 0.0);
 
   // Chamber k at φ is chamber 0 at φ + 2πk/(Z−1) (one inner and one outer pitch on), a whole number
   // of steps (revolution_step_rad): one pass of chamber 0 over its cycle serves every chamber.
@@ -257,46 +255,55 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
                       rotors.grid_contact(grid.index(1, phase)), regions.data(), areas, 2, tracks.data());
     inlet[m] = areas[0], outlet[m] = areas[1];
   }
-  for (std::size_t j = 0; j < count; ++j) {
-    for (int k = 0; k < Z; ++k) {
-      const std::size_t m = (j + static_cast<std::size_t>(k) * shift) % cycle;
-      table.inlet_overlap_m2[table.index(j, k)] = inlet[m];
-      table.outlet_overlap_m2[table.index(j, k)] = outlet[m];
-    }
-  }
 
   // Connections, with a threshold above Clipper's 1 nm rounding; cross-connection is a design error.
+  // By phase: a cell has its chamber-0 phase's state.
   const double threshold = connection_threshold_m2(rotors);
-  table.connection.assign(cells, PortSide::none);
-  for (std::size_t j = 0; j < count; ++j) {
-    for (int k = 0; k < Z; ++k) {
-      const std::size_t i = table.index(j, k);
-      const bool to_inlet = table.inlet_overlap_m2[i] > threshold, to_outlet = table.outlet_overlap_m2[i] > threshold;
-      if (to_inlet && to_outlet) {
+  std::vector<PortSide> connection(cycle);
+  bool cross_connected = false;
+  for (std::size_t m = 0; m < cycle; ++m) {
+    const bool to_inlet = inlet[m] > threshold, to_outlet = outlet[m] > threshold;
+    cross_connected = cross_connected || (to_inlet && to_outlet);
+    connection[m] = to_inlet ? PortSide::inlet : (to_outlet ? PortSide::outlet : PortSide::none);
+  }
+  if (cross_connected) {  // the first such cell, by angle and then chamber
+    for (std::size_t j = 0; j < count; ++j) {
+      for (int k = 0; k < Z; ++k) {
+        const std::size_t m = (j + static_cast<std::size_t>(k) * shift) % cycle;
+        if (!(inlet[m] > threshold && outlet[m] > threshold)) continue;
         return Result<PortTable>::failure(
             rule::port_cross_connection,
             strprintf("chamber %d at shaft angle %.4g deg is open to both ports (inlet %.4g mm2, outlet %.4g mm2): "
                       "widen the lands or reduce the advances/delays",
-                      k + 1, table.shaft_angle_rad[j] / units::degree, table.inlet_overlap_m2[i] / units::mm2,
-                      table.outlet_overlap_m2[i] / units::mm2));
+                      k + 1, table.shaft_angle_rad[j] / units::degree, inlet[m] / units::mm2, outlet[m] / units::mm2));
       }
-      table.connection[i] = to_inlet ? PortSide::inlet : (to_outlet ? PortSide::outlet : PortSide::none);
     }
   }
-  // Pressure sides (pressure_side()): follow the chamber back through its cycle. Cell (j, k) has phase
-  // ψ = φ_j + 2πk/(Z−1) of chamber 0's cycle 2πZ/(Z−1); in phase order, the cell before a cell is the
-  // chamber one step earlier (cyclically: the cycle repeats).
-  table.pressure_side = table.connection;
-  // Phase m = j + k·shift (steps of chamber 0's cycle): cell (m mod shift, m div shift) has it, and
-  // one step back in phase is one step back in time. No sort: index arithmetic.
-  std::vector<PortSide> by_phase(cycle);
-  for (std::size_t m = 0; m < cycle; ++m) by_phase[m] = table.connection[table.index(m % shift, static_cast<int>(m / shift))];
-  std::vector<PortSide> side_by_phase(cycle);
-  for (std::size_t m = 0; m < cycle; ++m) {
-    side_by_phase[m] = pressure_side([&](std::size_t back) { return by_phase[(m + cycle - back % cycle) % cycle]; }, cycle - 1);
+  // Pressure sides (pressure_side()): a sealed phase keeps the port it last left, following the cycle
+  // back (it repeats); a cycle that never connects is on the inlet side. One pass forward from the
+  // last connection before phase 0.
+  std::vector<PortSide> side(cycle, PortSide::inlet);
+  PortSide last = PortSide::none;
+  for (std::size_t m = cycle; m-- > 0 && last == PortSide::none;) last = connection[m];
+  if (last != PortSide::none) {
+    for (std::size_t m = 0; m < cycle; ++m) {
+      if (connection[m] != PortSide::none) last = connection[m];
+      side[m] = last;
+    }
   }
+  // Cell (j, k) is chamber 0 at phase j + k·shift < 2·cycle (one wrap at most): index arithmetic.
+  table.inlet_overlap_m2.reserve(cells);
+  table.outlet_overlap_m2.reserve(cells);
+  table.connection.reserve(cells);
+  table.pressure_side.reserve(cells);
   for (std::size_t j = 0; j < count; ++j) {
-    for (int k = 0; k < Z; ++k) table.pressure_side[table.index(j, k)] = side_by_phase[(j + static_cast<std::size_t>(k) * shift) % cycle];
+    for (std::size_t k = 0; k < static_cast<std::size_t>(Z); ++k) {
+      const std::size_t unwrapped = j + k * shift, m = unwrapped >= cycle ? unwrapped - cycle : unwrapped;
+      table.inlet_overlap_m2.push_back(inlet[m]);
+      table.outlet_overlap_m2.push_back(outlet[m]);
+      table.connection.push_back(connection[m]);
+      table.pressure_side.push_back(side[m]);
+    }
   }
   return table;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "gerotor/angle_walk.hpp"
 #include "gerotor/polygon.hpp"
 
 namespace gerotor {
@@ -111,6 +112,34 @@ FaceGeometry build_face_geometry(const RotorPair& rotors, const FlowGeometry& fl
   const bool same_angles = revolution.contact_point_inner_frame_m.size() == t.angle_count() * z;  // else evaluated
   faces.inner_outlet_moment_m2.reserve(t.angle_count());
   faces.outer_outlet_moment_m2.reserve(t.angle_count());
+  const std::size_t n = t.angle_count(), shift = n / (z - 1), cycle = shift * z;
+  if (same_angles && shift * (z - 1) == n) {
+    // Chamber k at φ_j is chamber 0 at phase m = j + k·shift, the same shape in the fixed frame: its
+    // walls' moments by phase, from the table's contacts (chamber 0 at m < N is cell (m, 0); at
+    // m ≥ N it is chamber 1 one period earlier, cell (m − shift, 1)).
+    std::vector<double> inner_by_phase(cycle), outer_by_phase(cycle);
+    AngleWalk turn_back(0, -2 * pi / static_cast<double>(n));  // e^{−iφ_j}
+    for (std::size_t m = 0; m < cycle; ++m) {
+      const std::size_t j = m < n ? m : m - shift, k = m < n ? 0 : 1;
+      const Vec2 back = m < n ? turn_back.next() : rotate(Vec2{1, 0}, -t.shaft_angle_rad[j]);
+      const Vec2 c = rotors.geometry().eccentricity_m * back;  // the outer centre, inner frame at φ_j
+      const Vec2 a = revolution.contact_point_inner_frame_m[j * z + k], b = revolution.contact_point_inner_frame_m[j * z + k + 1];
+      inner_by_phase[m] = 0.5 * (norm_squared(b) - norm_squared(a));
+      outer_by_phase[m] = -0.5 * (norm_squared(b - c) - norm_squared(a - c));
+    }
+    for (std::size_t j = 0; j < n; ++j) {
+      double inner_moment = 0, outer_moment = 0;
+      for (std::size_t k = 0; k < z; ++k) {
+        if (t.pressure_side[j * z + k] != PortSide::outlet) continue;
+        const std::size_t unwrapped = j + k * shift, m = unwrapped >= cycle ? unwrapped - cycle : unwrapped;
+        inner_moment += inner_by_phase[m];
+        outer_moment += outer_by_phase[m];
+      }
+      faces.inner_outlet_moment_m2.push_back(inner_moment);
+      faces.outer_outlet_moment_m2.push_back(outer_moment);
+    }
+    return faces;
+  }
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     const double phi = t.shaft_angle_rad[j];
     const Vec2 c = rotate(rotors.outer_centre(), -phi);
