@@ -9,12 +9,17 @@
 #include <random>
 #include <sstream>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <nlohmann/json.hpp>
 
 #include "gerotor/random.hpp"
 #include "gerotor/design_io.hpp"
 #include "gerotor/geometric_analysis.hpp"
 #include "gerotor/analyze.hpp"
+#include "gerotor/process.hpp"
 #include "gerotor/results_io.hpp"
 #include "test_designs.hpp"
 
@@ -207,6 +212,20 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
   }
   EXPECT_GT(valid, 300);
   EXPECT_GT(invalid, 300);
+}
+
+TEST(Process, KeepingFreedMemoryTakesEffectOnGlibc) {
+  // It once compiled to nothing: its source tested __GLIBC__ before any C library header defined it.
+#if defined(__GLIBC__)
+  ASSERT_TRUE(keep_freed_memory_for_reuse());
+  // A 1 MB table now comes from the heap, not from a fresh mapping (glibc's default: above 128 kB).
+  const auto mapped_before = mallinfo2().hblks;
+  std::vector<char> table(1 << 20, 1);
+  EXPECT_EQ(mallinfo2().hblks, mapped_before);
+  EXPECT_EQ(table[12345], 1);
+#else
+  GTEST_SKIP() << "the setting is glibc's";
+#endif
 }
 
 TEST(RevolutionTable, EveryCellFromChamberZerosCycleEqualsItsOwnEvaluation) {

@@ -169,11 +169,12 @@ double ideal_theoretical_flow_m3_s(const RotorPair& rotors, double speed_rad_s, 
   // Z profile points, each shared by two chambers (inner frame).
   const int Z = rotors.tooth_count();
   const Vec2 pitch = rotate(rotors.pitch_point(), -shaft_angle_rad);
-  const double first = norm_squared(rotors.inner().point(rotors.contact_parameter_rad(0, shaft_angle_rad)) - pitch);
+  std::array<Vec2, max_tooth_count> contacts{};
+  rotors.contact_points_inner_frame(shaft_angle_rad, contacts.data());
+  const double first = norm_squared(contacts[0] - pitch);
   double previous = first, shrinking = 0;
   for (int k = 1; k <= Z; ++k) {
-    const double current =
-        k < Z ? norm_squared(rotors.inner().point(rotors.contact_parameter_rad(k, shaft_angle_rad)) - pitch) : first;
+    const double current = k < Z ? norm_squared(contacts[static_cast<std::size_t>(k)] - pitch) : first;
     shrinking += std::max(0.0, (previous - current) / (2.0 * Z));
     previous = current;
   }
@@ -230,7 +231,6 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   // (j + k·s < 2·cycle: at most one wrap).
   std::vector<Vec2> tooth_turn(z);
   for (std::size_t k = 0; k < z; ++k) tooth_turn[k] = polar(1, 2 * pi * static_cast<double>(k) / static_cast<double>(z - 1));
-  std::size_t min_index = 0, max_index = 0;
   for (std::size_t j = 0; j < count; ++j) {
     table.shaft_angle_rad[j] = 2 * pi * static_cast<double>(j) / static_cast<double>(count);
     double shrinking = 0;
@@ -243,15 +243,27 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
       table.chamber_volume_m3[index] = g.width_m * cycle_area[m];
       table.chamber_area_rate_m2_per_rad[index] = cycle_rate[m];
       shrinking += std::max(0.0, -cycle_rate[m]);
-      // Extremes recur by symmetry (every chamber, every 360°/(Z−1)); ties within rounding keep the
-      // first, so the reported shaft angle is the smallest one in [0, 2π) and the chamber the lowest.
-      const double tie = 1e-12 * table.chamber_volume_m3[max_index];
-      if (table.chamber_volume_m3[index] < table.chamber_volume_m3[min_index] - tie) min_index = index;
-      if (table.chamber_volume_m3[index] > table.chamber_volume_m3[max_index] + tie) max_index = index;
     }
     // Eq. 3 with ideal ports: every shrinking chamber delivers (docs/flow-models.md §Theoretical flow).
     table.ideal_flow_m3_s[j] = operating.speed_rad_s * g.width_m * shrinking;
   }
+
+  // Extremes recur by symmetry (every chamber, every 360°/(Z−1)): the extreme over chamber 0's cycle,
+  // then the first cell (smallest shaft angle in [0, 2π), then lowest chamber) whose phase is within
+  // rounding (1e-12 of the largest volume) of it.
+  const auto [least, most] = std::minmax_element(cycle_area.begin(), cycle_area.end());
+  const double tie = 1e-12 * std::abs(*most);
+  auto first_cell = [&](auto&& near_extreme) {
+    for (std::size_t j = 0; j < count; ++j) {
+      for (std::size_t k = 0; k < z; ++k) {
+        const std::size_t unwrapped = j + k * shift, m = unwrapped >= cycle ? unwrapped - cycle : unwrapped;
+        if (near_extreme(cycle_area[m])) return j * z + k;
+      }
+    }
+    return std::size_t{0};
+  };
+  const std::size_t min_index = first_cell([&, low = *least](double area) { return area <= low + tie; });
+  const std::size_t max_index = first_cell([&, high = *most](double area) { return area >= high - tie; });
 
   GeometricSummary& sum = analysis.summary;
   sum.minimum = refine_extreme(rotors, static_cast<int>(min_index % z), table.shaft_angle_rad[min_index / z], step, true);
@@ -273,9 +285,20 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   sum.ideal_flow_max_m3_s = std::max(*high, flow(brent_max(flow, phi_high - step, phi_high + step)));
   double kink_flow = *low;
   bool at_kink = false;
+  // Every chamber's rate a step either side of the sampled minimum, from the two sets of contacts.
+  std::array<double, max_tooth_count> rate_before{}, rate_after{};
+  for (const auto& [phi, rates] : {std::pair{phi_low - step, &rate_before}, std::pair{phi_low + step, &rate_after}}) {
+    std::array<Vec2, max_tooth_count + 1> q{};
+    rotors.contact_points_inner_frame(phi, q.data());
+    q[static_cast<std::size_t>(Z)] = q[0];
+    const Vec2 pitch = rotate(rotors.pitch_point(), -phi);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(Z); ++k) {
+      (*rates)[k] = (norm_squared(q[k + 1] - pitch) - norm_squared(q[k] - pitch)) / (2.0 * Z);  // rate formula
+    }
+  }
   for (int k = 0; k < Z; ++k) {  // every chamber whose rate changes sign near the sampled minimum
     auto rate = [&](double phi) { return rotors.chamber_area_rate(k, phi); };
-    const double r0 = rate(phi_low - step), r1 = rate(phi_low + step);
+    const double r0 = rate_before[static_cast<std::size_t>(k)], r1 = rate_after[static_cast<std::size_t>(k)];
     if ((r0 < 0) == (r1 < 0) || r0 == 0 || r1 == 0) continue;
     const double phi = illinois(rate, phi_low - step, r0, phi_low + step, r1);
     kink_flow = std::min(kink_flow, flow(phi));

@@ -166,6 +166,11 @@ Vec2 InnerProfile::point(double theta) const {
   return Vec2{R2_ * c1 + e_ * cz, R2_ * s1 + e_ * sz} - scale * normal_dir;
 }
 
+Vec2 InnerProfile::point(Vec2 turn_theta, Vec2 turn_z_theta) const {
+  const Vec2 normal_dir = R2_ * turn_theta + r2_ * turn_z_theta;  // Eq. 1 as in point(θ)
+  return R2_ * turn_theta + e_ * turn_z_theta - (S_ / norm(normal_dir)) * normal_dir;
+}
+
 InnerProfile::PointAndDerivative InnerProfile::point_and_derivative(double theta) const {
   const double c1 = std::cos(theta), s1 = std::sin(theta);
   const double cos_u = std::cos((Z_ - 1) * theta), sin_u = std::sin((Z_ - 1) * theta);

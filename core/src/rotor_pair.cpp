@@ -100,6 +100,7 @@ RotorPair::RotorPair(const Design& design, InnerProfile inner, OuterProfile oute
       inner_(std::move(inner)), outer_(std::move(outer)),
       contact_grid_(inner_, geometry_.tooth_count,
                     static_cast<std::size_t>(std::llround(2 * pi / resolution_.angular_step_rad))) {
+  for (int k = 0; k < tooth_count(); ++k) lobe_turns_.push_back(polar(1, 2 * pi * k / tooth_count()));
   // One tooth sampled, the others by the profile's symmetry: P(θ + 2π/(Z−1)) is P(θ) turned by 2π/(Z−1).
   const int teeth = tooth_count() - 1, per_tooth = resolution_.profile_samples_per_tooth;
   const double tooth_pitch = 2 * pi / teeth;
@@ -195,6 +196,13 @@ double RotorPair::chamber_area_rate(int chamber, double shaft_angle_rad) const {
   const Vec2 q0 = inner_.point(contact_parameter_rad(chamber, shaft_angle_rad));
   const Vec2 q1 = inner_.point(contact_parameter_rad(chamber + 1, shaft_angle_rad));
   return (norm_squared(q1 - pitch) - norm_squared(q0 - pitch)) / (2.0 * tooth_count());
+}
+
+void RotorPair::contact_points_inner_frame(double shaft_angle_rad, Vec2* out) const {
+  const Vec2 first = polar(1, -shaft_angle_rad / tooth_count()), turn_z = polar(1, -shaft_angle_rad);
+  for (std::size_t k = 0; k < lobe_turns_.size(); ++k) {
+    out[k] = inner_.point(rotate(first, lobe_turns_[k].x, lobe_turns_[k].y), turn_z);
+  }
 }
 
 MeshState RotorPair::mesh_state(double shaft_angle_rad) const {

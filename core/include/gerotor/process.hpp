@@ -8,7 +8,7 @@ namespace gerotor {
 /// tables, and with glibc's defaults (trim above 128 kB of free heap, mmap above 128 kB) that churn is
 /// about 45 % of a full analysis at the default resolution (benchmark full_pump_analysis: 0.76 ms,
 /// 0.42 ms with the allocator so set). The process keeps at most its peak use. glibc only; elsewhere it
-/// does nothing. Call once, early in main().
-void keep_freed_memory_for_reuse();
+/// does nothing. Call once, early in main(). True when the allocator took the settings (glibc).
+bool keep_freed_memory_for_reuse();
 
 }  // namespace gerotor

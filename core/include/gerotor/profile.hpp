@@ -30,6 +30,8 @@ class InnerProfile {
   [[nodiscard]] Vec2 unit_normal(double theta) const;  ///< n(θ), outward normal of C
   [[nodiscard]] double arc_centre_speed(double theta) const;  ///< m(θ) = |C'(θ)|, Eq. 2 (corrected)
   [[nodiscard]] Vec2 point(double theta) const;        ///< P(θ) = C − S·n, Eq. 1 (corrected, unmirrored)
+  /// P(θ) from e^{iθ} and e^{iZθ} known already (the contacts at one shaft angle share e^{iZθ_k} = e^{−iφ}).
+  [[nodiscard]] Vec2 point(Vec2 turn_theta, Vec2 turn_z_theta) const;
   /// P(θ) and P'(θ) = (m − S·ψ')·i·n together (one set of trigonometric values), for Newton steps.
   struct PointAndDerivative {
     Vec2 point, derivative;

@@ -97,6 +97,9 @@ class RotorPair {
   [[nodiscard]] double contact_parameter_rad(int lobe, double shaft_angle_rad) const;
 
   [[nodiscard]] MeshState mesh_state(double shaft_angle_rad) const;
+  /// The Z contact points at φ in the inner frame, out[k] = P(θ_k(φ)), from one e^{−iφ/Z} and one
+  /// e^{−iφ} (θ_k = (2πk − φ)/Z: e^{iθ_k} is e^{−iφ/Z} turned by 2πk/Z, e^{iZθ_k} = e^{−iφ}).
+  void contact_points_inner_frame(double shaft_angle_rad, Vec2* out) const;
   /// Chamber areas (exact) and their rates dA_k/dφ (rate formula) at φ, Z values each, written into
   /// caller-owned buffers so that the revolution loop allocates nothing.
   void chamber_areas_and_rates(double shaft_angle_rad, std::vector<double>& areas, std::vector<double>& rates) const;
@@ -156,6 +159,7 @@ class RotorPair {
   // take their inner boundary from it.
   std::vector<double> inner_grid_theta_;
   std::vector<Vec2> inner_grid_points_;
+  std::vector<Vec2> lobe_turns_;  ///< e^{i2πk/Z}, k = 0 … Z−1
   ContactGrid contact_grid_;
 };
 
