@@ -536,12 +536,15 @@ class PolarChamber {
 
   /// Overlap with the sector [open, open + span] about c (span ≤ 2π); `tracks` (optional): the
   /// open and the close edge's EdgeTrack.
-  [[nodiscard]] double overlap(double open, double span, EdgeTrack* tracks = nullptr) {
+  /// `open_direction`, `close_direction`: the edges' unit vectors when known (else zero).
+  [[nodiscard]] double overlap(double open, double span, EdgeTrack* tracks = nullptr, Vec2 open_direction = {},
+                               Vec2 close_direction = {}) {
     if (!(alpha_b_ > alpha_a_)) return 0.0;  // an empty chamber
     const double o = unwrap_near(open, middle_);
     double area = 0;
     for (const double shift : {0.0, -two_pi}) {  // the sector unwrapped near the chamber, and one turn back
       const double low = o + shift, high = o + shift + span;
+      edges_ = {Ray{low, open_direction}, Ray{high, close_direction}};
       if (low <= alpha_a_ && high >= alpha_b_) {
         area += b_.area;
       } else if (high > alpha_a_ && low < alpha_b_) {
@@ -599,13 +602,26 @@ class PolarChamber {
     branches_[branch_count_++] = {i, split, curve.end, a, a_end, q, curve.last, far_side(curve.last)};
   }
 
+  /// A ray from c at polar angle β, with its unit vector when known (zero: not known).
+  struct Ray {
+    double angle = std::numeric_limits<double>::quiet_NaN();
+    Vec2 direction{};
+  };
+  /// (cos β, sin β): an edge's known unit vector, else afresh.
+  [[nodiscard]] Vec2 direction_at(double beta) const {
+    for (const Ray& edge : edges_) {
+      if (beta == edge.angle && (edge.direction.x != 0 || edge.direction.y != 0)) return edge.direction;
+    }
+    return {std::cos(beta), std::sin(beta)};
+  }
+
   /// The branch's parameter and point at polar angle β (between its end angles).
   [[nodiscard]] std::pair<double, Vec2> on_branch(const Branch& branch, double beta) const {
     if (beta == branch.a_begin) return {branch.p_begin, branch.q_begin};
     if (beta == branch.a_end) return {branch.p_end, branch.q_end};
     const Curve& curve = b_.curves[branch.curve];
     if (branch.curve == 1) return {beta, at_.point(curve, beta)};
-    const Vec2 u{std::cos(beta), std::sin(beta)};
+    const Vec2 u = direction_at(beta);
     const Vec2 d = curve.centre - c_;  // |c + t·u − A| = S
     const double along = dot(u, d);
     const double root = std::sqrt(std::max(0.0, along * along - norm_squared(d) + curve.radius * curve.radius));
@@ -649,7 +665,7 @@ class PolarChamber {
     const Curve& inner = b_.curves[3];  // from θ_b (at α_b) back to θ_a (at α_a)
     if (beta == alpha_a_) return {b_.primitive_a, inner.last};
     if (beta == alpha_b_) return {b_.primitive_b, inner.first};
-    const Vec2 u{std::cos(beta), std::sin(beta)};
+    const Vec2 u = direction_at(beta);
     const Vec2 u_local = at_.to_inner(u), c_local = at_.to_inner(c_);
     const InnerProfile& profile = at_.inner();
     double low = inner.end, high = inner.begin;  // θ_a, θ_b
@@ -715,6 +731,7 @@ class PolarChamber {
   double alpha_a_ = 0, alpha_b_ = 0;
   std::array<Branch, 5> branches_{};
   std::size_t branch_count_ = 0;
+  std::array<Ray, 2> edges_{};  ///< the sector's edges in the current overlap()
 };
 
 }  // namespace
@@ -827,7 +844,8 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
     const PortRegion& port = ports[i];
     if (polar_ && !radial_bounds_cut(port, inner_root, outer_root)) {
       if (!polar) polar.emplace(at, boundary, tangent, alpha_a, alpha_b);
-      areas[i] = polar->overlap(port.open_rad, port.close_rad - port.open_rad, tracks ? tracks + 2 * i : nullptr);
+      areas[i] = polar->overlap(port.open_rad, port.close_rad - port.open_rad, tracks ? tracks + 2 * i : nullptr,
+                                port.open_direction, port.close_direction);
     } else {
       if (!workspace) workspace.emplace();
       areas[i] = overlap_with_boundary(at, boundary, port, *workspace);
@@ -889,7 +907,8 @@ void ExactPortOverlap::overlaps_at_angle(double shaft_angle_rad, const InnerProf
         boundary.emplace(chamber_boundary(at, junction_polar_angle_rad_, k, shaft_angle_rad, contacts[k], contacts[k + 1]));
         chamber.emplace(at, *boundary, tangent, alpha_a, alpha_b);
       }
-      area = chamber->overlap(ports[i].open_rad, span, tracks ? tracks + 2 * i : nullptr);
+      area = chamber->overlap(ports[i].open_rad, span, tracks ? tracks + 2 * i : nullptr, ports[i].open_direction,
+                              ports[i].close_direction);
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include <polyclipping/clipper.hpp>
 
+#include "gerotor/angle_walk.hpp"
 #include "gerotor/polygon.hpp"
 #include "gerotor/port_overlap.hpp"
 #include "gerotor/text.hpp"
@@ -61,14 +62,17 @@ std::vector<Vec2> kidney(Vec2 outer_centre, double r_inner, double r_outer, doub
   const double step = (b - a) / n_outer;
   const double circumscribed = r_outer / std::cos(0.5 * step);  // chords outside the circle
   polygon.push_back(outer_centre + polar(r_outer, a));
-  for (int i = 1; i < n_outer; ++i) polygon.push_back(outer_centre + polar(circumscribed, a + step * i));
+  AngleWalk outer_walk(a + step, step);
+  for (int i = 1; i < n_outer; ++i) polygon.push_back(outer_centre + circumscribed * outer_walk.next());
   polygon.push_back(outer_centre + polar(r_outer, b));
   const Vec2 inner_b = ray_exit_from_circle(outer_centre, b, r_inner), inner_a = ray_exit_from_circle(outer_centre, a, r_inner);
   double start = std::atan2(inner_b.y, inner_b.x), end = std::atan2(inner_a.y, inner_a.x);
   while (end > start) end -= 2 * pi;  // clockwise about the origin, from b's end back to a's
   while (start - end > 2 * pi) end += 2 * pi;
   const int n_inner = std::max(4, static_cast<int>(std::ceil((start - end) / max_step)));
-  for (int i = 0; i <= n_inner; ++i) polygon.push_back(polar(r_inner, start + (end - start) * i / n_inner));
+  AngleWalk inner_walk(start, (end - start) / n_inner);
+  for (int i = 0; i < n_inner; ++i) polygon.push_back(r_inner * inner_walk.next());
+  polygon.push_back(polar(r_inner, end));
   return polygon;
 }
 
