@@ -118,25 +118,25 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
   flow.outlet_area_rate_ideal_ports.reserve(t.angle_count());
   flow.leak_path_begin.reserve(t.angle_count() + 1);
   flow.leak_path_equivalent_radius_m.reserve(2 * t.angle_count());
+  double trapped_area_sum = 0;  // Σ |dA/dφ| over sealed cells
   for (std::size_t j = 0; j < t.angle_count(); ++j) {
     const double phi = t.shaft_angle_rad[j];
     const double* rates = &revolution.chamber_area_rate_m2_per_rad[j * static_cast<std::size_t>(Z)];
     // Eq. 3: −dA/dφ over the chambers open to the outlet (real ports: a chamber still growing there
     // counts negatively) and over every shrinking chamber (ideal ports); × ω·H in evaluate_volumetric.
     double real = 0, ideal = 0;
-    const double step = 2 * pi / static_cast<double>(t.angle_count());
     for (int k = 0; k < Z; ++k) {
       const double shrinking = -rates[k];
       ideal += std::max(0.0, shrinking);
       if (t.connection[t.index(j, k)] == PortSide::outlet) real += shrinking;
-      if (t.connection[t.index(j, k)] == PortSide::none) flow.trapped_volume_per_rev_m3 += std::abs(shrinking) * step * g.width_m;
+      if (t.connection[t.index(j, k)] == PortSide::none) trapped_area_sum += std::abs(shrinking);
     }
     flow.outlet_area_rate_real_ports.push_back(real);
     flow.outlet_area_rate_ideal_ports.push_back(ideal);
     // Contact k separates chamber k−1 (behind) from chamber k: a leak path where their sides differ.
     flow.leak_path_begin.push_back(flow.leak_path_equivalent_radius_m.size());
     for (int k = 0; k < Z; ++k) {
-      const PortSide behind = t.pressure_side[t.index(j, (k + Z - 1) % Z)], ahead = t.pressure_side[t.index(j, k)];
+      const PortSide behind = t.pressure_side[t.index(j, k == 0 ? Z - 1 : k - 1)], ahead = t.pressure_side[t.index(j, k)];
       if (behind == ahead) continue;
       // Contact k at φ_j is chamber 0's first contact at phase j + k·shift, turned by whole teeth:
       // its curvature once per phase.
@@ -149,6 +149,7 @@ Result<FlowGeometry> build_flow_geometry(const RotorPair& rotors, const PortSett
     }
   }
   flow.leak_path_begin.push_back(flow.leak_path_equivalent_radius_m.size());
+  flow.trapped_volume_per_rev_m3 = trapped_area_sum * (2 * pi / static_cast<double>(t.angle_count())) * g.width_m;
   // Distinct radii (relative tolerance 1e-9) and each path's index among them.
   std::vector<double> all;
   for (double r : radius_by_phase) {
