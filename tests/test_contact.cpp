@@ -256,7 +256,9 @@ TEST(ContactForces, OuterRotorIsInEquilibriumAndFrictionPowerBalancesAtEveryAngl
         const Vec2 sliding = omega_ext * perpendicular(q - rotors.outer_centre()) - omega * perpendicular(q);
         EXPECT_LE(dot(friction * perpendicular(u), sliding), 1e-12 * (normal + 1)) << "friction opposes the sliding";
         friction_power -= dot(friction * perpendicular(u), sliding);
-        if (normal == 0) EXPECT_EQ(friction, 0.0);
+        if (normal == 0) {
+          EXPECT_EQ(friction, 0.0);
+        }
       }
       const double load = m.outer_pressure_torque_Nm_per_angle[j] + drag;
       EXPECT_NEAR(moment_outer, load, 1e-12 * largest) << d.name << " at " << phi / units::degree << " deg";
@@ -351,7 +353,9 @@ TEST(LoadSharing, TheLoadedContactsShareOneLagAndTheOpenGapsStayOpen) {
       const std::size_t first = first_closing_lobe(tables, j, z, side);
       EXPECT_LE(r.lobe_normal_force_N[j * z + first], r.angles[j].single_contact_force_N * (1 + 1e-12));
     }
-    if (jp_um == 0) EXPECT_EQ(shared_angles, r.angles.size()) << "with no gap every driving contact touches";
+    if (jp_um == 0) {
+      EXPECT_EQ(shared_angles, r.angles.size()) << "with no gap every driving contact touches";
+    }
     EXPECT_EQ(r.summary.shared_fraction, static_cast<double>(shared_angles) / static_cast<double>(r.angles.size()));
     EXPECT_GT(shared_angles, 0U) << "jp = " << jp_um;
   }

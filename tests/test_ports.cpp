@@ -93,7 +93,9 @@ TEST(Ports, TheRevolutionStepMakesTheFlowPeriodAWholeNumberOfSteps) {
       EXPECT_EQ(n % (Z - 1), 0) << Z << " " << requested_deg;
       EXPECT_GE(n, n_requested);
       EXPECT_LT(n, n_requested + (Z - 1)) << "not the least such count";
-      if (n_requested % (Z - 1) == 0) EXPECT_EQ(step, requested) << "a whole step must stay as given";
+      if (n_requested % (Z - 1) == 0) {
+        EXPECT_EQ(step, requested) << "a whole step must stay as given";
+      }
     }
   }
   EXPECT_EQ(std::llround(2 * pi / revolution_step_rad(1.0 * units::degree, 8)), 364);

@@ -368,8 +368,12 @@ TEST(NiceAxis, RoundTicksThatCoverTheDataAndRespectZero) {
     ASSERT_LE(axis.intervals, 6);
     ASSERT_NEAR(axis.low / axis.step, std::round(axis.low / axis.step), 1e-6);
     ASSERT_NEAR(axis.intervals, (axis.high - axis.low) / axis.step, 1e-6);
-    if (low >= 0) ASSERT_GE(axis.low, 0.0) << low << " " << high;
-    if (high <= 0) ASSERT_LE(axis.high, 0.0) << low << " " << high;
+    if (low >= 0) {
+      ASSERT_GE(axis.low, 0.0) << low << " " << high;
+    }
+    if (high <= 0) {
+      ASSERT_LE(axis.high, 0.0) << low << " " << high;
+    }
     ASSERT_FALSE(std::signbit(axis.low) && axis.low == 0);
     ASSERT_FALSE(std::signbit(axis.high) && axis.high == 0);
     // The decimals show every tick exactly: step × 10^decimals is a whole number.

@@ -268,7 +268,7 @@ std::string face_films_report_text(const Analysis& analysis) {
                    length_over_diameter);
   }
   std::size_t at_capacity = 0;
-  for (const JournalBearingResult& r : j.per_angle) at_capacity += r.film_capacity_exceeded ? 1 : 0;
+  for (const JournalBearingResult& angle : j.per_angle) at_capacity += angle.film_capacity_exceeded ? 1 : 0;
   if (at_capacity > 0) {
     t += strprintf("  WARNING: at %zu of %zu angles the film cannot carry the load (eps at its limit): boundary friction there\n",
                    at_capacity, j.per_angle.size());

@@ -93,8 +93,10 @@ struct Cut {
 class Placement {
  public:
   Placement(const RotorPair& rotors, double shaft_angle_rad, RootPolyline root)
-      : rotors_(rotors), inner_(rotors.inner()), root_(root), cos_(std::cos(shaft_angle_rad)),
-        sin_(std::sin(shaft_angle_rad)), c_(rotors.outer_centre()) {}
+      : Placement(rotors, polar(1, shaft_angle_rad), root) {}
+  /// With e^{iφ} given.
+  Placement(const RotorPair& rotors, Vec2 shaft_turn, RootPolyline root)
+      : rotors_(rotors), inner_(rotors.inner()), root_(root), cos_(shaft_turn.x), sin_(shaft_turn.y), c_(rotors.outer_centre()) {}
 
   [[nodiscard]] const RotorPair& rotors() const { return rotors_; }
   [[nodiscard]] const RootPolyline& root() const { return root_; }
@@ -195,7 +197,8 @@ struct ChamberBoundary {
 
 /// `contact_a`, `contact_b`: the contact samples at θ_k(φ) and θ_{k+1}(φ).
 ChamberBoundary chamber_boundary(const Placement& at, double junction_polar_angle, int k, double phi,
-                                 const InnerProfile::ContactSample& contact_a, const InnerProfile::ContactSample& contact_b) {
+                                 const InnerProfile::ContactSample& contact_a, const InnerProfile::ContactSample& contact_b,
+                                 const Vec2* gap_turn = nullptr) {
   const RotorPair& rotors = at.rotors();
   const int Z = rotors.tooth_count();
   const RotorGeometry& g = rotors.geometry();
@@ -206,7 +209,8 @@ ChamberBoundary chamber_boundary(const Placement& at, double junction_polar_angl
   const Vec2 q_a = at.to_fixed(contact_a.point), q_b = at.to_fixed(contact_b.point);
   const double gap = rotors.outer_angle_rad(phi) + pitch * k;  // lobe k's angle; lobe k+1 at gap + pitch
   // The outer rotor's points from its own frame by one rotation: lobe centres and junctions.
-  const double cos_gap = std::cos(gap), sin_gap = std::sin(gap);
+  const Vec2 gap_direction = gap_turn != nullptr ? *gap_turn : polar(1, gap);
+  const double cos_gap = gap_direction.x, sin_gap = gap_direction.y;
   auto from_outer = [&](Vec2 p) { return c + rotate(p, cos_gap, sin_gap); };
   const Vec2 junction_k = from_outer(at.root().junctions[0]), junction_next = from_outer(at.root().junctions[1]);
   const Vec2 centre_k = from_outer({g.lobe_centre_radius_m, 0});
@@ -804,8 +808,9 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const Po
 
 void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const InnerProfile::ContactSample& contact_a,
                                    const InnerProfile::ContactSample& contact_b, const PortRegion* ports, double* areas,
-                                   int port_count, EdgeTrack* tracks) const {
-  const Placement at(*rotors_, shaft_angle_rad, {&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()});
+                                   int port_count, EdgeTrack* tracks, const Turns* turns) const {
+  const RootPolyline root{&rotors_->outer().root_piece(), &root_angles_rad_, &root_prefix_m2_, profile_speed_bound_, junction_points_m_.data()};
+  const Placement at = turns != nullptr ? Placement(*rotors_, turns->shaft, root) : Placement(*rotors_, shaft_angle_rad, root);
   const double inner_root = rotors_->inner().root_radius_m(), outer_root = rotors_->outer().root_radius_m();
   bool polar_for_all = polar_;
   for (int i = 0; i < port_count && polar_for_all; ++i) polar_for_all = !radial_bounds_cut(ports[i], inner_root, outer_root);
@@ -836,7 +841,8 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
     }
     if (!cut) return;
   }
-  const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad, contact_a, contact_b);
+  const ChamberBoundary boundary = chamber_boundary(at, junction_polar_angle_rad_, chamber, shaft_angle_rad, contact_a, contact_b,
+                                                    turns != nullptr ? &turns->gap : nullptr);
   std::optional<Workspace> workspace;
   std::optional<PolarChamber> polar;
   const PolarChamber::LobeTangent tangent{lobe_tangent_angle_rad_, tangent_polar_offset_rad_, tangent_point_from_c_m_};

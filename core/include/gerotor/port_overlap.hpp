@@ -90,9 +90,13 @@ class ExactPortOverlap {
   /// θ_{k+1}(φ) (RotorPair::contact_parameter_rad), e.g. from a ContactGrid.
   /// `tracks` (optional): 2·port_count EdgeTracks, the open and close edge of each port, whose
   /// `current` the caller sets to the table step.
+  /// `turns` (optional): e^{iφ} and e^{i(φ_ext + 2πk/Z)} (the chamber's gap), when a table walks them.
+  struct Turns {
+    Vec2 shaft, gap;
+  };
   void overlaps_m2(int chamber, double shaft_angle_rad, const InnerProfile::ContactSample& contact_a,
                    const InnerProfile::ContactSample& contact_b, const PortRegion* ports, double* areas, int port_count,
-                   EdgeTrack* tracks = nullptr) const;
+                   EdgeTrack* tracks = nullptr, const Turns* turns = nullptr) const;
 
   /// Every chamber at φ at once: `contacts` holds the Z + 1 contact samples at θ_0(φ) … θ_Z(φ) (e.g.
   /// from the rotor pair's ContactGrid), areas[k·port_count + i] receives chamber k's overlap with
