@@ -20,6 +20,24 @@ constexpr double pi = std::numbers::pi;
 
 double area_scale(const Design& d) { return d.geometry.lobe_centre_radius_m * d.geometry.lobe_centre_radius_m; }
 
+TEST(ContactGrid, ADescentGivesTheSamplesAtGivesInTurn) {
+  // The walk the tables use (no division per sample) against at(n), from above a period down past
+  // zero and through several teeth, bit for bit: the same sample turned by the same tooth.
+  for (const auto& d : testing::all_test_designs()) {
+    const auto rotors = RotorPair::build(d).value();
+    const ContactGrid& grid = rotors.contact_grid();
+    ASSERT_TRUE(grid.periodic());
+    const auto start = static_cast<long long>(grid.angle_count()) + 7;
+    ContactGrid::Descent descent(grid, rotors.inner(), start);
+    for (long long n = start; n > start - 3 * static_cast<long long>(grid.angle_count()); --n) {
+      const InnerProfile::ContactSample walked = descent.next(), direct = grid.at(n, rotors.inner());
+      ASSERT_EQ(walked.point.x, direct.point.x) << testing::label(d) << " n = " << n;
+      ASSERT_EQ(walked.point.y, direct.point.y) << testing::label(d) << " n = " << n;
+      ASSERT_EQ(walked.primitive, direct.primitive) << testing::label(d) << " n = " << n;
+    }
+  }
+}
+
 TEST(Chambers, SumOfAreasIsConstantAndEqualsOuterMinusInner) {
   for (const auto& d : testing::all_test_designs()) {
     const auto rotors = RotorPair::build(d).value();

@@ -216,10 +216,11 @@ GeometricAnalysis analyze_geometry(const RotorPair& rotors, const OperatingPoint
   std::vector<double> cycle_area(cycle), cycle_rate(cycle);
   std::vector<Vec2> cycle_contact(cycle);  // chamber 0's first contact, inner frame
   AngleWalk turn_back(0, -step);  // e^{−iφ_m}
+  // Chamber 0 at phase m has its contacts at grid indices −m and N − m (θ_0 and θ_1).
+  ContactGrid::Descent first_contacts(grid, rotors.inner(), grid.index(0, 0)), second_contacts(grid, rotors.inner(), grid.index(1, 0));
   for (std::size_t m = 0; m < cycle; ++m) {
-    const auto phase = static_cast<long long>(m);
     const Vec2 back = turn_back.next();
-    const InnerProfile::ContactSample a = rotors.grid_contact(grid.index(0, phase)), b = rotors.grid_contact(grid.index(1, phase));
+    const InnerProfile::ContactSample a = first_contacts.next(), b = second_contacts.next();
     cycle_contact[m] = a.point;
     cycle_area[m] = rotors.chamber_area_between(back, a, b);
     // Rate formula (docs/geometry.md §Rate formula): dA/dφ = (|Q_1 − I|² − |Q_0 − I|²)/(2Z), inner frame.

@@ -252,13 +252,14 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   std::vector<double> inlet(cycle), outlet(cycle);
   std::array<EdgeTrack, 4> tracks{};  // each edge's crossing, step to step
   AngleWalk shaft_turn(0, step), gap_turn(0, step * (Z - 1) / Z);  // e^{iφ_m}, e^{iφ_ext,m} (chamber 0's gap)
+  ContactGrid::Descent first_contacts(grid, rotors.inner(), grid.index(0, 0)), second_contacts(grid, rotors.inner(), grid.index(1, 0));
   for (std::size_t m = 0; m < cycle; ++m) {
     double areas[2];
     const auto phase = static_cast<long long>(m);
     for (EdgeTrack& track : tracks) track.current = phase;
     const ExactPortOverlap::Turns turns{shaft_turn.next(), gap_turn.next()};
-    exact.overlaps_m2(0, static_cast<double>(m) * step, rotors.grid_contact(grid.index(0, phase)),
-                      rotors.grid_contact(grid.index(1, phase)), regions.data(), areas, 2, tracks.data(), &turns);
+    exact.overlaps_m2(0, static_cast<double>(m) * step, first_contacts.next(), second_contacts.next(), regions.data(), areas, 2,
+                      tracks.data(), &turns);
     inlet[m] = areas[0], outlet[m] = areas[1];
   }
 

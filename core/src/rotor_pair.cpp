@@ -95,6 +95,30 @@ Resolution with_revolution_step(Resolution resolution, int tooth_count) {
 }
 }  // namespace
 
+ContactGrid::Descent::Descent(const ContactGrid& grid, const InnerProfile& inner, long long n) : grid_(grid), inner_(inner), n_(n) {
+  if (grid.period_ == 0) return;
+  turns_ = n / grid.period_;  // floor division: n = m·p + r, 0 ≤ r < p
+  if (turns_ * grid.period_ > n) --turns_;
+  remainder_ = n - turns_ * grid.period_;
+  const long long teeth = grid.tooth_count_ - 1;
+  tooth_ = ((turns_ % teeth) + teeth) % teeth;
+}
+
+InnerProfile::ContactSample ContactGrid::Descent::next() {
+  if (grid_.period_ == 0) return grid_.at(n_--, inner_);
+  InnerProfile::ContactSample sample = grid_.samples_[static_cast<std::size_t>(remainder_)];
+  const Vec2 turn = grid_.turns_[static_cast<std::size_t>(tooth_)];
+  sample.point = rotate(sample.point, turn.x, turn.y);
+  sample.primitive += static_cast<double>(turns_) * grid_.area_per_tooth_m2_;
+  --n_;
+  if (--remainder_ < 0) {  // one period down: a tooth back
+    remainder_ = grid_.period_ - 1;
+    --turns_;
+    tooth_ = tooth_ == 0 ? grid_.tooth_count_ - 2 : tooth_ - 1;
+  }
+  return sample;
+}
+
 RotorPair::RotorPair(const Design& design, InnerProfile inner, OuterProfile outer)
     : geometry_(design.geometry), resolution_(with_revolution_step(design.resolution, design.geometry.tooth_count)),
       inner_(std::move(inner)), outer_(std::move(outer)),

@@ -51,6 +51,19 @@ class ContactGrid {
   }
   [[nodiscard]] std::size_t angle_count() const { return angle_count_; }
   [[nodiscard]] bool periodic() const { return period_ > 0; }
+
+  /// The samples at n, n − 1, n − 2, … in turn (chamber 0's contacts as its phase advances): at(n)
+  /// without a division per sample.
+  class Descent {
+   public:
+    Descent(const ContactGrid& grid, const InnerProfile& inner, long long n);
+    InnerProfile::ContactSample next();
+
+   private:
+    const ContactGrid& grid_;
+    const InnerProfile& inner_;
+    long long n_, remainder_ = 0, turns_ = 0, tooth_ = 0;
+  };
   static constexpr std::size_t max_kept_samples = 1 << 18;  ///< 12 MB
 
  private:
