@@ -111,6 +111,7 @@ void full_pump_analysis(benchmark::State& state, const char* file) {
   }
 }
 BENCHMARK_CAPTURE(full_pump_analysis, aerospace_fuel_pump_Z9_arcs, "aerospace-fuel-pump.json")->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(full_pump_analysis, automotive_lube_pump_Z7_arcs, "automotive-lube-pump.json")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(full_pump_analysis, coolant_pump_Z6_conjugate, "conjugate-coolant-pump.json")->Unit(benchmark::kMicrosecond);
 
 /// Issue 13: the cost in Z at the default 1° step, where 360°/(Z−1) is a whole number of steps (Z = 5,
@@ -125,6 +126,22 @@ void full_pump_analysis_by_tooth_count(benchmark::State& state) {
   }
 }
 BENCHMARK(full_pump_analysis_by_tooth_count)->ArgName("Z")->Arg(5)->Arg(7)->Arg(8)->Arg(9)->Arg(12)->Arg(13)->Arg(15)->Arg(16)->Arg(20)->Arg(21)->Arg(24)->Arg(25)->Unit(benchmark::kMicrosecond);
+
+/// The same at other steps (tenths of a degree): the table's step is shortened so that Z − 1 divides
+/// its count (revolution_step_rad), so no Z pays for every chamber at every angle at any step.
+void full_pump_analysis_by_tooth_count_and_step(benchmark::State& state) {
+  gerotor::Design design = gerotor::testing::family_design(static_cast<int>(state.range(0)), gerotor::OuterRotorKind::circular_arc);
+  design.resolution.angular_step_rad = 0.1 * static_cast<double>(state.range(1)) * gerotor::units::degree;
+  for (auto _ : state) {
+    auto analysis = gerotor::analyze(design);
+    if (!analysis) state.SkipWithError("invalid design");
+    benchmark::DoNotOptimize(analysis);
+  }
+}
+BENCHMARK(full_pump_analysis_by_tooth_count_and_step)
+    ->ArgNames({"Z", "step_tenths_deg"})
+    ->ArgsProduct({{5, 8, 9, 15, 24, 25}, {5, 25}})
+    ->Unit(benchmark::kMicrosecond);
 
 /// Issue 11: no valid design may take more than a second; a small S/R2 used to make the root circle,
 /// and with it every chamber polygon and port overlap, ∝ G/S points long.

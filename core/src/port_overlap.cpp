@@ -682,6 +682,11 @@ class PolarChamber {
       if (predicted > low && predicted < high) theta = predicted;
     }
     if (alpha_b_ - alpha_a_ < 0.9 * pi) {
+      // The level rises through its one root: narrow the bracket to a cell of the rotor pair's inner
+      // grid (exact profile points, denser where it curves) by bisection on the cells, and start from
+      // the secant in that cell (the crossing can move fast from one table step to the next, near a
+      // tooth tip, where an extrapolated start is poor).
+      theta = grid_start(low, high, u_local, c_local, cross(u, inner.last - c_), cross(u, inner.first - c_), theta);
       for (int iteration = 0; iteration < 60; ++iteration) {
         const InnerProfile::PointAndDerivative p = profile.point_and_derivative(theta);
         evaluated_theta = theta, evaluated_turn_theta = p.turn_theta, evaluated_turn_u = p.turn_u;
@@ -717,6 +722,47 @@ class PolarChamber {
                                                                 small_turn(evaluated_turn_u, teeth * delta))
                                        : profile.contact_sample(theta);
     return {sample.primitive, at_.to_fixed(sample.point)};
+  }
+
+  /// The secant start in the inner-grid cell that holds the root of the ray's level, [low, high]
+  /// narrowed to that cell (level_low < 0 < level_high at the ends); `fallback` where the grid has no
+  /// point inside the bracket or the levels do not bracket a root.
+  [[nodiscard]] double grid_start(double& low, double& high, Vec2 u_local, Vec2 c_local, double level_low, double level_high,
+                                  double fallback) const {
+    if (!(level_low < 0 && level_high > 0)) return fallback;
+    const std::vector<double>& thetas = at_.rotors().inner_grid_parameters();
+    const std::vector<Vec2>& points = at_.rotors().inner_grid_points();
+    const std::size_t n = thetas.size();
+    if (n == 0) return fallback;
+    const double base = two_pi * std::floor(low / two_pi);  // grid index i ↦ θ_i + 2π·⌊i/n⌋ + base
+    const double low_rel = low - base, high_rel = high - base;  // low_rel in [0, 2π), high_rel < low_rel + 2π
+    auto index_above = [&](double theta_rel) {  // the first unrolled index whose θ ≥ theta_rel
+      const bool second_turn = theta_rel >= two_pi;
+      const double x = second_turn ? theta_rel - two_pi : theta_rel;
+      const auto i = static_cast<std::size_t>(std::lower_bound(thetas.begin(), thetas.end(), x) - thetas.begin());
+      return second_turn ? i + n : i;
+    };
+    auto theta_of = [&](std::size_t i) { return i < n ? thetas[i] + base : thetas[i - n] + two_pi + base; };  // i < 2n
+    auto level_of = [&](std::size_t i) { return cross(u_local, points[i < n ? i : i - n] - c_local); };
+    std::size_t first = index_above(low_rel);
+    if (first < 2 * n && theta_of(first) <= low) ++first;
+    const std::size_t end = index_above(high_rel);  // indices first … end − 1 lie strictly inside
+    // Bisection on the cells: the last point with a negative level (low itself if none) and the
+    // first with a level ≥ 0 (high itself if none).
+    double theta_below = low, theta_above = high, f_below = level_low, f_above = level_high;
+    std::size_t lo = first, hi = end;  // candidates [lo, hi)
+    while (lo < hi) {
+      const std::size_t mid = lo + (hi - lo) / 2;
+      const double f = level_of(mid);
+      if (f < 0) {
+        theta_below = theta_of(mid), f_below = f, lo = mid + 1;
+      } else {
+        theta_above = theta_of(mid), f_above = f, hi = mid;
+      }
+    }
+    low = theta_below, high = theta_above;
+    const double start = theta_below - f_below * (theta_above - theta_below) / (f_above - f_below);
+    return start > low && start < high ? start : 0.5 * (low + high);
   }
 
   /// e^{i(a + δ)} from e^{ia} for |δ| < 1e-3: cos δ and sin δ by their series to δ⁷ (error < 1e-24).
