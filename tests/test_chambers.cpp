@@ -20,13 +20,24 @@ constexpr double pi = std::numbers::pi;
 
 double area_scale(const Design& d) { return d.geometry.lobe_centre_radius_m * d.geometry.lobe_centre_radius_m; }
 
-TEST(ContactGrid, ADescentGivesTheSamplesAtGivesInTurn) {
+TEST(ContactGrid, SamplesAreTheProfilesAndADescentGivesThemInTurn) {
   // The walk the tables use (no division per sample) against at(n), from above a period down past
   // zero and through several teeth, bit for bit: the same sample turned by the same tooth.
   for (const auto& d : testing::all_test_designs()) {
     const auto rotors = RotorPair::build(d).value();
     const ContactGrid& grid = rotors.contact_grid();
     ASSERT_TRUE(grid.periodic());
+    // Its samples (half a tooth from the profile, the rest by its mirror symmetry) against the
+    // profile's own, over two teeth.
+    const int Z = rotors.tooth_count();
+    const double delta = 2 * std::numbers::pi / (static_cast<double>(grid.angle_count()) * Z), scale = d.geometry.lobe_centre_radius_m;
+    for (long long n = 0; n < 2 * static_cast<long long>(grid.angle_count()) * Z / (Z - 1); ++n) {
+      const InnerProfile::ContactSample sampled = grid.at(n, rotors.inner()), direct = rotors.inner().contact_sample(static_cast<double>(n) * delta);
+      ASSERT_LT(norm(sampled.point - direct.point), 1e-14 * scale) << testing::label(d) << " n = " << n;
+      ASSERT_NEAR(sampled.primitive, direct.primitive, 1e-14 * scale * scale) << testing::label(d) << " n = " << n;
+      ASSERT_NEAR(sampled.lobe_angle, direct.lobe_angle, 1e-13) << testing::label(d) << " n = " << n;
+      ASSERT_NEAR(sampled.sin_lobe_angle, direct.sin_lobe_angle, 1e-13) << testing::label(d) << " n = " << n;
+    }
     const auto start = static_cast<long long>(grid.angle_count()) + 7;
     ContactGrid::Descent descent(grid, rotors.inner(), start);
     for (long long n = start; n > start - 3 * static_cast<long long>(grid.angle_count()); --n) {

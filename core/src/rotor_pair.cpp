@@ -50,8 +50,19 @@ ContactGrid::ContactGrid(const InnerProfile& inner, int tooth_count, std::size_t
   if (angle_count % teeth == 0) {
     period_ = static_cast<long long>(angle_count / teeth * static_cast<std::size_t>(tooth_count));
     area_per_tooth_m2_ = inner.enclosed_area_m2() / static_cast<double>(teeth);
-    samples_.resize(static_cast<std::size_t>(period_));
-    inner.contact_samples(0, step_rad_, samples_.size(), samples_.data());
+    const auto p = static_cast<std::size_t>(period_);
+    samples_.resize(p);
+    // Half a tooth from the profile, the rest by its mirror symmetry: P(−θ) = conj P(θ) and F is odd,
+    // so at θ = T − θ' (T = 2π/(Z−1)) P is conj P(θ') turned by T, F = A/(Z−1) − F(θ'), and the lobe
+    // angle t = π + atan2(r2·sin u, R2 + r2·cos u) becomes 2π − t' (u → 2π − u').
+    const std::size_t half = p / 2;
+    inner.contact_samples(0, step_rad_, half + 1, samples_.data());
+    const Vec2 tooth = polar(1, 2 * pi / static_cast<double>(teeth));
+    for (std::size_t r = half + 1; r < p; ++r) {
+      const InnerProfile::ContactSample& mirror = samples_[p - r];
+      samples_[r] = {rotate(Vec2{mirror.point.x, -mirror.point.y}, tooth.x, tooth.y), area_per_tooth_m2_ - mirror.primitive,
+                     2 * pi - mirror.lobe_angle, -mirror.sin_lobe_angle};
+    }
     for (std::size_t m = 0; m < teeth; ++m) turns_.push_back(polar(1, 2 * pi * static_cast<double>(m) / static_cast<double>(teeth)));
     return;
   }
