@@ -36,7 +36,7 @@ struct RootPolyline {
   const std::vector<double>* angles = nullptr;
   const std::vector<double>* prefix = nullptr;  ///< prefix[i] = Σ_{j<i} ½ p_j × p_{j+1}
   double profile_speed_bound = 0;               ///< ≥ |P'(θ)| of the inner profile
-  const Vec2* junctions = nullptr;              ///< gap 0's junctions (outer frame): on lobe 0, on lobe 1
+  const Vec2* junctions = nullptr;              ///< gap 0 (outer frame): junctions on lobe 0 and 1, lobe 1's centre
 
   [[nodiscard]] std::size_t segment(double local_angle) const {
     const auto& a = *angles;
@@ -214,7 +214,7 @@ ChamberBoundary chamber_boundary(const Placement& at, double junction_polar_angl
   auto from_outer = [&](Vec2 p) { return c + rotate(p, cos_gap, sin_gap); };
   const Vec2 junction_k = from_outer(at.root().junctions[0]), junction_next = from_outer(at.root().junctions[1]);
   const Vec2 centre_k = from_outer({g.lobe_centre_radius_m, 0});
-  const Vec2 centre_next = from_outer(rotate(Vec2{g.lobe_centre_radius_m, 0}, pitch));
+  const Vec2 centre_next = from_outer(at.root().junctions[2]);
   ChamberBoundary b;
   b.curves[0] = {CurveKind::arc, centre_k, g.lobe_radius_m, gap + contact_a.lobe_angle, gap + t_j, q_a, junction_k};
   b.curves[2] = {CurveKind::arc, centre_next, g.lobe_radius_m, gap + pitch + two_pi - t_j, gap + pitch + contact_b.lobe_angle,
@@ -724,8 +724,8 @@ class PolarChamber {
     return {sample.primitive, at_.to_fixed(sample.point)};
   }
 
-  /// The secant start in the inner-grid cell that holds the root of the ray's level, [low, high]
-  /// narrowed to that cell (level_low < 0 < level_high at the ends); `fallback` where the grid has no
+  /// A start in the inner-grid cell that holds the root of the ray's level, [low, high] narrowed to
+  /// that cell (level_low < 0 < level_high at the ends); `fallback` where the grid has no
   /// point inside the bracket or the levels do not bracket a root.
   [[nodiscard]] double grid_start(double& low, double& high, Vec2 u_local, Vec2 c_local, double level_low, double level_high,
                                   double fallback) const {
@@ -761,6 +761,18 @@ class PolarChamber {
       }
     }
     low = theta_below, high = theta_above;
+    // Inverse quadratic interpolation through a third grid point beside the cell (its error is of
+    // the order of the cell cubed, so that two Newton evaluations reach rounding), else the secant.
+    const std::size_t third = lo + 1 < end ? lo + 1 : (lo >= first + 2 ? lo - 2 : end);
+    if (third < end) {
+      const double theta_3 = theta_of(third), f_3 = level_of(third);
+      const double f0 = f_below, f1 = f_above, f2 = f_3;
+      if (f0 != f1 && f0 != f2 && f1 != f2) {
+        const double start = theta_below * f1 * f2 / ((f0 - f1) * (f0 - f2)) + theta_above * f0 * f2 / ((f1 - f0) * (f1 - f2)) +
+                             theta_3 * f0 * f1 / ((f2 - f0) * (f2 - f1));
+        if (start > low && start < high) return start;
+      }
+    }
     const double start = theta_below - f_below * (theta_above - theta_below) / (f_above - f_below);
     return start > low && start < high ? start : 0.5 * (low + high);
   }
@@ -819,6 +831,7 @@ ExactPortOverlap::ExactPortOverlap(const RotorPair& rotors, Method method) : rot
   tangent_point_from_c_m_ = {R2 - S * S / R2, S * std::sqrt(1 - (S / R2) * (S / R2))};
   junction_points_m_[0] = rotors.outer().lobe_point(0, rotors.outer().junction_angle_rad());
   junction_points_m_[1] = rotors.outer().lobe_point(1, 2 * pi - rotors.outer().junction_angle_rad());
+  junction_points_m_[2] = rotate(Vec2{R2, 0}, two_pi / g.tooth_count);
   if (rotors.outer().kind() == OuterRotorKind::conjugate) {
     const std::vector<Vec2>& root = rotors.outer().root_piece();
     root_prefix_m2_.assign(1, 0.0);

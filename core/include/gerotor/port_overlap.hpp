@@ -121,7 +121,8 @@ class ExactPortOverlap {
   // prefix sums of ½ p_i × p_{i+1}, so that any stretch of it integrates in O(log n).
   std::vector<double> root_angles_rad_;
   double profile_speed_bound_ = 0;  ///< ≥ |P'(θ)|, for ruling out crossings without sampling
-  std::array<Vec2, 2> junction_points_m_{};  ///< gap 0's junctions (outer frame): on lobe 0, on lobe 1
+  /// Gap 0 in the outer frame: its junctions on lobe 0 and on lobe 1, and lobe 1's centre.
+  std::array<Vec2, 3> junction_points_m_{};
   std::vector<double> root_prefix_m2_;
 };
 
