@@ -508,6 +508,29 @@ double overlap_with_boundary(const Placement& at, const ChamberBoundary& chamber
   return area;
 }
 
+/// Whether direction d (from c) lies in the port's sector [open, close] (counterclockwise, span ≤ 2π),
+/// by cross products with the edges' unit vectors; a direction on an edge counts as inside.
+bool direction_in_sector(Vec2 d, const PortRegion& port) {
+  const Vec2 open = port.open_direction, close = port.close_direction;
+  if (port.close_rad - port.open_rad <= pi) return cross(open, d) >= 0 && cross(d, close) >= 0;
+  return !(cross(close, d) > 0 && cross(d, open) > 0);  // not strictly inside the complement (< π)
+}
+
+/// The classification of a chamber against the ports without its polar angles: true when the chamber
+/// (contacts qa, qb from c, counterclockwise) spans less than half a turn about c round its gap's
+/// centre `gap` and no port edge lies strictly inside it, so that it is wholly inside or outside each
+/// port. False (ask the polar angles) otherwise, or when a port's edge vectors are not given.
+bool uncut_by_cross_products(Vec2 qa, Vec2 qb, Vec2 gap, const PortRegion* ports, int port_count) {
+  if (!(cross(qa, qb) > 0 && cross(qa, gap) >= 0 && cross(gap, qb) >= 0)) return false;
+  auto strictly_inside = [&](Vec2 e) { return cross(qa, e) > 0 && cross(e, qb) > 0; };
+  for (int i = 0; i < port_count; ++i) {
+    const Vec2 open = ports[i].open_direction, close = ports[i].close_direction;
+    if ((open.x == 0 && open.y == 0) || (close.x == 0 && close.y == 0)) return false;
+    if (strictly_inside(open) || strictly_inside(close)) return false;
+  }
+  return true;
+}
+
 /// A chamber by its polar angles about c (ExactPortOverlap's polar path). With the port's edges on
 /// rays from c (which add nothing to ½∮(q − c) × dq) and radial bounds that do not cut, the overlap
 /// with the sector is the chamber boundary's Green integral over its points whose polar angle lies
@@ -881,6 +904,18 @@ void ExactPortOverlap::overlaps_m2(int chamber, double shaft_angle_rad, const In
     const Vec2 qa = at.to_fixed(contact_a.point) - c, qb = at.to_fixed(contact_b.point) - c;
     const double pitch = two_pi / rotors_->tooth_count();
     const double middle = rotors_->outer_angle_rad(shaft_angle_rad) + pitch * chamber + 0.5 * pitch;
+    if (uncut_by_cross_products(qa, qb, polar(1, middle), ports, port_count)) {
+      // Wholly inside or outside every port: its area where inside (the bisector decides).
+      const Vec2 bisector = (1 / norm(qa)) * qa + (1 / norm(qb)) * qb;
+      double whole = std::numeric_limits<double>::quiet_NaN();
+      for (int i = 0; i < port_count; ++i) {
+        areas[i] = 0;
+        if (!direction_in_sector(bisector, ports[i])) continue;
+        if (std::isnan(whole)) whole = rotors_->chamber_area_between(at.to_inner({1, 0}), contact_a, contact_b);
+        areas[i] = whole;
+      }
+      return;
+    }
     alpha_a = unwrap_near(std::atan2(qa.y, qa.x), middle), alpha_b = unwrap_near(std::atan2(qb.y, qb.x), middle);
     bool cut = false;
     double whole = std::numeric_limits<double>::quiet_NaN();
