@@ -699,6 +699,7 @@ class PolarChamber {
     double theta = low + (beta - alpha_a_) / (alpha_b_ - alpha_a_) * (high - low);
     double predicted = 0;
     double evaluated_theta = std::numeric_limits<double>::quiet_NaN();  // the last Newton evaluation
+    const int teeth = at_.rotors().tooth_count() - 1;
     Vec2 evaluated_turn_theta{}, evaluated_turn_u{};
     if (track && track->predict(predicted)) {  // the same crossing one step on, perhaps a turn of θ away
       predicted = unwrap_near(predicted, 0.5 * (low + high));
@@ -711,7 +712,12 @@ class PolarChamber {
       // tooth tip, where an extrapolated start is poor).
       theta = grid_start(low, high, u_local, c_local, cross(u, inner.last - c_), cross(u, inner.first - c_), theta);
       for (int iteration = 0; iteration < 60; ++iteration) {
-        const InnerProfile::PointAndDerivative p = profile.point_and_derivative(theta);
+        // After the first evaluation the steps are small: its e^{iθ}, e^{iu} turned by the step.
+        const double moved = theta - evaluated_theta;
+        const InnerProfile::PointAndDerivative p =
+            std::abs(moved) * teeth < 1e-3 ? profile.point_and_derivative(small_turn(evaluated_turn_theta, moved),
+                                                                          small_turn(evaluated_turn_u, teeth * moved))
+                                           : profile.point_and_derivative(theta);
         evaluated_theta = theta, evaluated_turn_theta = p.turn_theta, evaluated_turn_u = p.turn_u;
         const double level = cross(u_local, p.point - c_local), slope = cross(u_local, p.derivative);
         if (level == 0) break;
@@ -739,7 +745,6 @@ class PolarChamber {
     // The last Newton step is small: e^{iθ} and e^{iu} from the last evaluation's, turned by the step
     // (its sine and cosine by their series, exact to rounding below 1e-3), not afresh.
     const double delta = theta - evaluated_theta;
-    const int teeth = at_.rotors().tooth_count() - 1;
     const InnerProfile::ContactSample sample =
         std::abs(delta) * teeth < 1e-3 ? profile.contact_sample(theta, small_turn(evaluated_turn_theta, delta),
                                                                 small_turn(evaluated_turn_u, teeth * delta))

@@ -172,8 +172,11 @@ Vec2 InnerProfile::point(Vec2 turn_theta, Vec2 turn_z_theta) const {
 }
 
 InnerProfile::PointAndDerivative InnerProfile::point_and_derivative(double theta) const {
-  const double c1 = std::cos(theta), s1 = std::sin(theta);
-  const double cos_u = std::cos((Z_ - 1) * theta), sin_u = std::sin((Z_ - 1) * theta);
+  return point_and_derivative(polar(1, theta), polar(1, (Z_ - 1) * theta));
+}
+
+InnerProfile::PointAndDerivative InnerProfile::point_and_derivative(Vec2 turn_theta, Vec2 turn_u) const {
+  const double c1 = turn_theta.x, s1 = turn_theta.y, cos_u = turn_u.x, sin_u = turn_u.y;
   const double cz = c1 * cos_u - s1 * sin_u, sz = s1 * cos_u + c1 * sin_u;  // e^{iZθ} = e^{iθ}·e^{iu}
   const Vec2 N{R2_ * c1 + r2_ * cz, R2_ * s1 + r2_ * sz};
   const double m2 = norm_squared(N), m = std::sqrt(m2);

@@ -38,6 +38,8 @@ class InnerProfile {
     Vec2 turn_theta, turn_u;  ///< e^{iθ} and e^{iu}, u = (Z−1)θ, for a contact_sample nearby
   };
   [[nodiscard]] PointAndDerivative point_and_derivative(double theta) const;
+  /// The same from e^{iθ} and e^{iu}, u = (Z−1)θ, known already (a Newton step turns the last ones).
+  [[nodiscard]] PointAndDerivative point_and_derivative(Vec2 turn_theta, Vec2 turn_u) const;
 
   /// F(θ) = ½∫₀^θ P × dP (m²), in closed form but for ∫m dθ (an elliptic integral of the second
   /// kind, 2(R2+r2)/(Z−1)·E((Z−1)θ/2, k)), which comes from a quintic Hermite table built with the
