@@ -166,7 +166,7 @@ std::vector<DesignParameter> make_table() {
                .minimum_si = 0, .maximum_si = 1e5, .changes_geometry = false, .study_uses = sweep_tolerance,
                GEROTOR_REAL(operating.density_kg_m3), .required_in_file = always});
   // resolution: numerical settings, not design quantities (studies choose their own, docs/exploration.md)
-  t.push_back({.name = "angular_step", .description = "shaft-angle step of the revolution table; divides 360 deg (default 1)", .label = "angular step",
+  t.push_back({.name = "angular_step", .description = "shaft-angle step of the revolution table; divides 360 deg (default 1); shortened where needed so that a flow period 360/(Z-1) deg is a whole number of steps", .label = "angular step",
                .group = "Resolution", .section = "resolution", .file_stem = "angular_step", .quantity = QuantityKind::angle,
                .type = ValueType::real, .minimum_si = 0.001 * deg, .maximum_si = 90 * deg, .changes_geometry = true,
                .study_uses = no_study, GEROTOR_REAL(resolution.angular_step_rad)});
