@@ -6,8 +6,9 @@ namespace gerotor {
 /// Asks the C library's allocator to keep freed memory for the next analysis rather than return it to
 /// the system and fault it in again: an analysis allocates and frees some hundreds of kilobytes of
 /// tables, and with glibc's defaults (trim above 128 kB of free heap, mmap above 128 kB) that churn is
-/// about 45 % of a full analysis at the default resolution (benchmark full_pump_analysis: 0.76 ms,
-/// 0.42 ms with the allocator so set). The process keeps at most its peak use. glibc only; elsewhere it
+/// about two thirds of a full analysis at the default resolution (benchmark full_pump_analysis,
+/// aerospace example: 0.76 ms, 0.23 ms with the allocator so set). The process keeps at most its peak
+/// use. glibc only; elsewhere it
 /// does nothing. Call once, early in main(). True when the allocator took the settings (glibc).
 bool keep_freed_memory_for_reuse();
 
