@@ -160,7 +160,7 @@ double closed_form_displacement_m3(const RotorGeometry& g) {
     return std::sqrt(R2 * R2 + r2 * r2 + 2 * R2 * r2 * std::cos(u)) -
            std::sqrt(R2 * R2 + r2 * r2 - 2 * R2 * r2 * std::cos(u));
   };
-  const double integral = integrate(integrand, -pi / Z, pi / Z, 16);
+  const double integral = 2 * integrate(integrand, 0, pi / Z, 8);  // the integrand is even: the same 16 panels' nodes
   return g.width_m * (4 * R2 * r2 * std::sin(pi / Z) - S * integral);
 }
 

@@ -45,15 +45,27 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
                                    AngleWalk((Z_ - 1) * 0.5 * h * (1 + gauss_nodes[2]), (Z_ - 1) * h),
                                    AngleWalk((Z_ - 1) * 0.5 * h * (1 + gauss_nodes[3]), (Z_ - 1) * h),
                                    AngleWalk((Z_ - 1) * 0.5 * h * (1 + gauss_nodes[4]), (Z_ - 1) * h)};
-  for (int i = 0; i <= cells; ++i) {
+  // m is even in u about every multiple of 2π (cos u): the second half of the period mirrors the first
+  // (m and each cell's integral the same, dm/dθ of opposite sign), so only the first half is evaluated.
+  constexpr int half_cells_of_period = cells / 2;
+  std::array<double, cells> cell_integral{};
+  for (int i = 0; i <= half_cells_of_period; ++i) {
     const Vec2 turn_u = at_start.next();
     const double m = speed_at(turn_u);
     speed_table_[static_cast<std::size_t>(i)] = m;
     speed_rate_table_[static_cast<std::size_t>(i)] = -(Z_ - 1) * R2_ * r2_ * turn_u.y / m;  // dm/dθ
-    if (i == cells) break;
-    double cell_integral = 0;
-    for (std::size_t q = 0; q < 5; ++q) cell_integral += gauss_weights[q] * speed_at(at_node[q].next());
-    path_length_table_[static_cast<std::size_t>(i) + 1] = path_length_table_[static_cast<std::size_t>(i)] + 0.5 * h * cell_integral;
+    speed_table_[static_cast<std::size_t>(cells - i)] = m;
+    speed_rate_table_[static_cast<std::size_t>(cells - i)] = -speed_rate_table_[static_cast<std::size_t>(i)];
+    if (i == half_cells_of_period) break;
+    double integral = 0;
+    for (std::size_t q = 0; q < 5; ++q) integral += gauss_weights[q] * speed_at(at_node[q].next());
+    cell_integral[static_cast<std::size_t>(i)] = integral;
+    cell_integral[static_cast<std::size_t>(cells - 1 - i)] = integral;  // the mirrored cell (nodes mirrored, weights even)
+  }
+  speed_rate_table_[static_cast<std::size_t>(half_cells_of_period)] = 0;  // u = π: m at its minimum
+  for (int i = 0; i < cells; ++i) {
+    path_length_table_[static_cast<std::size_t>(i) + 1] =
+        path_length_table_[static_cast<std::size_t>(i)] + 0.5 * h * cell_integral[static_cast<std::size_t>(i)];
   }
   enclosed_area_ = area_primitive(2 * pi);
   // Polar moment: ¼∮|P|²·(P × P') dθ, 5-point Gauss–Legendre on 32 panels per tooth (m has a sharp
@@ -98,13 +110,16 @@ InnerProfile::InnerProfile(const RotorGeometry& g)
   weight_table_.resize(table_size + 1);
   weight_table_[0] = 0;
   const double cell = tooth_pitch / table_size;
-  AngleWalk half_cells(0, (Z_ - 1) * 0.5 * cell);  // u at every half cell
-  double cell_start = density(half_cells.next().x);
-  for (int i = 0; i < table_size; ++i) {  // Simpson on each cell (its end is the next cell's start)
-    const double middle = density(half_cells.next().x), cell_end = density(half_cells.next().x);
-    weight_table_[static_cast<std::size_t>(i) + 1] =
-        weight_table_[static_cast<std::size_t>(i)] + cell / 6 * (cell_start + 4 * middle + cell_end);
-    cell_start = cell_end;
+  // The density at every half cell, u = k·(Z−1)·cell/2, k = 0 … 2·table_size: even in u about π, so the
+  // second half mirrors the first.
+  std::array<double, 2 * table_size + 1> at_half_cell{};
+  AngleWalk half_cells(0, (Z_ - 1) * 0.5 * cell);
+  for (std::size_t k = 0; k <= table_size; ++k) {
+    at_half_cell[k] = density(half_cells.next().x);
+    at_half_cell[2 * table_size - k] = at_half_cell[k];
+  }
+  for (std::size_t i = 0; i < table_size; ++i) {  // Simpson on each cell
+    weight_table_[i + 1] = weight_table_[i] + cell / 6 * (at_half_cell[2 * i] + 4 * at_half_cell[2 * i + 1] + at_half_cell[2 * i + 2]);
   }
 }
 
