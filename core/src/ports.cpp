@@ -44,13 +44,19 @@ double angle_about(Vec2 point, Vec2 centre) { return std::atan2(point.y - centre
 
 /// Largest |polar angle − centre angle| about `centre` over the polygon's vertices.
 double half_width(const std::vector<Vec2>& polygon, Vec2 centre, double centre_angle) {
-  double widest = 0;
-  for (const Vec2 p : polygon) {
-    double d = angle_about(p, centre) - centre_angle;
-    d = std::remainder(d, 2 * pi);
-    widest = std::max(widest, std::abs(d));
+  // The point farthest in angle from the centre line, found by cross products (the directions turned
+  // onto that line and folded into its upper side, where the angle grows as cross(best, v) > 0); then
+  // its angle, as for every point before.
+  if (polygon.empty()) return 0;
+  const Vec2 back = polar(1, -centre_angle);
+  const Vec2* widest = &polygon.front();
+  Vec2 best{1, 0};
+  for (const Vec2& p : polygon) {
+    Vec2 v = rotate(p - centre, back.x, back.y);
+    v.y = std::abs(v.y);
+    if (cross(best, v) > 0) best = v, widest = &p;
   }
-  return widest;
+  return std::abs(std::remainder(angle_about(*widest, centre) - centre_angle, 2 * pi));
 }
 
 /// Kidney between the circle of radius r_inner about the origin and that of radius r_outer about
