@@ -216,7 +216,10 @@ TEST(RandomDesigns, ValidOnesGiveFiniteConsistentResultsInvalidOnesNameARule) {
 
 TEST(Process, KeepingFreedMemoryTakesEffectOnGlibc) {
   // It once compiled to nothing: its source tested __GLIBC__ before any C library header defined it.
-#if defined(__GLIBC__)
+  // (Under AddressSanitizer malloc is the sanitizer's, which refuses glibc's settings: false.)
+#if defined(__SANITIZE_ADDRESS__)
+  EXPECT_FALSE(keep_freed_memory_for_reuse()) << "the sanitizer's allocator takes no mallopt settings";
+#elif defined(__GLIBC__)
   ASSERT_TRUE(keep_freed_memory_for_reuse());
   // A 1 MB table now comes from the heap, not from a fresh mapping (glibc's default: above 128 kB).
   const auto mapped_before = mallinfo2().hblks;

@@ -9,7 +9,7 @@ namespace gerotor {
 /// about two thirds of a full analysis at the default resolution (benchmark full_pump_analysis,
 /// aerospace example: 0.76 ms, 0.23 ms with the allocator so set). The process keeps at most its peak
 /// use. glibc only; elsewhere it
-/// does nothing. Call once, early in main(). True when the allocator took the settings (glibc).
+/// does nothing. Call once, early in main(). True when the allocator took the settings (glibc; false under a sanitizer's allocator).
 bool keep_freed_memory_for_reuse();
 
 }  // namespace gerotor
