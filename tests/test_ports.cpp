@@ -134,6 +134,11 @@ TEST(Ports, AShortenedStepGivesEveryChamberItsExactOverlapAtEveryAngle) {
   EXPECT_NEAR(json["revolution"]["angular_step_deg"].get<double>(), 360.0 / 364, 1e-12);
   EXPECT_EQ(json["revolution"]["requested_angular_step_deg"].get<double>(), 1.0);
   EXPECT_EQ(json["revolution"]["shaft_angle_deg"].size(), 364u);
+  // So does the text report (the CLI's), and only where the step was shortened.
+  const std::string report = analysis_report_text(analyze(d).value());
+  EXPECT_NE(report.find("table step                     0.989011 deg, 364 steps (asked 1 deg"), std::string::npos) << report;
+  EXPECT_EQ(analysis_report_text(analyze(testing::example_design("aerospace-fuel-pump.json")).value()).find("table step"),
+            std::string::npos);
 }
 
 TEST(Ports, SmallLobeRadiusTableAgreesWithClipperAndFollowsTheRates) {

@@ -255,6 +255,12 @@ std::string analysis_report_text(const Analysis& analysis) {
   r += strprintf("  chamber area sum               %10.4f mm2 (constant over the revolution)\n",
                  f.chamber_area_sum_m2 / units::mm2);
   r += "\nChambers over a revolution\n";
+  const double table_step = analysis.rotors().resolution().angular_step_rad, asked_step = design.resolution.angular_step_rad;
+  if (table_step != asked_step) {
+    r += strprintf("  table step                     %.6g deg, %zu steps (asked %.6g deg: shortened so that a flow period\n"
+                   "                                 360/%d deg is a whole number of steps)\n",
+                   table_step / units::degree, a.revolution.angle_count(), asked_step / units::degree, g.tooth_count - 1);
+  }
   r += strprintf("  min volume (dead volume)       %10.4f mm3, chamber centred at %.2f deg\n",
                  s.minimum.volume_m3 / units::mm3, s.minimum.gap_centre_angle_rad / units::degree);
   r += strprintf("  max volume                     %10.4f mm3, chamber centred at %.2f deg\n",
