@@ -234,9 +234,9 @@ TEST(Process, KeepingFreedMemoryTakesEffectOnGlibc) {
 TEST(RevolutionTable, EveryCellFromChamberZerosCycleEqualsItsOwnEvaluation) {
   // The table fills chamber k at φ_j from chamber 0 at phase j + k·N/(Z−1) (and the contact points
   // by a tooth's turn, one tooth less after a wrap of the cycle). Each cell against the chamber's own
-  // area, rate and contact point at that angle: every test design, at 1° and at a step the table
-  // shortens for most Z (7°: 360/7 is not whole).
-  for (const double step_deg : {1.0, 7.5}) {
+  // area, rate and contact point at that angle: every test design, at 1°, at 0.8° (450 steps: the
+  // table shortens it for Z − 1 = 4, 7, 8, 11, 12, 13, 14, …) and at 7.5° (48 steps).
+  for (const double step_deg : {1.0, 0.8, 7.5}) {
     for (Design d : testing::all_test_designs()) {
       d.resolution.angular_step_rad = step_deg * units::degree;
       const auto rotors = RotorPair::build(d).value();

@@ -12,6 +12,7 @@
 #include "gerotor/polygon.hpp"
 #include "gerotor/port_overlap.hpp"
 #include "gerotor/results_io.hpp"
+#include "gerotor/validation.hpp"
 #include "gerotor/ports.hpp"
 #include "small_lobe_design.hpp"
 #include "test_designs.hpp"
@@ -99,6 +100,16 @@ TEST(Ports, TheRevolutionStepMakesTheFlowPeriodAWholeNumberOfSteps) {
     }
   }
   EXPECT_EQ(std::llround(2 * pi / revolution_step_rad(1.0 * units::degree, 8)), 364);
+  // A step that validation accepts (360/step within 1e-9 of a whole number) but that is not exactly a
+  // fraction of the turn: the table takes the exact fraction, and the analysis works (it once failed
+  // with an internal error here, found in review).
+  Design d = testing::example_design("aerospace-fuel-pump.json");
+  d.resolution.angular_step_rad = 0.3333333333 * units::degree;  // 1080.000000108 steps
+  ASSERT_TRUE(validate(d).empty());
+  const auto analysis = analyze(d);
+  ASSERT_TRUE(analysis.ok()) << format_diagnostics(analysis.diagnostics());
+  EXPECT_EQ(analysis->rotors().resolution().angular_step_rad, 2 * pi / 1080);
+  EXPECT_EQ(analysis->geometry().revolution.angle_count(), 1080u);
 }
 
 TEST(Ports, AShortenedStepGivesEveryChamberItsExactOverlapAtEveryAngle) {
@@ -122,9 +133,16 @@ TEST(Ports, AShortenedStepGivesEveryChamberItsExactOverlapAtEveryAngle) {
       exact.overlaps_m2(k, table.shaft_angle_rad[j], regions.data(), areas, 2);
       worst = std::max({worst, std::abs(areas[0] - table.inlet_overlap_m2[table.index(j, k)]),
                         std::abs(areas[1] - table.outlet_overlap_m2[table.index(j, k)])});
-      const std::size_t later = (j + 52 * static_cast<std::size_t>(k)) % table.angle_count();  // 52 steps a period
-      if (j + 52 * static_cast<std::size_t>(k) < table.angle_count()) {
-        EXPECT_EQ(table.connection[table.index(j, k)], table.connection[table.index(later, 0)]);
+      // The connection is the threshold applied to the chamber's own overlaps.
+      const double threshold = connection_threshold_m2(rotors);
+      const PortSide own = areas[0] > threshold ? PortSide::inlet : (areas[1] > threshold ? PortSide::outlet : PortSide::none);
+      EXPECT_EQ(table.connection[table.index(j, k)], own) << j << " " << k;
+      // And against Clipper on the chamber's polygon (its own error, ≈3e-4 of the largest chamber),
+      // which checks the classification of uncut chambers independently.
+      if (j % 4 == 0) {
+        const auto polygon = rotors.chamber_polygon(k, table.shaft_angle_rad[j]);
+        EXPECT_NEAR(table.inlet_overlap_m2[table.index(j, k)], intersection_area_m2(polygon, ports.inlet), 5e-4 * largest);
+        EXPECT_NEAR(table.outlet_overlap_m2[table.index(j, k)], intersection_area_m2(polygon, ports.outlet), 5e-4 * largest);
       }
     }
   }
@@ -137,6 +155,7 @@ TEST(Ports, AShortenedStepGivesEveryChamberItsExactOverlapAtEveryAngle) {
   // So does the text report (the CLI's), and only where the step was shortened.
   const std::string report = analysis_report_text(analyze(d).value());
   EXPECT_NE(report.find("table step                     0.989011 deg, 364 steps (asked 1 deg"), std::string::npos) << report;
+  EXPECT_NE(report.find("of the flow period 360/7 deg"), std::string::npos) << report;
   EXPECT_EQ(analysis_report_text(analyze(testing::example_design("aerospace-fuel-pump.json")).value()).find("table step"),
             std::string::npos);
 }

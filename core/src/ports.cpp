@@ -243,7 +243,7 @@ Result<PortTable> port_table(const RotorPair& rotors, const PortGeometry& ports)
   // Chamber k at φ is chamber 0 at φ + 2πk/(Z−1) (one inner and one outer pitch on), a whole number
   // of steps (revolution_step_rad): one pass of chamber 0 over its cycle serves every chamber.
   const double shift_steps = 2 * pi / (Z - 1) / step;
-  if (std::abs(shift_steps - std::round(shift_steps)) > 1e-9 || shift_steps < 0.5) {
+  if (std::abs(shift_steps - std::round(shift_steps)) > 1e-9 * shift_steps || shift_steps < 0.5) {
     return Result<PortTable>::failure(rule::internal_error,
                                       strprintf("the angular step %.6g deg is not a whole fraction of the flow period",
                                                 step / units::degree));

@@ -257,8 +257,8 @@ std::string analysis_report_text(const Analysis& analysis) {
   r += "\nChambers over a revolution\n";
   const double table_step = analysis.rotors().resolution().angular_step_rad, asked_step = design.resolution.angular_step_rad;
   if (table_step != asked_step) {
-    r += strprintf("  table step                     %.6g deg, %zu steps (asked %.6g deg: shortened so that a flow period\n"
-                   "                                 360/%d deg is a whole number of steps)\n",
+    r += strprintf("  table step                     %.6g deg, %zu steps (asked %.10g deg; the steps are a whole fraction\n"
+                   "                                 of the flow period 360/%d deg)\n",
                    table_step / units::degree, a.revolution.angle_count(), asked_step / units::degree, g.tooth_count - 1);
   }
   r += strprintf("  min volume (dead volume)       %10.4f mm3, chamber centred at %.2f deg\n",

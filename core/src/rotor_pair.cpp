@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "gerotor/text.hpp"
@@ -94,9 +95,12 @@ InnerProfile::ContactSample ContactGrid::at(long long n, const InnerProfile& inn
 double revolution_step_rad(double requested_step_rad, int tooth_count) {
   const long long teeth = std::max(1, tooth_count - 1);
   const long long requested = std::max(1LL, std::llround(2 * pi / requested_step_rad));
-  if (requested % teeth == 0) return requested_step_rad;  // already whole: the step as given, to the bit
   const long long steps = (requested + teeth - 1) / teeth * teeth;
-  return 2 * pi / static_cast<double>(steps);
+  const double exact = 2 * pi / static_cast<double>(steps);
+  // The step as given where it is that fraction to rounding (every example: its results to the bit);
+  // otherwise exactly 2π/N (validation lets a step be 1e-9 off a divisor of 360°, and the tables'
+  // walks and grid must agree on the angles far closer than that).
+  return std::abs(requested_step_rad - exact) <= 4 * std::numeric_limits<double>::epsilon() * exact ? requested_step_rad : exact;
 }
 
 namespace {
