@@ -92,12 +92,16 @@ void setup_analyze(CLI::App& analyze, AnalyzeArguments& a) {
   analyze.add_flag("--face-films", a.face_films,
                    "print the face films by the 2-D Reynolds equation on the real rotor faces (leakage per face, drag, axial "
                    "loads; docs/face-films.md); with --json as JSON, with --csv FILE one row per face");
+  analyze.add_flag("--dynamics", a.dynamics,
+                   "print the chamber pressure dynamics (compressible fluid, ports as orifices, air release and cavitation, to the "
+                   "periodic steady state; docs/chamber-dynamics.md); with --json as JSON, with --csv FILE the per-angle chamber "
+                   "pressures");
 }
 
 int run_analyze(AnalyzeArguments& a, std::ostream& out, std::ostream& err) {
   if (!refuse_empty_design(a.design, err) || !refuse_empty_outputs({a.csv}, err)) return exit_invalid;
-  if (static_cast<int>(a.contact) + static_cast<int>(a.torques) + static_cast<int>(a.face_films) > 1) {
-    err << "error: argument: --contact, --torques and --face-films are separate reports; give one of them\n";
+  if (static_cast<int>(a.contact) + static_cast<int>(a.torques) + static_cast<int>(a.face_films) + static_cast<int>(a.dynamics) > 1) {
+    err << "error: argument: --contact, --torques, --face-films and --dynamics are separate reports; give one of them\n";
     return exit_invalid;
   }
   int exit_code = exit_ok;
@@ -118,6 +122,10 @@ int run_analyze(AnalyzeArguments& a, std::ostream& out, std::ostream& err) {
     report_diagnostics(err, "face films not computed", loaded->label, analysis.face_films().diagnostics());
     return exit_invalid;
   }
+  if (a.dynamics && !analysis.dynamics()) {
+    report_diagnostics(err, "chamber dynamics not computed", loaded->label, analysis.dynamics().diagnostics());
+    return exit_invalid;
+  }
   if (!a.csv_path.empty()) {
     if (!outputs_are_distinct(err, {{"design file", a.design_path}},
                               {{"--csv", a.csv_path}, {"--csv summary", summary_path_for(a.csv_path)}})) {
@@ -125,13 +133,16 @@ int run_analyze(AnalyzeArguments& a, std::ostream& out, std::ostream& err) {
     }
     write_text_file(a.csv_path, a.contact      ? contact_revolution_to_csv(analysis)
                                 : a.face_films ? face_films_to_csv(analysis)
+                                : a.dynamics   ? dynamics_revolution_to_csv(analysis)
                                                : revolution_to_csv(analysis));
     write_text_file(summary_path_for(a.csv_path), a.contact      ? contact_summary_to_csv(analysis)
                                                   : a.face_films ? face_film_summary_to_csv(analysis)
+                                                  : a.dynamics   ? dynamics_summary_to_csv(analysis)
                                                                  : summary_to_csv(analysis));
   }
   std::string text = a.contact      ? (a.json ? contact_to_json(analysis) : contact_report_text(analysis))
                      : a.face_films ? (a.json ? face_films_to_json(analysis) : face_films_report_text(analysis))
+                     : a.dynamics   ? (a.json ? dynamics_to_json(analysis) : dynamics_report_text(analysis))
                                     : (a.json ? analysis_to_json(analysis) : analysis_report_text(analysis));
   if (!a.csv_path.empty() && !a.json) text += "\nWrote " + a.csv_path + " and " + summary_path_for(a.csv_path).string() + "\n";
   return emit(out, err, text);

@@ -27,6 +27,7 @@ struct AnalyzeArguments {
   double angle_deg = 0;
   bool contact = false;
   bool face_films = false;
+  bool dynamics = false;
 };
 
 struct CheckArguments {

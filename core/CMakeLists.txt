@@ -2,11 +2,14 @@
 add_library(gerotor_core
   src/geometric_analysis.cpp
   src/analysis_cost.cpp
+  src/chamber_dynamics.cpp
+  src/fluid.cpp
   src/clearance_map.cpp
   src/comparison_model.cpp
   src/contact.cpp
   src/contact_io.cpp
   src/data_import.cpp
+  src/dynamics_io.cpp
   src/design_io.cpp
   src/file_io.cpp
   src/profile.cpp
@@ -50,5 +53,8 @@ pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 target_link_libraries(gerotor_core PRIVATE PkgConfig::POLYCLIPPING)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 target_link_libraries(gerotor_core PRIVATE Eigen3::Eigen)
+# SUNDIALS CVODE (BDF) for the chamber dynamics' stiff ODEs (shared/STACK.md).
+find_package(SUNDIALS REQUIRED)
+target_link_libraries(gerotor_core PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 find_package(Threads REQUIRED)
 target_link_libraries(gerotor_core PUBLIC Threads::Threads)

@@ -7,7 +7,7 @@ set -euo pipefail
 packages=(
   cmake ninja-build g++ pkgconf git
   libgtest-dev libgmock-dev libbenchmark-dev
-  nlohmann-json3-dev libcli11-dev libeigen3-dev libpolyclipping-dev
+  nlohmann-json3-dev libcli11-dev libeigen3-dev libpolyclipping-dev libsundials-dev
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev
   libocct-data-exchange-dev libtbb-dev libfontconfig-dev
   clang-14 clang libclang-rt-14-dev

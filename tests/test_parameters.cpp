@@ -46,17 +46,19 @@ TEST(ParameterSchema, NamesAndFileKeysAreUniqueAndEveryStoredParameterHasItsSect
     EXPECT_EQ(p.type == ValueType::choice, !p.choices.empty()) << p.name;
   }
   EXPECT_EQ(design_file_sections(),
-            (std::vector<std::string>{"geometry", "operating_point", "resolution", "ports", "leakage", "contact", "face_films"}));
+            (std::vector<std::string>{"geometry", "operating_point", "resolution", "ports", "leakage", "contact", "face_films",
+                                      "dynamics"}));
 }
 
 // The rule: every design quantity the panel can edit can be swept and toleranced (the
 // resolution is a numerical setting and choices are not quantities; Z is a whole number). The face
-// films are not study metrics yet (docs/face-films.md §Limits): a study over their settings would
-// report nothing that they change, so none of them is offered.
+// films and the chamber dynamics are not study metrics yet (docs/face-films.md §Limits,
+// docs/chamber-dynamics.md §Limits): a study over their settings would report nothing that they
+// change, so none of them is offered.
 TEST(ParameterSchema, EveryEditableQuantityCanBeSweptAndToleranced) {
   for (const DesignParameter& p : design_parameters()) {
     if (p.section == nullptr || std::strcmp(p.section, "resolution") == 0 || p.type == ValueType::choice) continue;
-    if (std::strcmp(p.section, "face_films") == 0) {
+    if (std::strcmp(p.section, "face_films") == 0 || std::strcmp(p.section, "dynamics") == 0) {
       EXPECT_EQ(p.study_uses, no_study) << p.name;
       continue;
     }

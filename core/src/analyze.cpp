@@ -38,6 +38,19 @@ struct Analysis::State {
     std::call_once(films->once, [this] { films->result = evaluate_face_films(rotors, flow, design.operating, design.face_films); });
     return *films->result;
   }
+  /// The chamber pressure dynamics, likewise.
+  struct LazyDynamics {
+    std::once_flag once;
+    std::optional<Result<ChamberDynamicsResult>> result;
+  };
+  std::unique_ptr<LazyDynamics> dynamics = std::make_unique<LazyDynamics>();
+  const Result<ChamberDynamicsResult>& dynamics_analysis() const {
+    std::call_once(dynamics->once, [this] {
+      dynamics->result = evaluate_chamber_dynamics(rotors, geometry.revolution, flow, design.operating, design.leakage, design.dynamics,
+                                                   volumetric.refined.inter_face_m3_s);
+    });
+    return *dynamics->result;
+  }
   /// The outer rotor's journal in its housing under the housing's reaction, likewise.
   struct LazyJournal {
     std::once_flag once;
@@ -83,6 +96,7 @@ const ContactResult& Analysis::contact() const { return state_->contact_analysis
 const ContactGeometry& Analysis::contact_geometry() const { return state_->contact_analysis().geometry; }
 const Result<FaceFilmResult>& Analysis::face_films() const { return state_->face_film_analysis(); }
 const Result<JournalBearingCycle>& Analysis::journal_bearing() const { return state_->journal_analysis(); }
+const Result<ChamberDynamicsResult>& Analysis::dynamics() const { return state_->dynamics_analysis(); }
 
 Diagnostics check(const Design& design) {
   auto rotors = RotorPair::build(design);  // validate(): every design rule; then outer_profile

@@ -58,32 +58,41 @@ double vena_contracta_flow_m3_s(double width_m, double gap_m, double contraction
   return width_m * contraction_coefficient * gap_m * std::sqrt(2 * std::max(0.0, pressure_drop_Pa) / density_kg_m3);
 }
 
-double tip_gap_flow_per_width_m2_s(double h0, double radius, double dp, double mu, double rho, double K, double c) {
-  if (!(h0 > 0) || !(dp > 0)) return 0.0;
-  const double viscous = 12 * mu * (3 * pi / 8) * std::sqrt(2 * radius) * std::pow(h0, -2.5);  // Δp_visc = a·q
-  const double inertial = K * rho / (2 * h0 * h0);                                                // Δp_in = b·q²·w
-  const double beta = rho / mu * std::sqrt(h0 / (2 * radius));                                    // Re* = β·q
+TipGapLaw::TipGapLaw(double h0, double radius, double mu, double rho, double K, double c)
+    : viscous(h0 > 0 ? 12 * mu * (3 * pi / 8) * std::sqrt(2 * radius) * std::pow(h0, -2.5) : 0.0),
+      inertial(h0 > 0 ? K * rho / (2 * h0 * h0) : 0.0),
+      reynolds_per_flow(h0 > 0 ? rho / mu * std::sqrt(h0 / (2 * radius)) : 0.0),
+      transition_reynolds(c) {}
+
+TipGapLaw::Flow TipGapLaw::flow(double dp, double guess) const {
+  if (!(viscous > 0) || !(dp > 0)) return {0.0, viscous > 0 ? 1.0 / viscous : 0.0};
+  // Δp_visc = a·q, Δp_in = b·q²·w with the weight w = Re*/(Re* + c), Re* = β·q.
+  const double a = viscous, b = inertial, beta = reynolds_per_flow, c = transition_reynolds;
   auto residual = [&](double q) {
     const double weight = c > 0 ? beta * q / (beta * q + c) : 1.0;
-    return viscous * q + inertial * q * q * weight - dp;
+    return a * q + b * q * q * weight - dp;
   };
   auto slope = [&](double q) {
-    if (c <= 0) return viscous + 2 * inertial * q;
+    if (c <= 0) return a + 2 * b * q;
     const double d = beta * q + c;
-    return viscous + inertial * beta * q * q * (2 * beta * q + 3 * c) / (d * d);
+    return a + b * beta * q * q * (2 * beta * q + 3 * c) / (d * d);
   };
   // residual is increasing on [0, Δp/a] from −Δp to ≥ 0: safeguarded Newton.
-  double low = 0, high = dp / viscous;
-  double q = std::min(high, inertial > 0 ? std::sqrt(dp / inertial) : high);
+  double low = 0, high = dp / a;
+  double q = guess > 0 && guess < high ? guess : std::min(high, b > 0 ? std::sqrt(dp / b) : high);
   for (int i = 0; i < 100; ++i) {
     const double r = residual(q);
     if (r > 0) high = q; else low = q;
     double next = q - r / slope(q);
     if (!(next > low && next < high)) next = 0.5 * (low + high);
-    if (std::abs(next - q) <= 1e-15 * q) return next;
+    if (std::abs(next - q) <= 1e-15 * q) return {next, 1.0 / slope(next)};
     q = next;
   }
-  return q;
+  return {q, 1.0 / slope(q)};
+}
+
+double tip_gap_flow_per_width_m2_s(double h0, double radius, double dp, double mu, double rho, double K, double c) {
+  return TipGapLaw(h0, radius, mu, rho, K, c).flow(dp).flow_per_width_m2_s;
 }
 
 double poiseuille_film_flow_m3_s(double film_width_m, double gap_m, double pressure_drop_Pa, double viscosity_Pa_s,

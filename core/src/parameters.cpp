@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "gerotor/contact.hpp"
+#include "gerotor/fluid.hpp"
 #include "gerotor/text.hpp"
 
 namespace gerotor {
@@ -25,6 +26,11 @@ bool always(const Design&) { return true; }
 bool contact_written(const Design& d) { return !(d.contact == ContactSettings{}); }
 // The face-film section likewise (docs/face-films.md).
 bool face_films_written(const Design& d) { return !(d.face_films == FaceFilmSettings{}); }
+// The chamber-dynamics section likewise (docs/chamber-dynamics.md); a custom fluid's properties are
+// written (and required) with it.
+bool dynamics_written(const Design& d) { return !(d.dynamics == DynamicsSettings{}); }
+bool custom_fluid(const Design& d) { return d.dynamics.fluid == FluidKind::custom; }
+bool custom_fluid_written(const Design& d) { return dynamics_written(d) && custom_fluid(d); }
 RotorMaterial material_from_index(double v) {
   const auto last = static_cast<double>(RotorMaterial::custom);
   return static_cast<RotorMaterial>(std::lround(std::clamp(std::isfinite(v) ? v : 0.0, 0.0, last)));
@@ -302,6 +308,80 @@ std::vector<DesignParameter> make_table() {
                .quantity = QuantityKind::count, .type = ValueType::integer, .minimum_si = 1, .maximum_si = 360,
                .changes_geometry = false, .study_uses = no_study, GEROTOR_INTEGER(face_films.angles_per_period),
                .written_to_file = face_films_written});
+  // chamber dynamics (docs/chamber-dynamics.md)
+  t.push_back({.name = "fluid", .description = "the fluid of the chamber dynamics: a preset (compressibility, vapour pressure, air solubility) or custom",
+               .label = "fluid", .group = "Dynamics", .section = "dynamics", .file_stem = "fluid", .quantity = QuantityKind::choice,
+               .type = ValueType::choice, .minimum_si = 0, .maximum_si = static_cast<double>(FluidKind::custom),
+               .changes_geometry = false, .study_uses = no_study,
+               .get = [](const Design& d) { return static_cast<double>(d.dynamics.fluid); },
+               .set = [](Design& d, double v) {
+                 const auto last = static_cast<double>(FluidKind::custom);
+                 d.dynamics.fluid = static_cast<FluidKind>(std::lround(std::clamp(std::isfinite(v) ? v : 0.0, 0.0, last)));
+               },
+               .written_to_file = dynamics_written,
+               .choices = {fluid_kind_name(FluidKind::hydraulic_oil_vg32), fluid_kind_name(FluidKind::jet_fuel),
+                           fluid_kind_name(FluidKind::hot_engine_oil), fluid_kind_name(FluidKind::water_glycol),
+                           fluid_kind_name(FluidKind::custom)}});
+  t.push_back({.name = "bulk_modulus", .description = "custom fluid: the liquid's isothermal tangent bulk modulus at 1 atm",
+               .label = "bulk modulus (custom)", .group = "Dynamics", .section = "dynamics", .file_stem = "bulk_modulus",
+               .quantity = QuantityKind::stress, .type = ValueType::real, .minimum_si = 0, .maximum_si = 1e12,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.bulk_modulus_Pa),
+               .required_in_file = custom_fluid, .written_to_file = custom_fluid_written});
+  t.push_back({.name = "bulk_modulus_slope", .description = "custom fluid: growth of the bulk modulus with pressure, dK/dp",
+               .label = "dK/dp (custom)", .group = "Dynamics", .section = "dynamics", .file_stem = "bulk_modulus_pressure_slope",
+               .quantity = QuantityKind::coefficient, .type = ValueType::real, .minimum_si = 0, .maximum_si = 20,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.bulk_modulus_pressure_slope),
+               .required_in_file = custom_fluid, .written_to_file = custom_fluid_written});
+  t.push_back({.name = "vapour_pressure", .description = "custom fluid: vapour pressure (absolute), the floor of a chamber's pressure",
+               .label = "vapour pressure (custom)", .group = "Dynamics", .section = "dynamics", .file_stem = "vapour_pressure",
+               .quantity = QuantityKind::pressure, .type = ValueType::real, .minimum_si = 0, .maximum_si = 100 * bar,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.vapour_pressure_Pa),
+               .required_in_file = custom_fluid, .written_to_file = custom_fluid_written});
+  t.push_back({.name = "air_solubility", .description = "custom fluid: air a saturated liquid holds, volume per volume (Ostwald coefficient)",
+               .label = "air solubility (custom)", .group = "Dynamics", .section = "dynamics", .file_stem = "air_solubility",
+               .quantity = QuantityKind::coefficient, .type = ValueType::real, .minimum_si = 0, .maximum_si = 1,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.air_solubility),
+               .required_in_file = custom_fluid, .written_to_file = custom_fluid_written});
+  t.push_back({.name = "free_air", .description = "undissolved (entrained) air as a volume fraction of the fluid at 1 atm (default 0)",
+               .label = "free air fraction", .group = "Dynamics", .section = "dynamics", .file_stem = "free_air_fraction",
+               .quantity = QuantityKind::coefficient, .type = ValueType::real, .minimum_si = 0, .maximum_si = 0.5,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.free_air_fraction),
+               .written_to_file = dynamics_written});
+  t.push_back({.name = "polytropic_index", .description = "polytropic index of the air's compression: 1 isothermal (default), 1.4 adiabatic",
+               .label = "air polytropic index", .group = "Dynamics", .section = "dynamics", .file_stem = "polytropic_index",
+               .quantity = QuantityKind::coefficient, .type = ValueType::real, .minimum_si = 1, .maximum_si = 1.4,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.polytropic_index),
+               .written_to_file = dynamics_written});
+  t.push_back({.name = "air_saturation_pressure", .description = "pressure at which the liquid was saturated with air (absolute; below it air comes out of solution; 0: none; default 1 atm)",
+               .label = "air saturation pressure", .group = "Dynamics", .section = "dynamics", .file_stem = "air_saturation_pressure",
+               .quantity = QuantityKind::pressure, .type = ValueType::real, .minimum_si = 0, .maximum_si = 1000 * bar,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.air_saturation_pressure_Pa),
+               .written_to_file = dynamics_written});
+  t.push_back({.name = "port_cd", .description = "discharge coefficient of the port openings, fully turbulent (default 0.7)",
+               .label = "port discharge coefficient", .group = "Dynamics", .section = "dynamics", .file_stem = "discharge_coefficient",
+               .quantity = QuantityKind::coefficient, .type = ValueType::real, .minimum_si = 0, .maximum_si = 1,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.discharge_coefficient),
+               .written_to_file = dynamics_written});
+  t.push_back({.name = "critical_flow_number", .description = "flow number at which a port jet turns turbulent (default 1000)",
+               .label = "critical flow number", .group = "Dynamics", .section = "dynamics", .file_stem = "critical_flow_number",
+               .quantity = QuantityKind::coefficient, .type = ValueType::real, .minimum_si = 1, .maximum_si = 1e5,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.critical_flow_number),
+               .written_to_file = dynamics_written});
+  t.push_back({.name = "dynamics_tolerance", .description = "chamber dynamics: pressure error allowed per chamber and step (default 0.002 bar)",
+               .label = "pressure tolerance", .group = "Dynamics", .section = "dynamics", .file_stem = "pressure_tolerance",
+               .quantity = QuantityKind::pressure, .type = ValueType::real, .minimum_si = 0, .maximum_si = 10 * bar,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.pressure_tolerance_Pa),
+               .written_to_file = dynamics_written});
+  t.push_back({.name = "periodic_tolerance", .description = "chamber dynamics: change of a chamber's state over a flow period that counts as periodic (default 0.02 bar)",
+               .label = "periodic tolerance", .group = "Dynamics", .section = "dynamics", .file_stem = "periodic_tolerance",
+               .quantity = QuantityKind::pressure, .type = ValueType::real, .minimum_si = 0, .maximum_si = 100 * bar,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_REAL(dynamics.periodic_tolerance_Pa),
+               .written_to_file = dynamics_written});
+  t.push_back({.name = "max_periods", .description = "chamber dynamics: flow periods integrated at most before giving up (default 60)",
+               .label = "max flow periods", .group = "Dynamics", .section = "dynamics", .file_stem = "max_periods",
+               .quantity = QuantityKind::count, .type = ValueType::integer, .minimum_si = 2, .maximum_si = 1000,
+               .changes_geometry = false, .study_uses = no_study, GEROTOR_INTEGER(dynamics.max_periods),
+               .written_to_file = dynamics_written});
   return t;
 }
 

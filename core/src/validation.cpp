@@ -3,6 +3,7 @@
 #include "gerotor/validation.hpp"
 
 #include "gerotor/face_film.hpp"
+#include "gerotor/fluid.hpp"
 
 #include "gerotor/contact.hpp"
 #include "gerotor/parameters.hpp"
@@ -324,6 +325,7 @@ Diagnostics validate(const Design& design) {
         strprintf("axial offset %g um in the end play of jc = %g um leaves a film of %g um on one side: at least %g um needed",
                   offset / units::um, jc / units::um, (jc - std::abs(offset)) / units::um, min_film_clearance_m / units::um));
   }
+  for (auto& d : validate_dynamics_settings(design.dynamics)) out.push_back(std::move(d));
   for (auto& d : validate_tolerances(design.tolerances)) out.push_back(std::move(d));
   return out;
 }
@@ -352,6 +354,7 @@ std::string rule_condition(const std::string& name) {
       {rule::tolerances, "each names a continuous parameter once, with a finite t ≥ 0"},
       {rule::outer_profile, "the rotors do not interfere (raised while building them)"},
       {rule::contact_settings, "0 ≤ μ ≤ 1; a custom material needs 0 < E ≤ 10⁷ MPa and −1 < ν < 0.5; a table material takes no E or ν of its own"},
+      {rule::dynamics_settings, "chamber dynamics: bulk modulus in (1, 1e6) MPa, dK/dp in [0, 20], vapour pressure in [0, 100] bar and below the inlet pressure, air solubility in [0, 1], free air in [0, 0.5), polytropic index in [1, 1.4], saturation pressure in [0, 1000] bar, Cd in (0, 1], critical flow number in [1, 1e5], pressure tolerance in (0, 10] bar, periodic tolerance between it and 100 bar, 2 … 1000 periods"},
       {rule::face_film_settings, "face-film mesh 24 … 4096 columns, 3 … 257 layers, 1 … 360 angles per period, edge refinement 1 … 1000; drain pressure ≥ 0; jc − |axial offset| ≥ 0.5 µm; journal roughness in (0, 100] µm, asperity friction in [0, 10]"},
   };
   for (const Condition& c : conditions) {

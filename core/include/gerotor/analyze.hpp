@@ -8,6 +8,7 @@
 
 #include <memory>
 
+#include "gerotor/chamber_dynamics.hpp"
 #include "gerotor/contact.hpp"
 #include "gerotor/design.hpp"
 #include "gerotor/face_film.hpp"
@@ -49,6 +50,11 @@ class Analysis {
   /// every angle (journal_bearing.hpp; docs/face-films.md §The outer rotor's journal), on first call;
   /// a failure (journal_bearing: no outside-diameter clearance) is a value.
   [[nodiscard]] const Result<JournalBearingCycle>& journal_bearing() const;
+  /// The chamber pressures over the revolution with the fluid compressible, the ports as orifices,
+  /// air release and cavitation, to the periodic steady state (chamber_dynamics.hpp;
+  /// docs/chamber-dynamics.md), on first call (thread-safe); a failure (dynamics_settings,
+  /// dynamics_solver) is a value.
+  [[nodiscard]] const Result<ChamberDynamicsResult>& dynamics() const;
 
  private:
   struct State;

@@ -147,6 +147,49 @@ struct FaceFilmSettings {
   bool operator==(const FaceFilmSettings&) const = default;
 };
 
+/// The fluids of the chamber-dynamics model (docs/chamber-dynamics.md §Fluids): each preset gives the
+/// compressibility, vapour pressure and air solubility of its fluid; "custom" takes them from the
+/// design file. Density and viscosity always come from the operating point.
+enum class FluidKind {
+  hydraulic_oil_vg32,  ///< ISO VG 32 mineral hydraulic oil at 40 °C
+  jet_fuel,            ///< Jet A / JP-8 kerosene at 40 °C
+  hot_engine_oil,      ///< SAE 5W-30 engine oil at 110 °C
+  water_glycol,        ///< 50/50 ethylene glycol–water coolant at 90 °C
+  custom,              ///< every property from the design file
+};
+
+/// Chamber pressure dynamics (docs/chamber-dynamics.md): the fluid, the ports' orifice law and the
+/// solver's controls. The defaults leave existing design files as they are: a file without a
+/// "dynamics" section reads as these, and they are not written.
+struct DynamicsSettings {
+  FluidKind fluid = FluidKind::hydraulic_oil_vg32;
+  /// Custom fluid only (0 otherwise): the liquid's tangent bulk modulus at 1 atm, its growth with
+  /// pressure dK/dp, its vapour pressure and its air solubility (Ostwald coefficient: volume of air
+  /// dissolved per volume of liquid at saturation).
+  double bulk_modulus_Pa = 0;
+  double bulk_modulus_pressure_slope = 0;
+  double vapour_pressure_Pa = 0;
+  double air_solubility = 0;
+  /// Undissolved (entrained) air, as a volume fraction of the fluid at 1 atm.
+  double free_air_fraction = 0;
+  /// Polytropic index of the air's compression (1: isothermal, 1.4: adiabatic).
+  double polytropic_index = 1;
+  /// The pressure at which the liquid was saturated with air (a tank at 1 atm): below it, dissolved air
+  /// comes out of solution at equilibrium (Henry's law). 0: no air release.
+  double air_saturation_pressure_Pa = 101325;
+  /// The ports' orifice law: the discharge coefficient of a fully turbulent jet, and the critical flow
+  /// number λ = d_h·sqrt(2Δp/ρ)/ν at which the jet turns turbulent (the coefficient is Cd·tanh(2λ/λ_crit)).
+  double discharge_coefficient = 0.7;
+  double critical_flow_number = 1000;
+  /// The solver: the pressure error allowed in each chamber (CVODE's local error test), and the
+  /// greatest change of any chamber's state over a flow period that counts as periodic, in the same
+  /// pressure terms; at most max_periods flow periods.
+  double pressure_tolerance_Pa = 200;
+  double periodic_tolerance_Pa = 2000;
+  int max_periods = 60;
+  bool operator==(const DynamicsSettings&) const = default;
+};
+
 enum class ToleranceDistribution {
   normal,   ///< Gaussian with σ = t/3: ±t is the ±3σ process spread (99.73 % of parts inside)
   uniform,  ///< uniform on [nominal − t, nominal + t]
@@ -169,6 +212,7 @@ struct Design {
   LeakageSettings leakage;
   ContactSettings contact;
   FaceFilmSettings face_films;
+  DynamicsSettings dynamics;
   std::vector<Tolerance> tolerances;  ///< used by the tolerance analysis only
   /// Each number exactly as the design file gave it, in file units, by key path
   /// ("geometry.eccentricity_mm"). Several decimals can convert to the same SI double; the writer
@@ -186,5 +230,7 @@ const char* to_string(ToleranceDistribution distribution);
 const char* to_string(RotorMaterial material);
 
 const char* to_string(ContactLoadModel model);
+
+const char* to_string(FluidKind fluid);
 
 }  // namespace gerotor

@@ -36,6 +36,23 @@ double vena_contracta_flow_m3_s(double width_m, double gap_m, double contraction
 double tip_gap_flow_per_width_m2_s(double gap_m, double equivalent_radius_m, double pressure_drop_Pa,
                                    double viscosity_Pa_s, double density_kg_m3, double inertial_loss,
                                    double transition_reynolds);
+/// The same law with its coefficients computed once (a contact's radius, the gap and the fluid), and
+/// the flow's slope dq/dΔp = 1/(∂Δp/∂q) for a solver's Jacobian (finite at Δp → 0: 1/a, the viscous limit).
+struct TipGapLaw {
+  TipGapLaw() = default;
+  TipGapLaw(double gap_m, double equivalent_radius_m, double viscosity_Pa_s, double density_kg_m3, double inertial_loss,
+            double transition_reynolds);
+  struct Flow {
+    double flow_per_width_m2_s = 0;
+    double slope_m3_per_Pa_s = 0;  ///< dq/dΔp per unit width
+  };
+  /// q(Δp) for Δp ≥ 0 (0 below); `guess` (a previous q) starts the Newton iteration.
+  [[nodiscard]] Flow flow(double pressure_drop_Pa, double guess = 0) const;
+  double viscous = 0;             ///< a = 12μ·(3π/8)·sqrt(2R)·h0^(−5/2)
+  double inertial = 0;            ///< b = K·ρ/(2·h0²)
+  double reynolds_per_flow = 0;   ///< β = (ρ/μ)·sqrt(h0/(2R))
+  double transition_reynolds = 0; ///< c
+};
 /// Plane Poiseuille film: b·jc³·ΔP/(12μ·l) (m³/s), one film of Eq. 6 (land "sup") or Eq. 7 (land "inf").
 double poiseuille_film_flow_m3_s(double film_width_m, double gap_m, double pressure_drop_Pa, double viscosity_Pa_s,
                                  double length_m);

@@ -53,4 +53,18 @@ std::string face_film_summary_to_csv(const Analysis& analysis);
 /// The readable report of `gerotor analyze --face-films`.
 std::string face_films_report_text(const Analysis& analysis);
 
+// The chamber dynamics (`gerotor analyze --dynamics`; docs/results-schema.md §Chamber dynamics). Each
+// needs analysis.dynamics() to have succeeded.
+inline constexpr const char* dynamics_format = "gerotor-studio-dynamics";
+inline constexpr int dynamics_format_version = 1;
+/// Fluid, settings, model notes, summary and the per-angle chamber pressures as JSON.
+std::string dynamics_to_json(const Analysis& analysis);
+/// The per-angle table: shaft_angle_deg, delivered and inlet flow (L/min), shaft torque (N.mm), each
+/// chamber's pressure (bar), void fraction and port flows (L/min).
+std::string dynamics_revolution_to_csv(const Analysis& analysis);
+/// The summary as rows "quantity,value,unit".
+std::string dynamics_summary_to_csv(const Analysis& analysis);
+/// The readable report of `gerotor analyze --dynamics`.
+std::string dynamics_report_text(const Analysis& analysis);
+
 }  // namespace gerotor
