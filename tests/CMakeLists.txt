@@ -33,6 +33,8 @@ add_executable(gerotor_tests
   test_contact.cpp
   test_reynolds.cpp
   test_face_film.cpp
+  test_fluid.cpp
+  test_chamber_dynamics.cpp
   test_journal_bearing.cpp
 )
 target_link_libraries(gerotor_tests PRIVATE gerotor_core gerotor_cli_lib GTest::gtest_main nlohmann_json::nlohmann_json)

@@ -365,7 +365,7 @@ TEST(ContactCli, InputMistakesAreClearMessagesWithExitTwo) {
   // Two reports at once.
   CliRun r = run({"analyze", "--contact", "--torques"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("error: argument: --contact, --torques and --face-films are separate reports"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("error: argument: --contact, --torques, --face-films and --dynamics are separate reports"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
   // Invalid contact settings in the design: the rule, its values, nothing on stdout.
   Design d = testing::example_design("automotive-lube-pump.json");
@@ -446,7 +446,7 @@ TEST(FaceFilmCli, ReportJsonAndCsvCarryTheAnalysisOwnNumbers) {
 TEST(FaceFilmCli, MistakesAreClearMessagesWithExitTwo) {
   CliRun r = run({"analyze", "--face-films", "--contact"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--contact, --torques and --face-films are separate reports"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--contact, --torques, --face-films and --dynamics are separate reports"), std::string::npos) << r.err;
   Design d = testing::example_design("aerospace-fuel-pump.json");
   d.face_films.layers = 1;
   d.face_films.drain_pressure_Pa = -1;
@@ -458,6 +458,55 @@ TEST(FaceFilmCli, MistakesAreClearMessagesWithExitTwo) {
   EXPECT_NE(r.err.find("face_film_settings: face-film mesh 360 columns × 1 layers"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("drain pressure -1e-05 bar"), std::string::npos) << r.err;
   std::filesystem::remove(bad);
+}
+
+TEST(DynamicsCli, TheReportJsonAndCsvCarryTheChamberPressures) {
+  const Analysis a = analyze(testing::example_design("aerospace-fuel-pump.json")).value();
+  const ChamberDynamicsResult& d = a.dynamics().value();
+  const CliRun r = run({"analyze", example("aerospace-fuel-pump.json"), "--dynamics"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* expected : {"chamber dynamics", "Delivery", "Chamber pressures", "Ripple", "Power balance", "CVODE BDF"}) {
+    EXPECT_NE(r.out.find(expected), std::string::npos) << expected;
+  }
+  char peak[64];
+  std::snprintf(peak, sizeof peak, "peak     %8.4f bar (chamber %d", d.summary.peak.pressure_Pa / units::bar, d.summary.peak.chamber + 1);
+  EXPECT_NE(r.out.find(peak), std::string::npos) << peak << "\n" << r.out;
+  const CliRun j = run({"analyze", example("aerospace-fuel-pump.json"), "--dynamics", "--json"});
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const auto json = nlohmann::json::parse(j.out);
+  EXPECT_EQ(json["format"], "gerotor-studio-dynamics");
+  EXPECT_EQ(json["summary"]["volumetric_efficiency"].get<double>(), d.summary.volumetric_efficiency);
+  ASSERT_EQ(json["per_angle"].size(), d.angle_count());
+  EXPECT_EQ(json["per_angle"][7]["chamber_pressure_bar"][2].get<double>(), d.chamber_pressure_Pa[d.index(7, 2)] / units::bar);
+  const auto path = scratch("dynamics.csv");
+  const CliRun c = run({"analyze", example("aerospace-fuel-pump.json"), "--dynamics", "--csv", path.string()});
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  std::ifstream table(path);
+  std::string header, line;
+  std::getline(table, header);
+  EXPECT_EQ(header.rfind("shaft_angle_deg,delivered_flow_L_min,inlet_flow_L_min,shaft_torque_Nmm,chamber_1_pressure_bar,", 0), 0U) << header;
+  std::size_t rows = 0;
+  while (std::getline(table, line)) ++rows;
+  EXPECT_EQ(rows, d.angle_count());
+  std::filesystem::remove(path);
+  std::filesystem::remove(scratch("dynamics-summary.csv"));
+}
+
+TEST(DynamicsCli, AFluidThatWouldBoilInTheInletIsRefusedWithItsValues) {
+  Design d = testing::example_design("conjugate-coolant-pump.json");
+  d.dynamics.fluid = FluidKind::water_glycol;
+  d.operating.inlet_pressure_Pa = 0.5 * units::bar;
+  d.operating.outlet_pressure_Pa = 2 * units::bar;
+  const auto path = scratch("boiling.json");
+  write_design_file(path, d);
+  const CliRun r = run({"analyze", path.string(), "--dynamics"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find("dynamics_settings: the fluid's vapour pressure 0.55 bar is not below the inlet pressure 0.5 bar"), std::string::npos)
+      << r.err;
+  // The rest of the analysis does not need the dynamics: it still runs.
+  EXPECT_EQ(run({"analyze", path.string()}).exit_code, 0);
+  std::filesystem::remove(path);
 }
 
 TEST(FaceFilmCli, TheJournalWarnsBeyondItsTheory) {

@@ -42,7 +42,8 @@ OrificeFlow orifice(double area, double dp, double upstream_density, double cd, 
                     double sliver_length) {
   if (!(area > 0)) return {};
   const double dh = 2 * area * sliver_length / (sliver_length * sliver_length + area);  // 4A / 2(L + A/L)
-  const double b = 2 * kappa_per_dh * dh / critical;
+  // The jet's transition is spread to at least orifice_smoothing_pressure (chamber_dynamics.hpp).
+  const double b = std::min(2 * kappa_per_dh * dh / critical, 1 / std::sqrt(orifice_smoothing_pressure_Pa));
   const double w = std::sqrt(std::abs(dp));
   const double scale = cd * area * std::sqrt(2 * upstream_density);
   const double x = b * w;
@@ -66,12 +67,17 @@ struct Network {
   double cd = 0, kappa_per_dh = 0, critical = 0, sliver_length = 0;
   double tip_inertial = 0, tip_transition = 0;
   double pressure_tolerance = 0, smallest_mass = 0;  // scaled
+  double mass_per_period = 1, energy_per_period = 1;  // scaled: what a flow period carries, for the tallies' error weights
   const FluidModel* fluid = nullptr;
   PhaseTable table;
   // Per chamber, refreshed by evaluate():
   std::vector<double> volume, volume_rate_per_rad, density, pressure, pressure_slope_per_mass, enthalpy;
   std::vector<OrificeFlow> inlet, outlet;
   std::vector<double> tip_flow, tip_slope;  // through contact k, from chamber k−1 into chamber k
+  // The flows' derivatives through the upstream density ρ = m/V (ṁ ∝ sqrt(ρ_up) at a port, ∝ ρ_up in a
+  // tip gap), with respect to the upstream chamber's scaled mass: inlet and outlet of chamber k, and
+  // tip k with respect to the chamber behind (flow forward) or chamber k (flow backward).
+  std::vector<double> inlet_density_term, outlet_density_term, tip_density_term;
   std::vector<double> tip_guess;
   std::vector<double> phase_fraction;  // per chamber: position within its cell
   std::vector<std::size_t> phase_node;
@@ -112,6 +118,9 @@ struct Network {
       const double dp_in = p_in - pressure[k], dp_out = pressure[k] - p_out;
       inlet[k] = orifice(a_in, dp_in, dp_in >= 0 ? rho_in : density[k], cd, kappa_per_dh, critical, sliver_length);
       outlet[k] = orifice(a_out, dp_out, dp_out >= 0 ? density[k] : rho_out, cd, kappa_per_dh, critical, sliver_length);
+      const double density_per_mass = mass_scale / volume[k];  // ∂ρ_k/∂y_k
+      inlet_density_term[k] = dp_in < 0 ? inlet[k].mass_flow / (2 * density[k]) * density_per_mass : 0.0;
+      outlet_density_term[k] = dp_out >= 0 ? outlet[k].mass_flow / (2 * density[k]) * density_per_mass : 0.0;
     }
     for (int k = 0; k < Z; ++k) {
       const int behind = k == 0 ? Z - 1 : k - 1;
@@ -129,6 +138,8 @@ struct Network {
       const double rho_up = dp >= 0 ? density[behind] : density[k];
       tip_flow[k] = (dp >= 0 ? 1 : -1) * rho_up * width * q.flow_per_width_m2_s;
       tip_slope[k] = rho_up * width * q.slope_m3_per_Pa_s;
+      const int upstream = dp >= 0 ? behind : k;
+      tip_density_term[k] = tip_flow[k] / rho_up * mass_scale / volume[upstream];
       const PortSide side_behind = table.side[phase_node[behind]], side_ahead = table.side[i];
       land[k] = side_behind == side_ahead ? 0 : (side_behind == PortSide::outlet ? 1 : -1);
     }
@@ -177,6 +188,14 @@ struct Network {
       SM_ELEMENT_D(J, k, k) -= tip_slope[k] * dpk * per;
       SM_ELEMENT_D(J, k, k) -= tip_slope[ahead] * dpk * per;
       SM_ELEMENT_D(J, k, ahead) += tip_slope[ahead] * pressure_slope_per_mass[ahead] * per;
+      // Through the upstream densities.
+      const double d_in_rho = inlet_density_term[k], d_out_rho = outlet_density_term[k];
+      SM_ELEMENT_D(J, k, k) += (d_in_rho - d_out_rho) * per;
+      SM_ELEMENT_D(J, Z + mass_in, k) += d_in_rho * per;
+      SM_ELEMENT_D(J, Z + mass_out, k) += d_out_rho * per;
+      const int upstream_k = tip_flow[k] >= 0 ? behind : k, upstream_ahead = tip_flow[ahead] >= 0 ? k : ahead;
+      SM_ELEMENT_D(J, k, upstream_k) += tip_density_term[k] * per;
+      SM_ELEMENT_D(J, k, upstream_ahead) -= tip_density_term[ahead] * per;
     }
   }
 };
@@ -200,6 +219,9 @@ int network_jacobian(sunrealtype phi, N_Vector y, N_Vector, SUNMatrix J, void* d
   return 0;
 }
 
+/// The tallies' accuracy, relative to what a flow period carries.
+constexpr double tally_tolerance = 1e-5;
+
 /// Error weights: a chamber's mass to the relative accuracy p_tol/K_eff, K_eff its fluid's effective
 /// bulk modulus at its latest pressure (at least the inlet's: a chamber holding vapour keeps the
 /// accuracy it had there), so that every chamber's pressure error stays within p_tol whether it holds
@@ -213,7 +235,12 @@ int error_weights(N_Vector y, N_Vector weights, void* data) {
     const double relative = std::min(1e-3, net->pressure_tolerance / modulus);
     w[k] = 1.0 / (relative * std::abs(state[k]) + 1e-3 * relative * net->smallest_mass);
   }
-  for (int i = net->Z; i < net->size(); ++i) w[i] = 1e-30;
+  // The tallies to a share of what one flow period carries through the pump: the means they give
+  // (delivered flow, powers) are then accurate to that share, whatever the chambers need.
+  for (int i = net->Z; i < net->size(); ++i) {
+    const double scale = i < net->Z + Network::shaft_work ? net->mass_per_period : net->energy_per_period;
+    w[i] = 1.0 / (tally_tolerance * scale);
+  }
   return 0;
 }
 
@@ -319,7 +346,8 @@ Result<Network> build_network(const RotorPair& rotors, const RevolutionTable& re
   net.mass_scale = op.density_kg_m3 * v_max;
   net.energy_scale = std::max(net.p_out, 1e5) * v_max;
   for (auto* v : {&net.volume, &net.volume_rate_per_rad, &net.density, &net.pressure, &net.pressure_slope_per_mass, &net.enthalpy,
-                  &net.tip_flow, &net.tip_slope, &net.tip_guess, &net.phase_fraction}) {
+                  &net.tip_flow, &net.tip_slope, &net.tip_guess, &net.phase_fraction, &net.inlet_density_term,
+                  &net.outlet_density_term, &net.tip_density_term}) {
     v->assign(static_cast<std::size_t>(Z), 0.0);
   }
   net.inlet.assign(static_cast<std::size_t>(Z), {});
@@ -328,6 +356,12 @@ Result<Network> build_network(const RotorPair& rotors, const RevolutionTable& re
   net.land.assign(static_cast<std::size_t>(Z), 0);
 
   net.smallest_mass = op.density_kg_m3 * *std::min_element(table.volume_m3.begin(), table.volume_m3.end()) / net.mass_scale;
+  // One flow period displaces (A_max − A_min)·H; the energy scale is that volume at the larger of Δp
+  // and the outlet pressure.
+  const auto [v_low, v_high] = std::minmax_element(table.volume_m3.begin(), table.volume_m3.end());
+  const double displaced = *v_high - *v_low;
+  net.mass_per_period = std::max(1e-12, op.density_kg_m3 * displaced / net.mass_scale);
+  net.energy_per_period = std::max(1e-12, std::max(net.p_out - net.p_in, 0.1 * net.p_out) * displaced / net.energy_scale);
   return net;
 }
 
@@ -355,11 +389,14 @@ double dynamics_jacobian_mismatch(const RotorPair& rotors, const RevolutionTable
   const int n = net.size();
   std::vector<double> y(static_cast<std::size_t>(n));
   starting_state(net, flow.port_table, revolution, y.data(), net.pressure);
-  // Masses at the chambers' volumes at φ with the offsets added to their pressures.
+  // Masses at the chambers' volumes at φ: the inlet pressure plus the offsets (tip gaps and orifices
+  // all see a pressure difference).
   net.evaluate(shaft_angle_rad, y.data());
-  for (int k = 0; k < net.Z && static_cast<std::size_t>(k) < pressure_offsets_Pa.size(); ++k) {
-    const double p = std::max(fluid.floor_pressure_Pa() * 1.5, net.pressure[static_cast<std::size_t>(k)] + pressure_offsets_Pa[static_cast<std::size_t>(k)]);
-    y[static_cast<std::size_t>(k)] = fluid.density(p) * net.volume[static_cast<std::size_t>(k)] / net.mass_scale;
+  for (int k = 0; k < net.Z; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    const double p = std::max(fluid.floor_pressure_Pa() * 1.5, net.p_in + (i < pressure_offsets_Pa.size() ? pressure_offsets_Pa[i] : 0.0));
+    y[i] = fluid.density(p) * net.volume[i] / net.mass_scale;
+    net.pressure[i] = p;
   }
   SUNContext context = nullptr;
   SUNContext_Create(nullptr, &context);

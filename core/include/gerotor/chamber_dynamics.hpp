@@ -39,6 +39,13 @@ namespace rule {
 inline constexpr const char* dynamics_solver = "dynamics_solver";
 }  // namespace rule
 
+/// The orifice law's laminar–turbulent transition is spread over at least this pressure difference:
+/// below it the law is close to linear (as Simscape's laminar pressure ratio does). Where the flow
+/// number's own transition lies lower (a wide opening: a few Pa), the square-root law's curvature at
+/// Δp → 0 would otherwise force the integrator to steps of 1e-6 rad at low speeds, where chambers sit
+/// within a few hundred Pa of their port. 0.01 bar: far below any pressure the results report.
+inline constexpr double orifice_smoothing_pressure_Pa = 1000;
+
 /// A chamber pressure extreme of the periodic revolution.
 struct ChamberPressureExtreme {
   double pressure_Pa = 0;
