@@ -1,5 +1,5 @@
 # Google Benchmark programs: speed is measured here, never asserted by tests.
-add_executable(gerotor_bench bench_geometry.cpp bench_contact.cpp bench_films.cpp)
+add_executable(gerotor_bench bench_geometry.cpp bench_contact.cpp bench_films.cpp bench_dynamics.cpp)
 target_link_libraries(gerotor_bench PRIVATE gerotor_core benchmark::benchmark)
 target_compile_options(gerotor_bench PRIVATE ${GEROTOR_WARNINGS})
 target_compile_definitions(gerotor_bench PRIVATE GEROTOR_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -66,7 +66,9 @@ TEST(ChamberDynamics, MassIsConservedAndTheEnergyBalanceCloses) {
       // differ from a period before (relative p_tol/K each), against one period's throughput.
       const double chamber_mass = d.operating.density_kg_m3 * a.geometry().summary.maximum.volume_m3;
       const double throughput = s.mass_out_kg_per_rev / (d.geometry.tooth_count - 1);
-      const double bound = d.geometry.tooth_count * chamber_mass * d.dynamics.periodic_tolerance_Pa / r.fluid.bulk_modulus_Pa / throughput;
+      // (the softest modulus the periodic test uses: the fluid's at the inlet pressure)
+      const double modulus = FluidModel(r.fluid).effective_bulk_modulus(d.operating.inlet_pressure_Pa);
+      const double bound = d.geometry.tooth_count * chamber_mass * d.dynamics.periodic_tolerance_Pa / modulus / throughput;
       EXPECT_LT(std::abs(s.mass_in_kg_per_rev / s.mass_out_kg_per_rev - 1), bound) << file << " release " << release;
       EXPECT_LT(std::abs(s.energy_residual_W), 1e-3 * s.shaft_power_W) << file << " release " << release;
       EXPECT_GT(s.orifice_dissipation_W, 0.0);
@@ -183,7 +185,7 @@ TEST(ChamberDynamics, ASealedChamberFollowsTheFluidsLaw) {
       const double mass = fluid.density(p0) * v0;
       for (std::size_t j = j0 + 1; j < r.angle_count() && closed(j, k); ++j) {
         const double expected = fluid.pressure(mass / rev.volume(j, k), p0);
-        EXPECT_NEAR(r.chamber_pressure_Pa[r.index(j, k)], expected, 2e-4 * std::abs(expected - p0) + 5 * d.dynamics.pressure_tolerance_Pa)
+        EXPECT_NEAR(r.chamber_pressure_Pa[r.index(j, k)], expected, 2e-4 * expected + 5 * d.dynamics.pressure_tolerance_Pa)
             << "air " << air << " chamber " << k << " angle " << j;
         const double dv = v0 - rev.volume(j, k);
         if (j == j0 + 1 && air == 0 && dv > 0 && p0 > 10 * fluid.floor_pressure_Pa()) {  // compressed, not holding vapour

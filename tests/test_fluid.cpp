@@ -63,6 +63,11 @@ TEST(Fluid, TheEnthalpyIsTheIntegralOfTheSpecificVolume) {
       const double dv = (fluid.specific_volume(p + h) - fluid.specific_volume(p - h)) / (2 * h);
       EXPECT_NEAR(dv / fluid.specific_volume_slope(p), 1.0, 1e-5) << i << " at " << p;
       const double rho = fluid.density(p), drho = 1e-7 * rho;
+      // The solver's state at once: its closed forms agree with the general ones.
+      const FluidModel::State at = fluid.state(rho, p);
+      EXPECT_NEAR(at.pressure_Pa / p, 1.0, 1e-9) << i << " at " << p;
+      EXPECT_NEAR(at.pressure_density_slope / fluid.pressure_density_slope(rho, p), 1.0, 1e-9) << i << " at " << p;
+      EXPECT_NEAR(at.enthalpy_J_kg, fluid.enthalpy(p), 1e-9 * std::abs(fluid.enthalpy(p)) + 1e-9) << i << " at " << p;
       const double dp_drho = (fluid.pressure(rho + drho, p) - fluid.pressure(rho - drho, p)) / (2 * drho);
       EXPECT_NEAR(dp_drho / fluid.pressure_density_slope(rho, p), 1.0, 1e-4) << i << " at " << p;
     }

@@ -110,9 +110,10 @@ struct Network {
       volume_rate_per_rad[k] = dv / step_rad;
       const double mass = y[k] * mass_scale;
       density[k] = mass / volume[k];
-      pressure[k] = fluid->pressure(density[k], pressure[k]);
-      pressure_slope_per_mass[k] = fluid->pressure_density_slope(density[k], pressure[k]) / volume[k] * mass_scale;
-      enthalpy[k] = fluid->enthalpy(pressure[k]);
+      const FluidModel::State fluid_state = fluid->state(density[k], pressure[k]);
+      pressure[k] = fluid_state.pressure_Pa;
+      pressure_slope_per_mass[k] = fluid_state.pressure_density_slope / volume[k] * mass_scale;
+      enthalpy[k] = fluid_state.enthalpy_J_kg;
       const double a_in = (1 - t) * table.inlet_area_m2[i] + t * table.inlet_area_m2[i1];
       const double a_out = (1 - t) * table.outlet_area_m2[i] + t * table.outlet_area_m2[i1];
       const double dp_in = p_in - pressure[k], dp_out = pressure[k] - p_out;

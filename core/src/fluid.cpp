@@ -172,7 +172,7 @@ double FluidModel::released_volume(double p) const {
   if (released_air_volume_ == 0) return 0.0;
   const double y = p / properties_.air_saturation_pressure_Pa;
   const double r = release_ramp(y);
-  return r == 0 ? 0.0 : released_air_volume_ * std::pow(y, -1 / properties_.polytropic_index) * r;
+  return r == 0 ? 0.0 : released_air_volume_ * gas_expansion(1 / y) * r;
 }
 
 double FluidModel::released_volume_slope(double p) const {
@@ -180,7 +180,7 @@ double FluidModel::released_volume_slope(double p) const {
   const double ps = properties_.air_saturation_pressure_Pa, y = p / ps, a = 1 / properties_.polytropic_index;
   const double r = release_ramp(y);
   if (r == 0) return 0.0;
-  const double power = std::pow(y, -a);
+  const double power = gas_expansion(1 / y);
   return released_air_volume_ / ps * (-a * power / y * r + power * release_ramp_slope(y));
 }
 
@@ -194,7 +194,7 @@ double FluidModel::released_enthalpy(double p) const {
 double FluidModel::specific_volume(double p) const {
   const double inverse_n = 1 / properties_.polytropic_index;
   double v = liquid_mass_fraction_ * liquid_specific_volume(p);
-  if (free_air_volume_ > 0) v += free_air_volume_ * std::pow(p_ref / p, inverse_n);
+  if (free_air_volume_ > 0) v += free_air_volume_ * gas_expansion(p_ref / p);
   return v + released_volume(p);
 }
 
@@ -202,7 +202,7 @@ double FluidModel::specific_volume_slope(double p) const {
   const double K0 = properties_.bulk_modulus_Pa, slope = properties_.bulk_modulus_pressure_slope;
   const double inverse_n = 1 / properties_.polytropic_index;
   double dv = -liquid_mass_fraction_ * liquid_specific_volume(p) / (K0 + slope * (p - p_ref));
-  if (free_air_volume_ > 0) dv -= inverse_n * free_air_volume_ * std::pow(p_ref / p, inverse_n) / p;
+  if (free_air_volume_ > 0) dv -= inverse_n * free_air_volume_ * gas_expansion(p_ref / p) / p;
   return dv + released_volume_slope(p);
 }
 
@@ -248,6 +248,35 @@ double FluidModel::pressure(double rho, double guess) const {
   return p;
 }
 
+double FluidModel::gas_expansion(double pressure_ratio) const {
+  const double n = properties_.polytropic_index;
+  return n == 1 ? pressure_ratio : std::pow(pressure_ratio, 1 / n);
+}
+
+FluidModel::State FluidModel::state(double rho, double guess) const {
+  State out;
+  out.pressure_Pa = pressure(rho, guess);
+  const double p = out.pressure_Pa;
+  if (!(rho > floor_density_)) {
+    out.enthalpy_J_kg = enthalpy(p);
+    return out;
+  }
+  const double K0 = properties_.bulk_modulus_Pa, slope = properties_.bulk_modulus_pressure_slope;
+  const double rho0 = properties_.liquid_density_kg_m3;
+  const bool liquid = free_air_volume_ == 0 && (released_air_volume_ == 0 || p >= (1 + release_onset_width) * properties_.air_saturation_pressure_Pa);
+  if (liquid && slope != 1) {
+    // The liquid alone: dp/dρ = K(p)/ρ, and since (K/K_0)^(1/K') = ρ/ρ_0 the enthalpy needs no power:
+    // h = (K/ρ − K_0/ρ_0)/(K' − 1) (K' = 0: (K_0/ρ_0)·(1 − ρ_0/ρ)).
+    const double K = K0 + slope * (p - p_ref);
+    out.pressure_density_slope = K / rho;
+    out.enthalpy_J_kg = (K / rho - K0 / rho0) / (slope - 1) - released_enthalpy(p_ref);
+    return out;
+  }
+  out.pressure_density_slope = pressure_density_slope(rho, p);
+  out.enthalpy_J_kg = enthalpy(p);
+  return out;
+}
+
 double FluidModel::pressure_density_slope(double rho, double p) const {
   if (!(rho > floor_density_)) return 0.0;
   const double v = specific_volume(p);
@@ -258,7 +287,7 @@ double FluidModel::air_volume_fraction(double p) const {
   p = std::max(p, floor_pressure_);
   const double inverse_n = 1 / properties_.polytropic_index;
   double air = 0;
-  if (free_air_volume_ > 0) air += free_air_volume_ * std::pow(p_ref / p, inverse_n);
+  if (free_air_volume_ > 0) air += free_air_volume_ * gas_expansion(p_ref / p);
   return (air + released_volume(p)) / specific_volume(p);
 }
 

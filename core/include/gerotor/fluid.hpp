@@ -93,6 +93,12 @@ class FluidModel {
   [[nodiscard]] double pressure(double density_kg_m3, double guess_Pa) const;
   /// dp/dρ at a density (0 below the floor density: vapour holds the pressure).
   [[nodiscard]] double pressure_density_slope(double density_kg_m3, double pressure_Pa) const;
+  /// Pressure, dp/dρ and enthalpy at a density at once (the solver's need): for the liquid alone by
+  /// closed forms without powers.
+  struct State {
+    double pressure_Pa = 0, pressure_density_slope = 0, enthalpy_J_kg = 0;
+  };
+  [[nodiscard]] State state(double density_kg_m3, double guess_Pa) const;
   /// K_eff = ρ·dp/dρ at a pressure above the floor.
   [[nodiscard]] double effective_bulk_modulus(double pressure_Pa) const;
   /// h(p) = ∫_{p_ref}^{p} v dp (J/kg); h(floor) below the floor.
@@ -106,6 +112,7 @@ class FluidModel {
 
  private:
   [[nodiscard]] double liquid_specific_volume(double pressure_Pa) const;  ///< 1/ρ_l(p)
+  [[nodiscard]] double gas_expansion(double pressure_ratio) const;         ///< ratio^(1/n)
   [[nodiscard]] double liquid_enthalpy(double pressure_Pa) const;         ///< ∫ dp/ρ_l
   [[nodiscard]] double released_volume(double pressure_Pa) const;         ///< v_r(p)
   [[nodiscard]] double released_volume_slope(double pressure_Pa) const;   ///< dv_r/dp
