@@ -202,7 +202,7 @@ TEST(ChamberDynamics, WiderLandsRaiseTheTrappedPeakAndALaterClosingRelievesIt) {
   // The paper's model sees no penalty in a wide land; here the chamber squeezed between the outlet's
   // closing and the smallest volume peaks above the outlet pressure, the more the wider the land, and
   // letting the outlet close later (a relief groove's effect) takes much of the peak away again.
-  // Measured (aerospace): 7.81, 8.25, 9.54 bar for 0, 3, 6 deg of extra land; 8.43 with 3 deg of delay.
+  // Measured (aerospace, jet fuel): 7.81, 8.27, 9.55 bar for 0, 3, 6 deg of extra land; 8.21 with 3 deg of delay.
   Design d = example_design("aerospace-fuel-pump.json");
   auto peak_of = [](const Design& x) { return dynamics_of(analyze(x).value()).summary.peak.pressure_Pa; };
   const double minimal = peak_of(d);

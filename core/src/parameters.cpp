@@ -453,6 +453,7 @@ std::string parameter_table_markdown() {
       const bool for_custom = p.required_in_file == InnerMaterialRows::custom || p.required_in_file == OuterMaterialRows::custom;
       key += p.required_in_file == always ? ""
              : for_custom                 ? " (required for a custom material)"
+             : p.required_in_file == custom_fluid ? " (required for a custom fluid)"
              : p.required_in_file != nullptr ? " (required for circular arcs)"
                                              : " (optional)";
     }
