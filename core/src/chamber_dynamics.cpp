@@ -208,6 +208,9 @@ int network_rhs(sunrealtype phi, N_Vector y, N_Vector dy, void* data) {
     if (!(state[k] > 0) || !std::isfinite(state[k])) return 1;  // recoverable: CVODE retries with a smaller step
   }
   net->evaluate(phi, state);
+  for (int k = 0; k < net->Z; ++k) {
+    if (!(net->volume[static_cast<std::size_t>(k)] > 0)) return 1;
+  }
   net->rates(state, N_VGetArrayPointer(dy));
   ++net->rhs_calls;
   return 0;
@@ -220,13 +223,16 @@ int network_jacobian(sunrealtype phi, N_Vector y, N_Vector, SUNMatrix J, void* d
   return 0;
 }
 
+/// At most this many integrator steps per flow period (normally a few hundred).
+constexpr long max_steps_per_period = 200000;
+
 /// The tallies' accuracy, relative to what a flow period carries.
 constexpr double tally_tolerance = 1e-5;
 
 /// Error weights: a chamber's mass to the relative accuracy p_tol/K_eff, K_eff its fluid's effective
 /// bulk modulus at its latest pressure (at least the inlet's: a chamber holding vapour keeps the
 /// accuracy it had there), so that every chamber's pressure error stays within p_tol whether it holds
-/// liquid or air; the tallies do not limit the step.
+/// liquid or air.
 int error_weights(N_Vector y, N_Vector weights, void* data) {
   const auto* net = static_cast<const Network*>(data);
   const double* state = N_VGetArrayPointer(y);
@@ -344,6 +350,10 @@ Result<Network> build_network(const RotorPair& rotors, const RevolutionTable& re
     return Result<Network>::failure(rule::internal_error, "a phase of the chamber cycle is not in the tables");
   }
   const double v_max = *std::max_element(table.volume_m3.begin(), table.volume_m3.end());
+  if (!(*std::min_element(table.volume_m3.begin(), table.volume_m3.end()) > 0)) {
+    return Result<Network>::failure(rule::dynamics_solver, "a chamber's volume in the revolution table is not positive: no chamber "
+                                                           "pressure can be defined there");
+  }
   net.mass_scale = op.density_kg_m3 * v_max;
   net.energy_scale = std::max(net.p_out, 1e5) * v_max;
   for (auto* v : {&net.volume, &net.volume_rate_per_rad, &net.density, &net.pressure, &net.pressure_slope_per_mass, &net.enthalpy,
@@ -405,9 +415,12 @@ double dynamics_jacobian_mismatch(const RotorPair& rotors, const RevolutionTable
   net.evaluate(shaft_angle_rad, y.data());
   net.jacobian(J);
   std::vector<double> up(static_cast<std::size_t>(n)), down(static_cast<std::size_t>(n));
-  double worst = 0, scale = 0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) scale = std::max(scale, std::abs(SM_ELEMENT_D(J, i, j)));
+  // Each row against its own largest entry: a chamber's small terms (its tip gaps' density terms)
+  // are not hidden behind another chamber's stiff orifice.
+  const int rows = net.Z + 2;  // the chambers and the two mass tallies (the others have no Jacobian rows)
+  std::vector<double> row_scale(static_cast<std::size_t>(rows), 0.0), row_worst(static_cast<std::size_t>(rows), 0.0);
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < n; ++j) row_scale[static_cast<std::size_t>(i)] = std::max(row_scale[static_cast<std::size_t>(i)], std::abs(SM_ELEMENT_D(J, i, j)));
   }
   for (int j = 0; j < net.Z; ++j) {
     std::vector<double> plus = y, minus = y;
@@ -418,14 +431,18 @@ double dynamics_jacobian_mismatch(const RotorPair& rotors, const RevolutionTable
     net.rates(plus.data(), up.data());
     net.evaluate(shaft_angle_rad, minus.data());
     net.rates(minus.data(), down.data());
-    for (int i = 0; i < net.Z + 2; ++i) {  // the chambers and the two mass tallies (the others have no Jacobian rows)
+    for (int i = 0; i < rows; ++i) {
       const double numeric = (up[static_cast<std::size_t>(i)] - down[static_cast<std::size_t>(i)]) / (2 * h);
-      worst = std::max(worst, std::abs(numeric - SM_ELEMENT_D(J, i, j)));
+      row_worst[static_cast<std::size_t>(i)] = std::max(row_worst[static_cast<std::size_t>(i)], std::abs(numeric - SM_ELEMENT_D(J, i, j)));
     }
+  }
+  double worst = 0;
+  for (int i = 0; i < rows; ++i) {
+    if (row_scale[static_cast<std::size_t>(i)] > 0) worst = std::max(worst, row_worst[static_cast<std::size_t>(i)] / row_scale[static_cast<std::size_t>(i)]);
   }
   SUNMatDestroy(J);
   SUNContext_Free(&context);
-  return scale > 0 ? worst / scale : 0.0;
+  return worst;
 }
 
 Result<ChamberDynamicsResult> evaluate_chamber_dynamics(const RotorPair& rotors, const RevolutionTable& revolution,
@@ -506,9 +523,16 @@ Result<ChamberDynamicsResult> evaluate_chamber_dynamics(const RotorPair& rotors,
     track(t0, y, period_peak, period_low);
     std::size_t next_sample = 1;
     CVodeSetStopTime(cv.memory, t1);
+    long steps_this_period = 0;
     for (;;) {
       const int flag = CVode(cv.memory, t1, cv.y, &t, CV_ONE_STEP);
       if (flag < 0) return fail("CVODE failed");
+      if (++steps_this_period > max_steps_per_period) {
+        return Result<ChamberDynamicsResult>::failure(
+            rule::dynamics_solver, strprintf("more than %ld integrator steps in flow period %d (at %.4g deg): the chamber pressures "
+                                             "change too abruptly to follow",
+                                             max_steps_per_period, periods + 1, t / units::degree));
+      }
       while (next_sample < s && t0 + static_cast<double>(next_sample) * net.step_rad <= t) {
         const double at = t0 + static_cast<double>(next_sample) * net.step_rad;
         if (CVodeGetDky(cv.memory, at, 0, cv.scratch) != CV_SUCCESS) return fail("CVodeGetDky");
@@ -570,7 +594,7 @@ Result<ChamberDynamicsResult> evaluate_chamber_dynamics(const RotorPair& rotors,
       any_below = any_below || net.pressure[i] < p_sat;
       any_vapour = any_vapour || !(net.density[i] > fluid.floor_density());
     }
-    below_saturation += any_below ? 1 : 0;
+    below_saturation += any_below && properties->air_solubility > 0 ? 1 : 0;
     vapour += any_vapour ? 1 : 0;
     base_delivered[r] = out / net.rho_out - face_leakage_m3_s;
     base_torque[r] = torque;
@@ -656,6 +680,7 @@ Result<ChamberDynamicsResult> evaluate_chamber_dynamics(const RotorPair& rotors,
   const auto [q_low, q_high] = std::minmax_element(base_delivered.begin(), base_delivered.end());
   sum.delivered_flow_ripple_m3_s = *q_high - *q_low;
   for (std::size_t m = 0; m < sum.delivered_flow_harmonics_m3_s.size(); ++m) {
+    if (2 * (m + 1) >= s) break;  // at or beyond the samples' Nyquist limit: left 0
     std::complex<double> c = 0;
     for (std::size_t r = 0; r < s; ++r) {
       c += base_delivered[r] * std::polar(1.0, -2 * pi * static_cast<double>((m + 1) * r) / static_cast<double>(s));

@@ -184,7 +184,7 @@ std::string dynamics_report_text(const Analysis& analysis) {
                  "%.2f %%\n",
                  100 * s.leakage_share, s.land_tip_leakage_m3_s / lpm, s.face_leakage_m3_s / lpm, 100 * s.filling_share,
                  100 * s.compression_share);
-  t += strprintf("  incompressible, ideal ports (refined leakage)  %10.4f L/min   eta_vol %.2f %%\n", v.refined.real_flow_m3_s / lpm,
+  t += strprintf("  incompressible, real ports (refined leakage)  %10.4f L/min   eta_vol %.2f %%\n", v.refined.real_flow_m3_s / lpm,
                  100 * v.refined.volumetric_efficiency);
   t += "\nChamber pressures\n";
   t += strprintf("  peak     %8.4f bar (chamber %d at %.2f deg)\n", s.peak.pressure_Pa / bar, s.peak.chamber + 1,
@@ -201,7 +201,7 @@ std::string dynamics_report_text(const Analysis& analysis) {
                  s.delivered_flow_m3_s != 0 ? 100 * s.delivered_flow_ripple_m3_s / std::abs(s.delivered_flow_m3_s) : 0.0,
                  s.delivered_flow_harmonics_m3_s[0] / lpm, s.delivered_flow_harmonics_m3_s[1] / lpm, s.delivered_flow_harmonics_m3_s[2] / lpm,
                  (Z - 1) * shaft_hz, 2 * (Z - 1) * shaft_hz, 3 * (Z - 1) * shaft_hz);
-  t += strprintf("  shaft torque from the chamber pressures: mean %.4f N.mm, ripple %.4f N.mm peak to peak (incompressible, ideal "
+  t += strprintf("  shaft torque from the chamber pressures: mean %.4f N.mm, ripple %.4f N.mm peak to peak (incompressible, real "
                  "ports: %.4f N.mm)\n",
                  s.mean_shaft_torque_Nm / units::N_mm, s.shaft_torque_ripple_Nm / units::N_mm,
                  analysis.mechanical().mean_shaft_pressure_torque_Nm / units::N_mm);

@@ -56,6 +56,10 @@ Diagnostics validate_dynamics_settings(const DynamicsSettings& s) {
     fail(strprintf("bulk modulus %g MPa must lie in (1, 1e6) MPa", K0 / units::MPa));
   }
   if (!inside(slope, 0, 20)) fail(strprintf("bulk modulus pressure slope dK/dp %g must lie in [0, 20]", slope));
+  if (std::isfinite(K0) && K0 > 1e6 && inside(slope, 0, 20) && !(K0 - slope * p_ref > 0)) {
+    fail(strprintf("bulk modulus %g MPa with dK/dp %g would fall to zero above vacuum: K0 must exceed dK/dp x 1 atm", K0 / units::MPa,
+                   slope));
+  }
   if (!inside(vapour, 0, 1e7)) fail(strprintf("vapour pressure %g bar must lie in [0, 100] bar", vapour / units::bar));
   if (!inside(solubility, 0, 1)) fail(strprintf("air solubility (Ostwald coefficient) %g must lie in [0, 1]", solubility));
   if (!(std::isfinite(s.free_air_fraction) && s.free_air_fraction >= 0 && s.free_air_fraction < 0.5)) {
@@ -192,7 +196,6 @@ double FluidModel::released_enthalpy(double p) const {
 }
 
 double FluidModel::specific_volume(double p) const {
-  const double inverse_n = 1 / properties_.polytropic_index;
   double v = liquid_mass_fraction_ * liquid_specific_volume(p);
   if (free_air_volume_ > 0) v += free_air_volume_ * gas_expansion(p_ref / p);
   return v + released_volume(p);
@@ -264,7 +267,7 @@ FluidModel::State FluidModel::state(double rho, double guess) const {
   const double K0 = properties_.bulk_modulus_Pa, slope = properties_.bulk_modulus_pressure_slope;
   const double rho0 = properties_.liquid_density_kg_m3;
   const bool liquid = free_air_volume_ == 0 && (released_air_volume_ == 0 || p >= (1 + release_onset_width) * properties_.air_saturation_pressure_Pa);
-  if (liquid && slope != 1) {
+  if (liquid && std::abs(slope - 1) > 1e-3) {  // (near K' = 1 the difference would lose digits)
     // The liquid alone: dp/dρ = K(p)/ρ, and since (K/K_0)^(1/K') = ρ/ρ_0 the enthalpy needs no power:
     // h = (K/ρ − K_0/ρ_0)/(K' − 1) (K' = 0: (K_0/ρ_0)·(1 − ρ_0/ρ)).
     const double K = K0 + slope * (p - p_ref);
@@ -285,7 +288,6 @@ double FluidModel::pressure_density_slope(double rho, double p) const {
 
 double FluidModel::air_volume_fraction(double p) const {
   p = std::max(p, floor_pressure_);
-  const double inverse_n = 1 / properties_.polytropic_index;
   double air = 0;
   if (free_air_volume_ > 0) air += free_air_volume_ * gas_expansion(p_ref / p);
   return (air + released_volume(p)) / specific_volume(p);

@@ -117,7 +117,7 @@ Result<ChamberDynamicsResult> evaluate_chamber_dynamics(const RotorPair& rotors,
                                                         double face_leakage_m3_s);
 
 /// For the tests: the largest difference between the solver's analytic Jacobian and central
-/// differences of its right-hand side, relative to the Jacobian's largest entry, at shaft angle φ with
+/// differences of its right-hand side, each row relative to its own largest entry, at shaft angle φ with
 /// every chamber at its starting pressure plus the given offsets (−1 if the settings fail).
 double dynamics_jacobian_mismatch(const RotorPair& rotors, const RevolutionTable& revolution, const FlowGeometry& flow,
                                   const OperatingPoint& operating, const LeakageSettings& leakage, const DynamicsSettings& settings,
