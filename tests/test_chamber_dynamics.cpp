@@ -180,7 +180,7 @@ TEST(ChamberDynamics, ASealedChamberFollowsTheFluidsLaw) {
     const PortTable& ports = a.port_table();
     const RevolutionTable& rev = a.geometry().revolution;
     const FluidModel fluid(r.fluid);
-    int checked = 0;
+    int checked = 0, small_changes = 0;
     auto closed = [&](std::size_t j, int k) {
       return ports.inlet_overlap_m2[ports.index(j, k)] == 0 && ports.outlet_overlap_m2[ports.index(j, k)] == 0;
     };
@@ -208,7 +208,9 @@ TEST(ChamberDynamics, ASealedChamberFollowsTheFluidsLaw) {
       }
     }
     EXPECT_GT(checked, 10) << air;
-    if (air == 0) EXPECT_GT(small_changes, 0);
+    if (air == 0) {
+      EXPECT_GT(small_changes, 0);
+    }
   }
 }
 
